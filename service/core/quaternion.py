@@ -70,7 +70,8 @@ def norm(q: FloatArray) -> FloatArray:
     """
     r, exponent = _scaled(q)
     with np.errstate(over="ignore"):
-        return np.ldexp(np.sqrt(np.einsum("ij,ij->i", r, r)), exponent)
+        result: FloatArray = np.ldexp(np.sqrt(np.einsum("ij,ij->i", r, r)), exponent)
+    return result
 
 
 def normalize(q: FloatArray) -> FloatArray:
@@ -80,7 +81,8 @@ def normalize(q: FloatArray) -> FloatArray:
     """
     r, _ = _scaled(q)
     with np.errstate(invalid="ignore"):
-        return r / np.sqrt(np.einsum("ij,ij->i", r, r))[:, np.newaxis]
+        result: FloatArray = r / np.sqrt(np.einsum("ij,ij->i", r, r))[:, np.newaxis]
+    return result
 
 
 def inverse(q: FloatArray) -> FloatArray:
@@ -112,4 +114,5 @@ def compose(q: FloatArray) -> FloatArray:
         # later · earlier, so each round keeps the right-to-left order of the product
         products = multiply(q[1:paired:2], q[0:paired:2])
         q = np.concatenate([products, q[paired:]])
-    return q[0]
+    result: FloatArray = q[0]
+    return result

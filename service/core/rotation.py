@@ -8,7 +8,7 @@ arrays; q and −q are the same rotation.
 import numpy as np
 import numpy.typing as npt
 
-from service.core.quaternion import FloatArray, normalize
+from service.core.quaternion import FloatArray, norm, normalize
 
 # A matrix whose smallest singular value is below this fraction of its largest has no
 # well-defined nearest rotation in float64: it is treated as singular.
@@ -80,7 +80,8 @@ def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
     p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded.
     """
     if len(q) == 1:
-        return points @ to_matrix(q)[0].T
+        rotated: FloatArray = points @ to_matrix(q)[0].T
+        return rotated
     w = q[:, :1]
     v = q[:, 1:]
     t = 2 * np.cross(v, points)
@@ -92,7 +93,11 @@ def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatAr
     about each non-zero (N, 3) axis, right-handed. Broadcasts the leading axis."""
     unit_axis = normalize(np.concatenate([np.zeros((len(axis), 1)), axis], axis=1))[:, 1:]
     half = angle[:, np.newaxis] / 2
-    return np.concatenate([np.cos(half), np.sin(half) * unit_axis], axis=1)
+    vector = np.sin(half) * unit_axis
+    # cos(half) is (len(angle), 1): broadcast it to the rows of `vector` for (N, 3) axes with
+    # one angle, which np.concatenate does not do by itself.
+    scalar = np.broadcast_to(np.cos(half), (len(vector), 1))
+    return np.concatenate([scalar, vector], axis=1)
 
 
 def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:
@@ -104,19 +109,23 @@ def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:
     """
     sign = np.where(q[:, :1] < 0, -1.0, 1.0)
     v = q[:, 1:] * sign
-    v_norm = np.sqrt(np.einsum("ij,ij->i", v, v))
+    v_as_quaternion = np.concatenate([np.zeros((len(v), 1)), v], axis=1)
+    # The scaled norm: a plain sum of squares underflows to 0 for |v| below ~1e-154, which
+    # would turn a tiny rotation (e.g. by 1e-200 rad) into the identity.
+    v_norm = norm(v_as_quaternion)
     angle = 2 * np.arctan2(v_norm, np.abs(q[:, 0]))
     axis = np.zeros_like(v)
     axis[:, 0] = 1.0
     resolved = v_norm > 0
-    axis[resolved] = normalize(np.concatenate([np.zeros((len(v), 1)), v], axis=1)[resolved])[:, 1:]
+    axis[resolved] = normalize(v_as_quaternion[resolved])[:, 1:]
     return axis, angle
 
 
 def orthonormality_error(m: FloatArray) -> npt.NDArray[np.float64]:
     """max |RᵀR − I| over the entries of each (N, 3, 3) matrix, shape (N,)."""
     gram = np.matmul(np.swapaxes(m, 1, 2), m)
-    return np.max(np.abs(gram - np.eye(3)), axis=(1, 2))
+    error: npt.NDArray[np.float64] = np.max(np.abs(gram - np.eye(3)), axis=(1, 2))
+    return error
 
 
 def determinant(m: FloatArray) -> npt.NDArray[np.float64]:

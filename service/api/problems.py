@@ -1,0 +1,191 @@
+"""Problem responses (RFC 9457): the one place where an error becomes an HTTP answer.
+
+Every error this service returns, 404 and 405 included, is ``application/problem+json`` with
+``type``, ``title``, ``status``, ``detail`` and an ``errors`` list of ``{pointer, message}``,
+where ``pointer`` is an RFC 6901 JSON pointer into the request body. The list is capped at
+``MAX_LISTED_ERRORS`` entries; ``error_count`` always gives the total.
+"""
+
+import logging
+from collections.abc import Iterable, Mapping
+from dataclasses import dataclass
+from http import HTTPStatus
+
+import pydantic_core
+from fastapi import FastAPI, Request
+from fastapi.exceptions import RequestValidationError
+from pydantic import BaseModel, Field
+from starlette.exceptions import HTTPException as StarletteHTTPException
+from starlette.responses import Response
+
+PROBLEM_MEDIA_TYPE = "application/problem+json"
+MAX_LISTED_ERRORS = 50
+
+logger = logging.getLogger("versor")
+
+
+class ErrorItem(BaseModel):
+    """One thing wrong with the request."""
+
+    pointer: str = Field(
+        description="RFC 6901 JSON pointer to the offending item in the request body "
+        "('' for the body as a whole).",
+        examples=["/quaternion/7"],
+    )
+    message: str = Field(examples=["norm 1.5 is not within 1e-06 of 1"])
+
+
+class Problem(BaseModel):
+    """An RFC 9457 problem document."""
+
+    type: str = Field(
+        description="URI identifying the kind of problem.", examples=["urn:versor:problem:invalid"]
+    )
+    title: str = Field(description="Short summary of the kind of problem.")
+    status: int = Field(description="The HTTP status code.")
+    detail: str = Field(description="What went wrong with this request.")
+    errors: list[ErrorItem] = Field(
+        description=f"The individual errors, at most {MAX_LISTED_ERRORS}.",
+    )
+    error_count: int = Field(description="How many errors there were in all.")
+
+
+def pointer(*parts: str | int) -> str:
+    """The RFC 6901 JSON pointer of a path: ``pointer("quaternion", 7) == "/quaternion/7"``."""
+    return "".join("/" + str(p).replace("~", "~0").replace("/", "~1") for p in parts)
+
+
+@dataclass(frozen=True, slots=True)
+class ProblemKind:
+    """A kind of problem: its status, URI and title."""
+
+    status: HTTPStatus
+    slug: str
+    title: str
+
+    @property
+    def type(self) -> str:
+        return f"urn:versor:problem:{self.slug}"
+
+
+INVALID_JSON = ProblemKind(HTTPStatus.BAD_REQUEST, "invalid-json", "Request body is not JSON")
+NOT_FOUND = ProblemKind(HTTPStatus.NOT_FOUND, "not-found", "Not found")
+METHOD_NOT_ALLOWED = ProblemKind(
+    HTTPStatus.METHOD_NOT_ALLOWED, "method-not-allowed", "Method not allowed"
+)
+TOO_LARGE = ProblemKind(HTTPStatus.REQUEST_ENTITY_TOO_LARGE, "too-large", "Request too large")
+UNSUPPORTED_MEDIA_TYPE = ProblemKind(
+    HTTPStatus.UNSUPPORTED_MEDIA_TYPE, "unsupported-media-type", "Unsupported media type"
+)
+INVALID = ProblemKind(
+    HTTPStatus.UNPROCESSABLE_ENTITY, "invalid", "Request does not satisfy the contract"
+)
+INTERNAL = ProblemKind(HTTPStatus.INTERNAL_SERVER_ERROR, "internal", "Internal server error")
+
+_KIND_BY_STATUS = {kind.status: kind for kind in (NOT_FOUND, METHOD_NOT_ALLOWED)}
+
+
+class ProblemError(Exception):
+    """Raise anywhere below a route to answer with a problem response.
+
+    ``errors`` may be any iterable (a generator over a large batch, say): only the first
+    ``MAX_LISTED_ERRORS`` are kept; pass ``error_count`` when the iterable is truncated.
+    """
+
+    def __init__(
+        self,
+        kind: ProblemKind,
+        detail: str,
+        errors: Iterable[ErrorItem] = (),
+        *,
+        error_count: int | None = None,
+        headers: Mapping[str, str] | None = None,
+    ) -> None:
+        super().__init__(detail)
+        self.kind = kind
+        self.detail = detail
+        self.errors: list[ErrorItem] = []
+        seen = 0
+        for item in errors:
+            seen += 1
+            if len(self.errors) < MAX_LISTED_ERRORS:
+                self.errors.append(item)
+        self.error_count = max(seen, error_count or 0)
+        self.headers = dict(headers or {})
+
+
+def problem_response(error: ProblemError) -> Response:
+    """Render a ProblemError as its HTTP response."""
+    body = Problem(
+        type=error.kind.type,
+        title=error.kind.title,
+        status=error.kind.status,
+        detail=error.detail,
+        errors=error.errors,
+        error_count=error.error_count,
+    )
+    return Response(
+        content=pydantic_core.to_json(body),
+        status_code=error.kind.status,
+        media_type=PROBLEM_MEDIA_TYPE,
+        headers=error.headers,
+    )
+
+
+async def _on_problem(request: Request, exc: Exception) -> Response:
+    assert isinstance(exc, ProblemError)
+    return problem_response(exc)
+
+
+async def _on_http_exception(request: Request, exc: Exception) -> Response:
+    # Starlette's routing raises these for unknown paths (404) and methods (405, with Allow).
+    assert isinstance(exc, StarletteHTTPException)
+    status = HTTPStatus(exc.status_code)
+    kind = _KIND_BY_STATUS.get(status, ProblemKind(status, status.name.lower(), status.phrase))
+    detail = exc.detail if exc.detail != status.phrase else _http_detail(request, status)
+    return problem_response(ProblemError(kind, detail, headers=exc.headers))
+
+
+def _http_detail(request: Request, status: HTTPStatus) -> str:
+    if status is HTTPStatus.NOT_FOUND:
+        return f"There is no resource at {request.url.path}."
+    if status is HTTPStatus.METHOD_NOT_ALLOWED:
+        return f"{request.method} is not allowed on {request.url.path}."
+    return status.description
+
+
+async def _on_request_validation(request: Request, exc: Exception) -> Response:
+    # Only reached by parameters FastAPI validates itself (bodies are decoded in body.py).
+    assert isinstance(exc, RequestValidationError)
+    items = (
+        ErrorItem(pointer=pointer(*error["loc"][1:]), message=error["msg"])
+        for error in exc.errors()
+    )
+    return problem_response(ProblemError(INVALID, "The request parameters are invalid.", items))
+
+
+async def _on_unexpected(request: Request, exc: Exception) -> Response:
+    # A bug: log it with its traceback, answer without one.
+    logger.exception("unhandled error in %s %s", request.method, request.url.path)
+    return problem_response(
+        ProblemError(INTERNAL, "The server failed to handle this request; it has been logged.")
+    )
+
+
+def install_problem_handlers(app: FastAPI) -> None:
+    """Make every error the app can raise answer with a problem document."""
+    app.add_exception_handler(ProblemError, _on_problem)
+    app.add_exception_handler(StarletteHTTPException, _on_http_exception)
+    app.add_exception_handler(RequestValidationError, _on_request_validation)
+    app.add_exception_handler(Exception, _on_unexpected)
+
+
+def problem_responses(*kinds: ProblemKind) -> dict[int | str, dict[str, object]]:
+    """OpenAPI ``responses`` entries declaring the problem documents a route can return."""
+    return {
+        int(kind.status): {
+            "description": kind.title,
+            "content": {PROBLEM_MEDIA_TYPE: {"schema": {"$ref": "#/components/schemas/Problem"}}},
+        }
+        for kind in kinds
+    }

@@ -1,0 +1,185 @@
+"""/v1/rotations: unit quaternions as 3D rotations.
+
+Every quaternion given here must be of unit norm to the unit tolerance (or the request says
+``"normalize": true``); accepted quaternions are normalized before use.
+"""
+
+from typing import Annotated
+
+import numpy as np
+from fastapi import APIRouter, Depends
+from starlette.responses import Response
+
+from service.api.body import json_body
+from service.api.checks import broadcast, nonzero_axes, rotation_matrices, unit_quaternions
+from service.api.dependencies import SettingsDep
+from service.api.docs import operation
+from service.api.schemas import (
+    AxisAngleResponse,
+    Batch,
+    ComposeRequest,
+    ComposeResponse,
+    FromAxisAngleRequest,
+    FromMatrixRequest,
+    MatrixResponse,
+    PointsResponse,
+    QuaternionResponse,
+    RotateRequest,
+    UnitQuaternionInput,
+    answer,
+    respond,
+)
+from service.core import quaternion, rotation
+from service.core.quaternion import to_order
+
+router = APIRouter(prefix="/v1/rotations", tags=["rotations"])
+
+UNIT = (
+    " Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "
+    '"normalize": true to have any non-zero quaternion normalized.'
+)
+# cos(π/4) = sin(π/4): the quaternion of a quarter turn.
+C = 0.7071067811865476
+
+
+@router.post(
+    "/compose",
+    **operation(
+        summary="One rotation equal to a sequence of rotations",
+        description="The rotation equal to applying the listed rotations in order: "
+        "[q1, q2, q3] gives q3·q2·q1, since R_q2 R_q1 = R_(q2·q1)." + UNIT,
+        response_model=ComposeResponse,
+        request_example={"rotations": [[C, C, 0, 0], [C, 0, 0, C]]},
+        response_example={"quaternion": [0.5000000000000001, 0.5, 0.5, 0.5000000000000001]},
+    ),
+)
+def compose(
+    body: Annotated[ComposeRequest, Depends(json_body(ComposeRequest))], settings: SettingsDep
+) -> Response:
+    rotations = Batch(np.asarray(body.rotations, dtype=np.float64), False, "rotations")
+    q = unit_quaternions(
+        rotations, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
+    )
+    composed = quaternion.normalize(quaternion.compose(q)[np.newaxis])
+    return respond(quaternion=answer(to_order(composed, body.order), True))
+
+
+@router.post(
+    "/to-matrix",
+    **operation(
+        summary="Rotation matrix of a unit quaternion",
+        description="The lecture's rotation matrix R_q, row-major, acting on column vectors "
+        "(p' = R p). q and −q give the same matrix." + UNIT,
+        response_model=MatrixResponse,
+        request_example={"quaternion": [C, 0, 0, C]},
+        response_example={
+            "matrix": [
+                [2.220446049250313e-16, -1.0, 0.0],
+                [1.0, 2.220446049250313e-16, 0.0],
+                [0.0, 0.0, 1.0],
+            ]
+        },
+    ),
+)
+def to_matrix(
+    body: Annotated[UnitQuaternionInput, Depends(json_body(UnitQuaternionInput))],
+    settings: SettingsDep,
+) -> Response:
+    q = unit_quaternions(
+        body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
+    )
+    return respond(matrix=answer(rotation.to_matrix(q), body.quaternion.single))
+
+
+@router.post(
+    "/from-matrix",
+    **operation(
+        summary="Unit quaternion of a rotation matrix",
+        description="The canonical unit quaternion of a rotation matrix: w ≥ 0, and where "
+        "w = 0 the first non-zero of x, y, z is positive. The matrix must be orthonormal "
+        "(max |RᵀR − I| within the matrix tolerance, default 1e-6) with det > 0, or send "
+        '"orthonormalize": true to use the nearest rotation of any non-singular matrix with '
+        "det > 0. Exact to rounding at and near 180°.",
+        response_model=QuaternionResponse,
+        request_example={"matrix": [[0, -1, 0], [1, 0, 0], [0, 0, 1]]},
+        response_example={"quaternion": [C, 0.0, 0.0, C]},
+    ),
+)
+def from_matrix(
+    body: Annotated[FromMatrixRequest, Depends(json_body(FromMatrixRequest))],
+    settings: SettingsDep,
+) -> Response:
+    m = rotation_matrices(
+        body.matrix, orthonormalize=body.orthonormalize, tolerance=settings.matrix_tolerance
+    )
+    q = to_order(rotation.from_matrix(m), body.order)
+    return respond(quaternion=answer(q, body.matrix.single))
+
+
+@router.post(
+    "/rotate",
+    **operation(
+        summary="Rotate points by unit quaternions",
+        description="q·(0, p)·q̄ for each pair of quaternion and point: one quaternion with "
+        "many points, many with one, or two lists of equal length pairing up." + UNIT,
+        response_model=PointsResponse,
+        request_example={"quaternion": [C, 0, 0, C], "points": [[1, 0, 0], [0, 2, 0]]},
+        response_example={
+            "points": [[2.220446049250313e-16, 1.0, 0.0], [-2.0, 4.440892098500626e-16, 0.0]]
+        },
+    ),
+)
+def rotate(
+    body: Annotated[RotateRequest, Depends(json_body(RotateRequest))], settings: SettingsDep
+) -> Response:
+    broadcast(body.quaternion, body.points)
+    q = unit_quaternions(
+        body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
+    )
+    points = rotation.rotate(q, body.points.values)
+    return respond(points=answer(points, body.quaternion.single and body.points.single))
+
+
+@router.post(
+    "/from-axis-angle",
+    **operation(
+        summary="Unit quaternion of a rotation about an axis",
+        description="(cos(a/2), sin(a/2)·axis/‖axis‖): the right-handed rotation by the angle "
+        "a, in radians, about the axis, which may be any non-zero vector. Axes and angles pair "
+        "up like the fields of the other endpoints.",
+        response_model=QuaternionResponse,
+        request_example={"axis": [0, 0, 2], "angle": 1.5707963267948966},
+        response_example={"quaternion": [C, 0.0, 0.0, C]},
+    ),
+)
+def from_axis_angle(
+    body: Annotated[FromAxisAngleRequest, Depends(json_body(FromAxisAngleRequest))],
+) -> Response:
+    broadcast(body.axis, body.angle)
+    axes = nonzero_axes(body.axis)
+    q = to_order(rotation.from_axis_angle(axes, body.angle.values), body.order)
+    return respond(quaternion=answer(q, body.axis.single and body.angle.single))
+
+
+@router.post(
+    "/to-axis-angle",
+    **operation(
+        summary="Axis and angle of a unit quaternion",
+        description="The unit axis and the angle in [0, π] radians of the rotation, the angle "
+        "computed as 2·atan2(‖v‖, |w|) so that tiny angles are exact. The identity gives angle "
+        "0 and the axis [1, 0, 0]." + UNIT,
+        response_model=AxisAngleResponse,
+        request_example={"quaternion": [C, 0, 0, -C]},
+        response_example={"axis": [-0.0, -0.0, -1.0], "angle": 1.5707963267948966},
+    ),
+)
+def to_axis_angle(
+    body: Annotated[UnitQuaternionInput, Depends(json_body(UnitQuaternionInput))],
+    settings: SettingsDep,
+) -> Response:
+    q = unit_quaternions(
+        body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
+    )
+    axis, angle = rotation.to_axis_angle(q)
+    single = body.quaternion.single
+    return respond(axis=answer(axis, single), angle=answer(angle, single))

@@ -1,0 +1,254 @@
+"""Request and response models of the v1 API.
+
+Every quaternion, matrix, point, axis or angle field takes one item or a list of items. Such a
+field validates into a ``Batch``: a float64 array of shape (N, *item shape) plus whether the
+JSON held a single item, so responses can answer in kind.
+"""
+
+from dataclasses import dataclass
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import numpy.typing as npt
+import pydantic_core
+from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler
+from pydantic_core import core_schema
+from starlette.responses import Response
+
+from service.core.quaternion import Order
+
+Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
+
+Quaternion = Annotated[
+    list[Number],
+    Field(
+        min_length=4,
+        max_length=4,
+        title="Quaternion",
+        description="[w, x, y, z] (or [x, y, z, w] with order 'xyzw').",
+        examples=[[0.7071067811865476, 0.0, 0.0, 0.7071067811865476]],
+    ),
+]
+Vector = Annotated[
+    list[Number],
+    Field(min_length=3, max_length=3, title="Vector", description="[x, y, z]."),
+]
+Matrix = Annotated[
+    list[Annotated[list[Number], Field(min_length=3, max_length=3)]],
+    Field(
+        min_length=3,
+        max_length=3,
+        title="Matrix",
+        description="3 rows of 3 numbers, row-major, acting on column vectors: p' = R p.",
+        examples=[[[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]],
+    ),
+]
+Angle = Annotated[Number, Field(title="Angle", description="Radians.")]
+
+# The tags of the two shapes a one-or-many field can take. Pydantic puts them in error
+# locations; body.py drops them, since they name no part of the request.
+ONE, MANY = "<one>", "<many>"
+BATCH_TAGS = frozenset((ONE, MANY))
+
+
+@dataclass(frozen=True, slots=True)
+class Batch:
+    """A validated one-or-many field.
+
+    ``values`` has shape (N, *item shape); ``single`` is true when the JSON held one item
+    (then N = 1). ``field`` names the request field, for error pointers.
+    """
+
+    values: npt.NDArray[np.float64]
+    single: bool
+    field: str
+
+    def __len__(self) -> int:
+        return len(self.values)
+
+    def pointer(self, index: int) -> str:
+        """The JSON pointer of item ``index`` of this field in the request body."""
+        return f"/{self.field}" if self.single else f"/{self.field}/{index}"
+
+
+@dataclass(frozen=True, slots=True)
+class OneOrMany:
+    """Annotated metadata: validate a field holding one ``item`` or a list of them into a Batch.
+
+    ``depth`` is how deeply one item nests arrays (a number 0, a vector 1, a matrix 2); a
+    value nesting deeper is a list of items. The JSON schema is ``oneOf: [item, [item]]``.
+    """
+
+    item: Any
+    depth: int
+    item_shape: tuple[int, ...]
+
+    def __get_pydantic_core_schema__(
+        self, source: type[Any], handler: GetCoreSchemaHandler
+    ) -> core_schema.CoreSchema:
+        def one(value: Any, info: core_schema.ValidationInfo) -> Batch:
+            array = np.asarray(value, dtype=np.float64).reshape((1, *self.item_shape))
+            return Batch(array, True, info.field_name or "")
+
+        def many(value: Any, info: core_schema.ValidationInfo) -> Batch:
+            array = np.asarray(value, dtype=np.float64).reshape((-1, *self.item_shape))
+            return Batch(array, False, info.field_name or "")
+
+        return core_schema.tagged_union_schema(
+            {
+                ONE: core_schema.with_info_after_validator_function(
+                    one, handler.generate_schema(self.item)
+                ),
+                MANY: core_schema.with_info_after_validator_function(
+                    many,
+                    handler.generate_schema(list[self.item]),  # type: ignore[name-defined]
+                ),
+            },
+            discriminator=self._tag,
+        )
+
+    def _tag(self, value: Any) -> str:
+        if value == []:
+            return MANY
+        depth = 0
+        while isinstance(value, list):
+            depth += 1
+            value = value[0] if value else None
+        return MANY if depth > self.depth else ONE
+
+
+Quaternions = Annotated[Batch, OneOrMany(Quaternion, depth=1, item_shape=(4,))]
+Matrices = Annotated[Batch, OneOrMany(Matrix, depth=2, item_shape=(3, 3))]
+Points = Annotated[Batch, OneOrMany(Vector, depth=1, item_shape=(3,))]
+Angles = Annotated[Batch, OneOrMany(Angle, depth=0, item_shape=())]
+
+OrderField = Annotated[
+    Order,
+    Field(description="Component order of every quaternion in the request and the response."),
+]
+NormalizeField = Annotated[
+    bool,
+    Field(
+        description="Normalize any non-zero quaternion instead of rejecting one whose norm "
+        "is not within the unit tolerance of 1.",
+    ),
+]
+
+
+class RequestModel(BaseModel):
+    """Base of request bodies: unknown fields are an error, nothing is coerced."""
+
+    model_config = ConfigDict(extra="forbid", strict=True, arbitrary_types_allowed=True)
+
+
+class QuaternionPair(RequestModel):
+    a: Quaternions
+    b: Quaternions
+    order: OrderField = "wxyz"
+
+
+class QuaternionInput(RequestModel):
+    quaternion: Quaternions
+    order: OrderField = "wxyz"
+
+
+class UnitQuaternionInput(RequestModel):
+    quaternion: Quaternions
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class ComposeRequest(RequestModel):
+    rotations: Annotated[
+        list[Quaternion],
+        Field(min_length=1, description="Rotations in the order they are applied."),
+    ]
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class FromMatrixRequest(RequestModel):
+    matrix: Matrices
+    orthonormalize: Annotated[
+        bool,
+        Field(
+            description="Replace each matrix by its nearest rotation (the orthogonal polar "
+            "factor) first, instead of rejecting one that is not orthonormal to the tolerance.",
+        ),
+    ] = False
+    order: OrderField = "wxyz"
+
+
+class RotateRequest(RequestModel):
+    quaternion: Quaternions
+    points: Points
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class FromAxisAngleRequest(RequestModel):
+    axis: Points
+    angle: Angles
+    order: OrderField = "wxyz"
+
+
+# Responses: one item where every input was one item, else a list.
+
+QuaternionOut = Quaternion | list[Quaternion]
+
+
+class ProductResponse(BaseModel):
+    product: QuaternionOut
+
+
+class SumResponse(BaseModel):
+    sum: QuaternionOut
+
+
+class ConjugateResponse(BaseModel):
+    conjugate: QuaternionOut
+
+
+class NormResponse(BaseModel):
+    norm: Number | list[Number]
+
+
+class InverseResponse(BaseModel):
+    inverse: QuaternionOut
+
+
+class QuaternionResponse(BaseModel):
+    quaternion: QuaternionOut
+
+
+class ComposeResponse(BaseModel):
+    quaternion: Quaternion
+
+
+class MatrixResponse(BaseModel):
+    matrix: Matrix | list[Matrix]
+
+
+class PointsResponse(BaseModel):
+    points: Vector | list[Vector]
+
+
+class AxisAngleResponse(BaseModel):
+    axis: Vector | list[Vector]
+    angle: Angle | list[Angle]
+
+
+class HealthResponse(BaseModel):
+    status: Literal["ok"]
+    version: str
+
+
+def answer(values: npt.NDArray[np.float64], single: bool) -> Any:
+    """The JSON value of a result: its one item when every input was one item, else a list."""
+    return values[0].tolist() if single else values.tolist()
+
+
+def respond(**fields: Any) -> Response:
+    """A 200 JSON response. Routes declare their response model for the spec but build the
+    body here, straight from the result arrays, instead of validating it again."""
+    return Response(content=pydantic_core.to_json(fields), media_type="application/json")

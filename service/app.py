@@ -1,0 +1,56 @@
+"""Building the ASGI application: ``service.app:app``, or ``create_app(settings)`` in tests."""
+
+import logging
+from typing import Any
+
+from fastapi import FastAPI
+
+from service import __version__
+from service.api.docs import build_openapi
+from service.api.problems import install_problem_handlers
+from service.api.routes import health, quaternions, rotations
+from service.settings import Settings
+
+DESCRIPTION = """\
+Unit quaternions and 3D rotations, exact to rounding.
+
+Conventions: a quaternion is `[w, x, y, z]` (scalar first; send `"order": "xyzw"` for
+scalar last); a rotation matrix is 3 rows of 3 numbers acting on column vectors (p' = R p);
+angles are radians. Fields take one item or a list of items. Every error is an
+`application/problem+json` document whose `errors` point into the request body.
+"""
+
+ROUTERS = (quaternions.router, rotations.router, health.router)
+
+
+def create_app(settings: Settings | None = None) -> FastAPI:
+    """A new app serving the v1 API with ``settings`` (read from the environment if None)."""
+    settings = settings or Settings()
+    app = FastAPI(
+        title="versor",
+        version=__version__,
+        summary="Unit quaternions and 3D rotations over HTTP.",
+        description=DESCRIPTION,
+        license_info={"name": "MIT", "identifier": "MIT"},
+        openapi_tags=[
+            {"name": "quaternions", "description": "The algebra of quaternions, unit or not."},
+            {"name": "rotations", "description": "Unit quaternions as 3D rotations."},
+            {"name": "operations", "description": "Health of the service."},
+        ],
+    )
+    app.state.settings = settings
+    logging.getLogger("versor").setLevel(settings.log_level.upper())
+    install_problem_handlers(app)
+    for router in ROUTERS:
+        app.include_router(router)
+
+    def openapi() -> dict[str, Any]:
+        if app.openapi_schema is None:
+            app.openapi_schema = build_openapi(app, ROUTERS)
+        return app.openapi_schema
+
+    app.openapi = openapi  # type: ignore[method-assign]
+    return app
+
+
+app = create_app()

@@ -1,0 +1,481 @@
+"""The catalogue of bad requests: one row per kind, with the exact status and problem each gets.
+
+Every row is sent over real HTTP; every answer must be an RFC 9457 problem document. The
+README's "Errors" section is this table in prose.
+"""
+
+import json
+from dataclasses import dataclass, field
+from typing import Any
+
+import httpx
+import pytest
+from fastapi import FastAPI
+
+from service.app import create_app
+from service.settings import Settings
+from tests.conftest import ServerFactory, serve
+from tests.support import ok, pointers, problem
+
+pytestmark = pytest.mark.contract
+
+MULTIPLY = "/v1/quaternions/multiply"
+ROTATE = "/v1/rotations/rotate"
+FROM_MATRIX = "/v1/rotations/from-matrix"
+TO_MATRIX = "/v1/rotations/to-matrix"
+I3 = [[1, 0, 0], [0, 1, 0], [0, 0, 1]]
+
+
+@dataclass(frozen=True)
+class Bad:
+    """A bad request and what it must get: status, problem type and, when given, the exact
+    errors (pointer, message) or a fragment of the detail."""
+
+    name: str
+    path: str
+    body: bytes
+    status: int
+    errors: list[tuple[str, str]] | None = None
+    detail: str = ""
+    content_type: str | None = "application/json"
+    headers: dict[str, str] = field(default_factory=dict)
+
+
+def doc(value: Any) -> bytes:
+    return json.dumps(value).encode()
+
+
+IDENTITY = [1, 0, 0, 0]
+PAIR = {"a": IDENTITY, "b": IDENTITY}
+
+CATALOGUE = [
+    # 415: the content type
+    Bad("no content type", MULTIPLY, doc(PAIR), 415, content_type=None, detail="no Content-Type"),
+    Bad("text/plain", MULTIPLY, doc(PAIR), 415, content_type="text/plain"),
+    Bad("form data", MULTIPLY, b"a=1", 415, content_type="application/x-www-form-urlencoded"),
+    Bad(
+        "another charset",
+        MULTIPLY,
+        doc(PAIR),
+        415,
+        content_type="application/json; charset=latin-1",
+    ),
+    Bad("a +json suffix", MULTIPLY, doc(PAIR), 415, content_type="application/problem+json"),
+    # 400: not JSON, or not UTF-8
+    Bad("empty body", MULTIPLY, b"", 400, detail="Expecting value at line 1, column 1"),
+    Bad(
+        "not UTF-8",
+        MULTIPLY,
+        b'{"a": [1, 0, 0, 0], "b": "\xff"}',
+        400,
+        detail="not valid UTF-8 (at byte offset 26)",
+    ),
+    Bad("UTF-16", MULTIPLY, json.dumps(PAIR).encode("utf-16"), 400, detail="not valid UTF-8"),
+    Bad(
+        "UTF-8 byte order mark", MULTIPLY, b"\xef\xbb\xbf" + doc(PAIR), 400, detail="not valid JSON"
+    ),
+    Bad(
+        "malformed",
+        MULTIPLY,
+        b'{"a": [1, 0, 0, 0] "b": [1, 0, 0, 0]}',
+        400,
+        detail="Expecting ',' delimiter",
+    ),
+    Bad("truncated", MULTIPLY, doc(PAIR)[:-3], 400, detail="not valid JSON"),
+    Bad("trailing data", MULTIPLY, doc(PAIR) + b" []", 400, detail="Extra data"),
+    Bad(
+        "NaN token",
+        MULTIPLY,
+        b'{"a": [NaN, 0, 0, 0], "b": [1, 0, 0, 0]}',
+        400,
+        detail="NaN is not a JSON number",
+    ),
+    Bad(
+        "Infinity token",
+        MULTIPLY,
+        b'{"a": [Infinity, 0, 0, 0], "b": [1, 0, 0, 0]}',
+        400,
+        detail="Infinity",
+    ),
+    Bad(
+        "-Infinity token",
+        MULTIPLY,
+        b'{"a": [-Infinity, 0, 0, 0], "b": [1, 0, 0, 0]}',
+        400,
+        detail="-Infinity",
+    ),
+    Bad(
+        "deeply nested arrays",
+        MULTIPLY,
+        b'{"a": ' + b"[" * 100_000 + b"]" * 100_000 + b"}",
+        400,
+        detail="nested too deeply",
+    ),
+    Bad(
+        "duplicate keys",
+        MULTIPLY,
+        b'{"a": [1, 0, 0, 0], "a": [0, 1, 0, 0], "b": [1, 0, 0, 0]}',
+        400,
+        detail="duplicate key 'a'",
+    ),
+    # 422: numbers that are not float64 numbers
+    Bad(
+        "1e400",
+        MULTIPLY,
+        b'{"a": [1e400, 0, 0, 0], "b": [1, 0, 0, 0]}',
+        422,
+        [("/a/0", "number is out of the float64 range")],
+    ),
+    Bad(
+        "-1e400",
+        MULTIPLY,
+        b'{"a": [1, 0, 0, 0], "b": [[1, 0, 0, 0], [1, 0, 0, -1e400]]}',
+        422,
+        [("/b/1/3", "number is out of the float64 range")],
+    ),
+    Bad(
+        "5000-digit integer",
+        MULTIPLY,
+        b'{"a": [' + b"9" * 5000 + b', 0, 0, 0], "b": [1, 0, 0, 0]}',
+        422,
+        [("/a/0", "number is out of the float64 range")],
+    ),
+    Bad(
+        "boolean",
+        MULTIPLY,
+        doc({"a": [True, 0, 0, 0], "b": IDENTITY}),
+        422,
+        [("/a/0", "expected a number, got a boolean")],
+    ),
+    Bad(
+        "numeric string",
+        MULTIPLY,
+        doc({"a": IDENTITY, "b": ["1", 0, 0, 0]}),
+        422,
+        [("/b/0", "expected a number, got a string")],
+    ),
+    Bad(
+        "null",
+        MULTIPLY,
+        doc({"a": IDENTITY, "b": [[1, 0, None, 0]]}),
+        422,
+        [("/b/0/2", "expected a number, got null")],
+    ),
+    Bad(
+        "object for a number",
+        MULTIPLY,
+        doc({"a": IDENTITY, "b": [1, {}, 0, 0]}),
+        422,
+        [("/b/1", "expected a number, got an object")],
+    ),
+    # 422: shapes
+    Bad(
+        "not an object",
+        MULTIPLY,
+        doc([IDENTITY, IDENTITY]),
+        422,
+        [("", "expected an object, got an array")],
+    ),
+    Bad(
+        "quaternion of 3",
+        MULTIPLY,
+        doc({"a": [1, 0, 0], "b": IDENTITY}),
+        422,
+        [("/a", "expected an array of 4 items, got 3")],
+    ),
+    Bad(
+        "quaternion of 5",
+        MULTIPLY,
+        doc({"a": IDENTITY, "b": [1, 0, 0, 0, 0]}),
+        422,
+        [("/b", "expected an array of 4 items, got 5")],
+    ),
+    Bad(
+        "number for a quaternion",
+        MULTIPLY,
+        doc({"a": 1, "b": IDENTITY}),
+        422,
+        [("/a", "expected an array, got a number")],
+    ),
+    Bad(
+        "ragged batch",
+        MULTIPLY,
+        doc({"a": [IDENTITY, [1, 0, 0]], "b": IDENTITY}),
+        422,
+        [("/a/1", "expected an array of 4 items, got 3")],
+    ),
+    Bad(
+        "batch of batches",
+        MULTIPLY,
+        doc({"a": [[IDENTITY]], "b": IDENTITY}),
+        422,
+        [("/a/0/0", "expected a number, got an array")],
+    ),
+    Bad(
+        "point of 2",
+        ROTATE,
+        doc({"quaternion": IDENTITY, "points": [[1, 2, 3], [1, 2]]}),
+        422,
+        [("/points/1", "expected an array of 3 items, got 2")],
+    ),
+    Bad(
+        "matrix of 2 rows",
+        FROM_MATRIX,
+        doc({"matrix": [[1, 0, 0], [0, 1, 0]]}),
+        422,
+        [("/matrix", "expected an array of 3 items, got 2")],
+    ),
+    Bad(
+        "matrix row of 4",
+        FROM_MATRIX,
+        doc({"matrix": [I3, [[1, 0, 0], [0, 1, 0, 0], [0, 0, 1]]]}),
+        422,
+        [("/matrix/1/1", "expected an array of 3 items, got 4")],
+    ),
+    Bad(
+        "flat matrix",
+        FROM_MATRIX,
+        doc({"matrix": [1, 0, 0, 0, 1, 0, 0, 0, 1]}),
+        422,
+        [("/matrix", "expected an array of 3 items, got 9")],
+    ),
+    Bad(
+        "mismatched batch lengths",
+        MULTIPLY,
+        doc({"a": [IDENTITY] * 2, "b": [IDENTITY] * 3}),
+        422,
+        [
+            ("/a", "2 items do not pair with the 3 items of /b"),
+            ("/b", "3 items do not pair with the 2 items of /a"),
+        ],
+    ),
+    Bad(
+        "mismatched points",
+        ROTATE,
+        doc({"quaternion": [IDENTITY] * 2, "points": []}),
+        422,
+        [
+            ("/quaternion", "2 items do not pair with the 0 items of /points"),
+            ("/points", "0 items do not pair with the 2 items of /quaternion"),
+        ],
+    ),
+    # 422: fields
+    Bad(
+        "missing field", MULTIPLY, doc({"a": IDENTITY}), 422, [("/b", "required field is missing")]
+    ),
+    Bad("unknown field", MULTIPLY, doc({**PAIR, "c": 1}), 422, [("/c", "unknown field")]),
+    Bad(
+        "unknown field with a slash",
+        MULTIPLY,
+        doc({**PAIR, "x/~y": 1}),
+        422,
+        [("/x~1~0y", "unknown field")],
+    ),
+    Bad(
+        "wrong order",
+        MULTIPLY,
+        doc({**PAIR, "order": "zyxw"}),
+        422,
+        [("/order", "expected 'wxyz' or 'xyzw', got \"zyxw\"")],
+    ),
+    Bad(
+        "string for a boolean",
+        ROTATE,
+        doc({"quaternion": IDENTITY, "points": [1, 2, 3], "normalize": "yes"}),
+        422,
+        [("/normalize", "expected true or false, got a string")],
+    ),
+    Bad(
+        "number for a boolean",
+        FROM_MATRIX,
+        doc({"matrix": I3, "orthonormalize": 1}),
+        422,
+        [("/orthonormalize", "expected true or false, got a number")],
+    ),
+    # 422: rules JSON Schema cannot state
+    Bad(
+        "zero quaternion",
+        TO_MATRIX,
+        doc({"quaternion": [0, 0, 0, 0]}),
+        422,
+        [("/quaternion", "norm 0.0 is not within 1e-06 of 1")],
+    ),
+    Bad(
+        "denormal quaternion",
+        TO_MATRIX,
+        doc({"quaternion": [[5e-324, 0, 0, 0]]}),
+        422,
+        [("/quaternion/0", "norm 5e-324 is not within 1e-06 of 1")],
+    ),
+    Bad(
+        "norm just outside",
+        TO_MATRIX,
+        doc({"quaternion": [1 + 1.5e-6, 0, 0, 0]}),
+        422,
+        [("/quaternion", "norm 1.0000015 is not within 1e-06 of 1")],
+    ),
+    Bad(
+        "reflection",
+        FROM_MATRIX,
+        doc({"matrix": [[-1, 0, 0], [0, 1, 0], [0, 0, 1]]}),
+        422,
+        [("/matrix", "determinant -1.0 is not positive: a reflection is not a rotation")],
+    ),
+    Bad(
+        "singular",
+        FROM_MATRIX,
+        doc({"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 0]], "orthonormalize": True}),
+        422,
+        [("/matrix", "matrix is singular: it has no nearest rotation")],
+    ),
+    Bad(
+        "overflowing product",
+        MULTIPLY,
+        doc({"a": [1e200, 0, 0, 0], "b": [1e200, 0, 0, 0]}),
+        422,
+        [
+            ("/a", "product is out of the float64 range"),
+            ("/b", "product is out of the float64 range"),
+        ],
+    ),
+]
+
+
+def send(client: httpx.Client, bad: Bad) -> Any:
+    headers = dict(bad.headers)
+    if bad.content_type is not None:
+        headers["content-type"] = bad.content_type
+    response = client.post(bad.path, content=bad.body, headers=headers)
+    assert response.status_code == bad.status, response.text
+    assert response.headers["content-type"] == "application/problem+json"
+    return response.json()
+
+
+@pytest.mark.parametrize("bad", CATALOGUE, ids=[bad.name for bad in CATALOGUE])
+def test_bad_request_gets_its_exact_problem(client: httpx.Client, bad: Bad) -> None:
+    document = send(client, bad)
+    assert document["status"] == bad.status
+    assert set(document) == {"type", "title", "status", "detail", "errors", "error_count"}
+    assert bad.detail in document["detail"]
+    if bad.errors is not None:
+        assert [(e["pointer"], e["message"]) for e in document["errors"]] == bad.errors
+        assert document["error_count"] == len(bad.errors)
+
+
+@pytest.mark.parametrize(
+    ("path", "body", "field"),
+    [
+        (MULTIPLY, {"a": [], "b": []}, "product"),
+        (MULTIPLY, {"a": [], "b": IDENTITY}, "product"),
+        (ROTATE, {"quaternion": IDENTITY, "points": []}, "points"),
+        (TO_MATRIX, {"quaternion": []}, "matrix"),
+        (FROM_MATRIX, {"matrix": []}, "quaternion"),
+        ("/v1/rotations/from-axis-angle", {"axis": [], "angle": []}, "quaternion"),
+    ],
+)
+def test_empty_batch_is_valid_and_gives_an_empty_list(
+    client: httpx.Client, path: str, body: Any, field: str
+) -> None:
+    assert ok(client, path, body) == {field: []}
+
+
+def test_json_content_type_may_name_utf8(client: httpx.Client) -> None:
+    for content_type in ("application/json; charset=utf-8", "Application/JSON;Charset=UTF-8"):
+        response = client.post(MULTIPLY, content=doc(PAIR), headers={"content-type": content_type})
+        assert response.status_code == 200, response.text
+
+
+def test_norm_just_inside_the_tolerance_is_accepted(client: httpx.Client) -> None:
+    assert ok(client, TO_MATRIX, {"quaternion": [1 - 9.9e-7, 0, 0, 0]})["matrix"] == I3
+
+
+def test_huge_error_list_is_capped_and_counted(client: httpx.Client) -> None:
+    body = doc({"quaternion": [[2, 0, 0, 0]] * 100_000})
+    response = client.post(TO_MATRIX, content=body, headers={"content-type": "application/json"})
+    assert response.status_code == 422
+    document = response.json()
+    assert document["error_count"] == 100_000
+    assert pointers(document) == [f"/quaternion/{i}" for i in range(50)]
+    assert len(response.content) < 10_000
+
+
+def test_huge_list_of_malformed_items_is_capped_and_counted(client: httpx.Client) -> None:
+    document = problem(client, TO_MATRIX, 422, json={"quaternion": [[True, 0, 0, 0]] * 20_000})
+    assert document["error_count"] == 20_000
+    assert len(document["errors"]) == 50
+
+
+def test_unknown_path_is_a_404_problem(client: httpx.Client) -> None:
+    document = problem(client, "/v1/quaternions/divide", 404, json=PAIR)
+    assert document["detail"] == "There is no resource at /v1/quaternions/divide."
+
+
+@pytest.mark.parametrize(
+    ("method", "path", "allow"), [("GET", MULTIPLY, "POST"), ("DELETE", "/health", "GET")]
+)
+def test_wrong_method_is_a_405_problem_with_allow(
+    client: httpx.Client, method: str, path: str, allow: str
+) -> None:
+    response = client.request(method, path)
+    assert response.status_code == 405
+    assert response.headers["content-type"] == "application/problem+json"
+    assert response.headers["allow"] == allow
+    assert response.json()["detail"] == f"{method} is not allowed on {path}."
+
+
+def test_body_over_the_size_limit_is_a_413_before_it_is_read(client_with: ServerFactory) -> None:
+    small = client_with(max_body_bytes=1000)
+    body = doc({"a": IDENTITY, "b": [IDENTITY] * 200})
+    assert len(body) > 1000
+    document = problem(small, MULTIPLY, 413, content=body)
+    assert document["detail"] == "The request body is larger than the limit of 1000 bytes."
+    # the same limit holds when the client streams the body without a Content-Length
+    streamed = small.post(
+        MULTIPLY,
+        content=iter([body[:600], body[600:]]),
+        headers={"content-type": "application/json"},
+    )
+    assert streamed.status_code == 413
+    assert streamed.headers["content-type"] == "application/problem+json"
+    just_under = doc({"a": IDENTITY, "b": IDENTITY}).ljust(1000)
+    assert ok(small, MULTIPLY, json.loads(just_under))
+
+
+def test_body_at_exactly_the_size_limit_is_accepted(client_with: ServerFactory) -> None:
+    body = doc(PAIR)
+    exact = client_with(max_body_bytes=len(body))
+    response = exact.post(MULTIPLY, content=body, headers={"content-type": "application/json"})
+    assert response.status_code == 200
+    problem(exact, MULTIPLY, 413, content=body + b" ")
+
+
+def test_more_items_than_the_limit_is_a_413(client_with: ServerFactory) -> None:
+    limited = client_with(max_items=10)
+    assert ok(limited, ROTATE, {"quaternion": IDENTITY, "points": [[1, 2, 3]] * 10})
+    document = problem(
+        limited, ROTATE, 413, json={"quaternion": IDENTITY, "points": [[1, 2, 3]] * 11}
+    )
+    assert document["errors"] == [{"pointer": "/points", "message": "11 items, limit 10"}]
+
+
+def failing_app() -> FastAPI:
+    app = create_app(Settings())
+
+    @app.get("/boom")
+    def boom() -> None:
+        raise RuntimeError("secret internals")
+
+    return app
+
+
+def test_a_bug_still_answers_with_a_problem_and_no_stack_trace(
+    caplog: pytest.LogCaptureFixture,
+) -> None:
+    with serve(failing_app()) as url, httpx.Client(base_url=url) as http:
+        response = http.get("/boom")
+    assert response.status_code == 500
+    assert response.headers["content-type"] == "application/problem+json"
+    assert "secret" not in response.text
+    assert "Traceback" not in response.text
+    assert response.json()["type"] == "urn:versor:problem:internal"
+    assert any("secret internals" in str(record.exc_info) for record in caplog.records)

@@ -1,0 +1,92 @@
+"""``python -m service`` starts a real server that honours the VERSOR_* settings and flags."""
+
+import os
+import signal
+import socket
+import subprocess
+import sys
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+
+import httpx
+import pytest
+
+from service.settings import Settings
+
+
+def free_port() -> int:
+    with socket.socket() as sock:
+        sock.bind(("127.0.0.1", 0))
+        port: int = sock.getsockname()[1]
+        return port
+
+
+@contextmanager
+def running(args: list[str], env: dict[str, str]) -> Iterator[subprocess.Popen[bytes]]:
+    process = subprocess.Popen(
+        [sys.executable, "-m", "service", *args],
+        env={**os.environ, **env},
+        stdout=subprocess.PIPE,
+        stderr=subprocess.STDOUT,
+    )
+    try:
+        yield process
+    finally:
+        if process.poll() is None:
+            process.kill()
+        process.wait(timeout=10)
+        assert process.stdout is not None
+        process.stdout.close()
+
+
+def wait_healthy(port: int, timeout: float = 15) -> httpx.Response:
+    deadline = time.monotonic() + timeout
+    while True:
+        try:
+            return httpx.get(f"http://127.0.0.1:{port}/health", timeout=1)
+        except httpx.TransportError:
+            if time.monotonic() > deadline:
+                raise
+            time.sleep(0.1)
+
+
+def test_port_and_settings_come_from_the_environment_and_sigterm_stops_cleanly() -> None:
+    port = free_port()
+    env = {"VERSOR_PORT": str(port), "VERSOR_UNIT_TOLERANCE": "0.25", "VERSOR_LOG_LEVEL": "info"}
+    with running([], env) as process:
+        assert wait_healthy(port).json()["status"] == "ok"
+        loose = httpx.post(
+            f"http://127.0.0.1:{port}/v1/rotations/to-matrix", json={"quaternion": [1.2, 0, 0, 0]}
+        )
+        assert loose.status_code == 200
+        process.send_signal(signal.SIGTERM)
+        # uvicorn shuts down gracefully, then re-raises the signal it caught, as it should
+        assert process.wait(timeout=15) == -signal.SIGTERM
+        assert process.stdout is not None
+        log = process.stdout.read().decode()
+        assert "Waiting for application shutdown" in log or "Finished server process" in log
+        assert "Traceback" not in log
+
+
+def test_port_flag_overrides_the_environment() -> None:
+    flag_port, env_port = free_port(), free_port()
+    with running(["--host", "127.0.0.1", "--port", str(flag_port)], {"VERSOR_PORT": str(env_port)}):
+        assert wait_healthy(flag_port).status_code == 200
+        with pytest.raises(httpx.TransportError):
+            httpx.get(f"http://127.0.0.1:{env_port}/health", timeout=1)
+
+
+def test_invalid_setting_is_refused_at_start(monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.setenv("VERSOR_UNIT_TOLERANCE", "-1")
+    with pytest.raises(ValueError, match="unit_tolerance"):
+        Settings()
+
+
+def test_defaults_are_the_documented_ones() -> None:
+    settings = Settings()
+    assert (settings.host, settings.port) == ("127.0.0.1", 8000)
+    assert settings.unit_tolerance == settings.matrix_tolerance == 1e-6
+    assert settings.max_items == 1_000_000
+    assert settings.max_body_bytes == 64 * 1024 * 1024
+    assert settings.log_level == "info"

@@ -1,0 +1,103 @@
+"""The committed OpenAPI spec is the one the server serves, and it documents every route."""
+
+import json
+from typing import Any
+
+import httpx
+import numpy as np
+import pytest
+
+from scripts.export_openapi import SPEC_PATH, render
+from service.api.docs import documented_examples
+from service.app import ROUTERS, create_app
+from service.settings import Settings
+from tests.support import ok
+
+JSON_ROUTES = documented_examples(ROUTERS)
+
+
+@pytest.fixture(scope="module")
+def served_spec(client: httpx.Client) -> Any:
+    response = client.get("/openapi.json")
+    assert response.status_code == 200
+    return response.json()
+
+
+@pytest.mark.contract
+def test_committed_spec_is_what_the_server_serves(served_spec: Any) -> None:
+    assert json.loads(SPEC_PATH.read_text()) == served_spec
+
+
+def test_committed_spec_is_rendered_as_the_export_script_writes_it() -> None:
+    assert SPEC_PATH.read_text() == render(create_app(Settings()).openapi())
+
+
+def test_spec_is_openapi_3_1_with_every_endpoint_of_the_contract(served_spec: Any) -> None:
+    assert served_spec["openapi"].startswith("3.1")
+    expected = {
+        f"/v1/quaternions/{name}"
+        for name in ("multiply", "add", "conjugate", "norm", "inverse", "normalize")
+    }
+    expected |= {
+        f"/v1/rotations/{n}"
+        for n in (
+            "compose",
+            "to-matrix",
+            "from-matrix",
+            "rotate",
+            "from-axis-angle",
+            "to-axis-angle",
+        )
+    }
+    assert set(served_spec["paths"]) == expected | {"/health"}
+
+
+def test_every_operation_has_a_summary_description_examples_and_problem_responses(
+    served_spec: Any,
+) -> None:
+    for path, item in served_spec["paths"].items():
+        for method, operation in item.items():
+            assert operation["summary"], (method, path)
+            assert operation["description"], (method, path)
+            assert "example" in operation["responses"]["200"]["content"]["application/json"], path
+            if method == "post":
+                body = operation["requestBody"]["content"]["application/json"]
+                assert body["schema"]["$ref"].startswith("#/components/schemas/")
+                assert "example" in body
+                for status in ("400", "413", "415", "422", "500"):
+                    content = operation["responses"][status]["content"]
+                    assert content == {
+                        "application/problem+json": {
+                            "schema": {"$ref": "#/components/schemas/Problem"}
+                        }
+                    }
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize(
+    ("path", "request_example", "response_example"), JSON_ROUTES, ids=[p for p, _, _ in JSON_ROUTES]
+)
+def test_documented_example_gets_the_documented_response(
+    client: httpx.Client, path: str, request_example: Any, response_example: Any
+) -> None:
+    answer = ok(client, path, request_example)
+    assert answer.keys() == response_example.keys()
+    for key, value in answer.items():
+        np.testing.assert_allclose(value, response_example[key], rtol=1e-15, atol=1e-15)
+
+
+@pytest.mark.contract
+def test_health_reports_ok_and_the_package_version(client: httpx.Client) -> None:
+    from service import __version__
+
+    response = client.get("/health")
+    assert response.status_code == 200
+    assert response.json() == {"status": "ok", "version": __version__}
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("path", ["/docs", "/redoc"])
+def test_interactive_docs_are_served(client: httpx.Client, path: str) -> None:
+    response = client.get(path)
+    assert response.status_code == 200
+    assert "openapi.json" in response.text
