@@ -4,7 +4,6 @@ import json
 from typing import Any
 
 import httpx
-import numpy as np
 import pytest
 
 from scripts.export_openapi import SPEC_PATH, render
@@ -80,10 +79,7 @@ def test_every_operation_has_a_summary_description_examples_and_problem_response
 def test_documented_example_gets_the_documented_response(
     client: httpx.Client, path: str, request_example: Any, response_example: Any
 ) -> None:
-    answer = ok(client, path, request_example)
-    assert answer.keys() == response_example.keys()
-    for key, value in answer.items():
-        np.testing.assert_allclose(value, response_example[key], rtol=1e-15, atol=1e-15)
+    assert ok(client, path, request_example) == response_example
 
 
 @pytest.mark.contract

@@ -18,19 +18,24 @@ SINGULAR_RATIO = 1e-12
 def to_matrix(q: FloatArray) -> FloatArray:
     """The (N, 3, 3) rotation matrices R_q of unit quaternions q, p' = R p (the lecture's)."""
     w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
-    xx, yy, zz = x * x, y * y, z * z
+    ww, xx, yy, zz = w * w, x * x, y * y, z * z
     xy, xz, yz = x * y, x * z, y * z
     wx, wy, wz = w * x, w * y, w * z
+    # The lecture's first, homogeneous form (w² + x² − y² − z², 2(xy − wz), ...), divided by
+    # ‖q‖²: a unit quaternion rounded to float64 is off unit by an ulp or so, and dividing
+    # takes that out, so a quarter turn gives exact 0s and 1s rather than 1 ± 2e-16.
+    n2 = (ww + xx) + (yy + zz)
     m = np.empty((len(q), 3, 3))
-    m[:, 0, 0] = 1 - 2 * (yy + zz)
+    m[:, 0, 0] = (ww + xx) - (yy + zz)
     m[:, 0, 1] = 2 * (xy - wz)
     m[:, 0, 2] = 2 * (xz + wy)
     m[:, 1, 0] = 2 * (xy + wz)
-    m[:, 1, 1] = 1 - 2 * (xx + zz)
+    m[:, 1, 1] = (ww + yy) - (xx + zz)
     m[:, 1, 2] = 2 * (yz - wx)
     m[:, 2, 0] = 2 * (xz - wy)
     m[:, 2, 1] = 2 * (yz + wx)
-    m[:, 2, 2] = 1 - 2 * (xx + yy)
+    m[:, 2, 2] = (ww + zz) - (xx + yy)
+    m /= n2[:, np.newaxis, np.newaxis]
     return m
 
 
@@ -63,8 +68,16 @@ def from_matrix(m: FloatArray) -> FloatArray:
     # equal to 1 + 2·pivot − trace (= 4·component², always ≥ 1).
     candidates = np.empty((n, 4, 4))
     r = m
-    skew_x, skew_y, skew_z = r[:, 2, 1] - r[:, 1, 2], r[:, 0, 2] - r[:, 2, 0], r[:, 1, 0] - r[:, 0, 1]
-    sym_xy, sym_xz, sym_yz = r[:, 0, 1] + r[:, 1, 0], r[:, 0, 2] + r[:, 2, 0], r[:, 1, 2] + r[:, 2, 1]
+    skew_x, skew_y, skew_z = (
+        r[:, 2, 1] - r[:, 1, 2],
+        r[:, 0, 2] - r[:, 2, 0],
+        r[:, 1, 0] - r[:, 0, 1],
+    )
+    sym_xy, sym_xz, sym_yz = (
+        r[:, 0, 1] + r[:, 1, 0],
+        r[:, 0, 2] + r[:, 2, 0],
+        r[:, 1, 2] + r[:, 2, 1],
+    )
     candidates[:, 0] = np.stack([1 + trace, skew_x, skew_y, skew_z], axis=1)
     candidates[:, 1] = np.stack([skew_x, 1 + 2 * r[:, 0, 0] - trace, sym_xy, sym_xz], axis=1)
     candidates[:, 2] = np.stack([skew_y, sym_xy, 1 + 2 * r[:, 1, 1] - trace, sym_yz], axis=1)

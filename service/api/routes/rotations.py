@@ -50,7 +50,7 @@ C = 0.7071067811865476
         "[q1, q2, q3] gives q3·q2·q1, since R_q2 R_q1 = R_(q2·q1)." + UNIT,
         response_model=ComposeResponse,
         request_example={"rotations": [[C, C, 0, 0], [C, 0, 0, C]]},
-        response_example={"quaternion": [0.5000000000000001, 0.5, 0.5, 0.5000000000000001]},
+        response_example={"quaternion": [0.5, 0.5, 0.5, 0.5]},
     ),
 )
 def compose(
@@ -72,13 +72,7 @@ def compose(
         "(p' = R p). q and −q give the same matrix." + UNIT,
         response_model=MatrixResponse,
         request_example={"quaternion": [C, 0, 0, C]},
-        response_example={
-            "matrix": [
-                [2.220446049250313e-16, -1.0, 0.0],
-                [1.0, 2.220446049250313e-16, 0.0],
-                [0.0, 0.0, 1.0],
-            ]
-        },
+        response_example={"matrix": [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]},
     ),
 )
 def to_matrix(
@@ -102,7 +96,7 @@ def to_matrix(
         "det > 0. Exact to rounding at and near 180°.",
         response_model=QuaternionResponse,
         request_example={"matrix": [[0, -1, 0], [1, 0, 0], [0, 0, 1]]},
-        response_example={"quaternion": [C, 0.0, 0.0, C]},
+        response_example={"quaternion": [0.7071067811865475, 0.0, 0.0, 0.7071067811865475]},
     ),
 )
 def from_matrix(
@@ -124,9 +118,7 @@ def from_matrix(
         "many points, many with one, or two lists of equal length pairing up." + UNIT,
         response_model=PointsResponse,
         request_example={"quaternion": [C, 0, 0, C], "points": [[1, 0, 0], [0, 2, 0]]},
-        response_example={
-            "points": [[2.220446049250313e-16, 1.0, 0.0], [-2.0, 4.440892098500626e-16, 0.0]]
-        },
+        response_example={"points": [[0.0, 1.0, 0.0], [-2.0, 0.0, 0.0]]},
     ),
 )
 def rotate(
@@ -149,7 +141,7 @@ def rotate(
         "up like the fields of the other endpoints.",
         response_model=QuaternionResponse,
         request_example={"axis": [0, 0, 2], "angle": 1.5707963267948966},
-        response_example={"quaternion": [C, 0.0, 0.0, C]},
+        response_example={"quaternion": [C, 0.0, 0.0, 0.7071067811865475]},
     ),
 )
 def from_axis_angle(
