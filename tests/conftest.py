@@ -18,6 +18,7 @@ from fastapi import FastAPI
 
 from service.app import create_app
 from service.settings import Settings
+from tests.formats import FORMATS, BatchOk, result
 
 BASE_URL_VARIABLE = "VERSOR_TEST_BASE_URL"
 
@@ -82,3 +83,10 @@ def client_with() -> Iterator[ServerFactory]:
             return stack.enter_context(httpx.Client(base_url=url, timeout=60))
 
         yield start
+
+
+@pytest.fixture(params=FORMATS)
+def batch_ok(request: pytest.FixtureRequest, client: httpx.Client) -> BatchOk:
+    """Like support.ok, once per body format of the batch routes (see tests/formats.py)."""
+    fmt: str = request.param
+    return lambda path, body: result(client, path, body, fmt)

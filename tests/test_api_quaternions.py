@@ -8,6 +8,7 @@ import numpy as np
 import numpy.typing as npt
 import pytest
 
+from tests.formats import FORMATS, result
 from tests.support import array, ok, pointers, problem
 
 pytestmark = pytest.mark.contract
@@ -43,28 +44,30 @@ ORDERS = ["wxyz", "xyzw"]
 SHAPES = [(None, None), (5, 5), (None, 5), (5, None), (1, 5), (5, 1), (0, 0), (0, None), (1, 0)]
 
 
+@pytest.mark.parametrize("fmt", FORMATS)
 @pytest.mark.parametrize("order", ORDERS)
 @pytest.mark.parametrize(("n_a", "n_b"), SHAPES)
 def test_multiply_is_the_hamilton_product_and_broadcasts(
-    client: httpx.Client, order: str, n_a: int | None, n_b: int | None
+    client: httpx.Client, order: str, n_a: int | None, n_b: int | None, fmt: str
 ) -> None:
     a = random_quaternions(1 if n_a is None else n_a, seed=1)
     b = random_quaternions(1 if n_b is None else n_b, seed=2)
     body = {"a": send(a, n_a is None, order), "b": send(b, n_b is None, order), "order": order}
-    result = ok(client, "/v1/quaternions/multiply", body)["product"]
+    product = result(client, "/v1/quaternions/multiply", body, fmt)["product"]
     if n_a is None and n_b is None:
-        assert len(result) == 4
-        assert not isinstance(result[0], list)
+        assert len(product) == 4
+        assert not isinstance(product[0], list)
     else:
-        assert isinstance(result, list)
-        assert len(result) == len(
+        assert isinstance(product, list)
+        assert len(product) == len(
             np.broadcast_to(np.zeros(len(a)), len(b) if len(a) == 1 else len(a))
         )
     expected = hamilton(a, b)
-    np.testing.assert_allclose(received(result, order), expected, rtol=1e-15, atol=1e-13)
+    np.testing.assert_allclose(received(product, order), expected, rtol=1e-15, atol=1e-13)
 
 
-def test_multiply_follows_the_imaginary_unit_table(client: httpx.Client) -> None:
+@pytest.mark.parametrize("fmt", FORMATS)
+def test_multiply_follows_the_imaginary_unit_table(client: httpx.Client, fmt: str) -> None:
     one, i, j, k = np.eye(4).tolist()
     minus_one, minus_i, minus_j, minus_k = (-np.eye(4)).tolist()
     table = [
@@ -82,7 +85,7 @@ def test_multiply_follows_the_imaginary_unit_table(client: httpx.Client) -> None
         (k, one, k),
     ]
     body = {"a": [a for a, _, _ in table], "b": [b for _, b, _ in table]}
-    product = ok(client, "/v1/quaternions/multiply", body)["product"]
+    product = result(client, "/v1/quaternions/multiply", body, fmt)["product"]
     assert product == [c for _, _, c in table]
 
 

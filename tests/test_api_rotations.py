@@ -8,6 +8,7 @@ import numpy.typing as npt
 import pytest
 from scipy.spatial.transform import Rotation
 
+from tests.formats import BatchOk
 from tests.support import array, ok, pointers, problem, unit_quaternions
 
 pytestmark = pytest.mark.contract
@@ -30,7 +31,7 @@ def same_rotation(a: FloatArray, b: FloatArray) -> None:
     ("n_q", "n_p"), [(None, None), (None, 50), (50, None), (50, 50), (1, 50), (0, 0)]
 )
 def test_rotate_matches_scipy_for_one_to_many_many_to_one_and_pairs(
-    client: httpx.Client, n_q: int | None, n_p: int | None
+    client: httpx.Client, batch_ok: BatchOk, n_q: int | None, n_p: int | None
 ) -> None:
     q = unit_quaternions(1 if n_q is None else n_q, seed=11)
     p = np.random.default_rng(12).normal(scale=100, size=(1 if n_p is None else n_p, 3))
@@ -38,7 +39,7 @@ def test_rotate_matches_scipy_for_one_to_many_many_to_one_and_pairs(
         "quaternion": q[0].tolist() if n_q is None else q.tolist(),
         "points": p[0].tolist() if n_p is None else p.tolist(),
     }
-    result = ok(client, "/v1/rotations/rotate", body)["points"]
+    result = batch_ok("/v1/rotations/rotate", body)["points"]
     if n_q is None and n_p is None:
         assert len(result) == 3
         assert not isinstance(result[0], list)
@@ -47,37 +48,37 @@ def test_rotate_matches_scipy_for_one_to_many_many_to_one_and_pairs(
     np.testing.assert_allclose(rotated, expected.reshape(-1, 3), atol=ATOL * 100)
 
 
-def test_rotate_takes_xyzw_order(client: httpx.Client) -> None:
+def test_rotate_takes_xyzw_order(client: httpx.Client, batch_ok: BatchOk) -> None:
     q = unit_quaternions(8, seed=13)
     p = np.random.default_rng(14).normal(size=(8, 3))
     body = {"quaternion": q[:, [1, 2, 3, 0]].tolist(), "points": p.tolist(), "order": "xyzw"}
-    rotated = array(ok(client, "/v1/rotations/rotate", body)["points"])
+    rotated = array(batch_ok("/v1/rotations/rotate", body)["points"])
     np.testing.assert_allclose(rotated, scipy(q).apply(p), atol=ATOL)
 
 
 @pytest.mark.parametrize("order", ["wxyz", "xyzw"])
-def test_to_matrix_matches_scipy(client: httpx.Client, order: str) -> None:
+def test_to_matrix_matches_scipy(client: httpx.Client, batch_ok: BatchOk, order: str) -> None:
     q = unit_quaternions(20, seed=15)
     sent = q[:, [1, 2, 3, 0]] if order == "xyzw" else q
     matrices = array(
-        ok(client, "/v1/rotations/to-matrix", {"quaternion": sent.tolist(), "order": order})[
-            "matrix"
-        ]
+        batch_ok("/v1/rotations/to-matrix", {"quaternion": sent.tolist(), "order": order})["matrix"]
     )
     np.testing.assert_allclose(matrices, scipy(q).as_matrix(), atol=ATOL)
-    one = ok(
-        client, "/v1/rotations/to-matrix", {"quaternion": (-sent[0]).tolist(), "order": order}
-    )["matrix"]
+    one = batch_ok("/v1/rotations/to-matrix", {"quaternion": (-sent[0]).tolist(), "order": order})[
+        "matrix"
+    ]
     np.testing.assert_allclose(one, matrices[0], atol=ATOL)  # R_(−q) = R_q
 
 
-def test_from_matrix_matches_scipy_and_is_canonical(client: httpx.Client) -> None:
+def test_from_matrix_matches_scipy_and_is_canonical(
+    client: httpx.Client, batch_ok: BatchOk
+) -> None:
     r = Rotation.random(200, rng=16)
     # exact half turns (2aaᵀ − I), where w = 0 and the sign rule falls to x, y, z
     axes = np.array([[1, 0, 0], [0, -1, 0], [0, 0, 1], [0, 0.6, -0.8], [-0.8, 0, 0.6]])
     half_turns = 2 * axes[:, :, None] * axes[:, None, :] - np.eye(3)
     m = np.concatenate([r.as_matrix(), half_turns])
-    q = array(ok(client, "/v1/rotations/from-matrix", {"matrix": m.tolist()})["quaternion"])
+    q = array(batch_ok("/v1/rotations/from-matrix", {"matrix": m.tolist()})["quaternion"])
     same_rotation(q, Rotation.from_matrix(m).as_quat(scalar_first=True))
     first_nonzero = q[np.arange(len(q)), np.argmax(q != 0, axis=1)]
     assert np.all(first_nonzero > 0)  # w > 0, or w = 0 and the first non-zero of x, y, z > 0
@@ -85,27 +86,31 @@ def test_from_matrix_matches_scipy_and_is_canonical(client: httpx.Client) -> Non
     np.testing.assert_allclose(np.abs(q[-5:, 1:]), np.abs(axes), atol=1e-16)
 
 
-def test_from_matrix_xyzw_order(client: httpx.Client) -> None:
+def test_from_matrix_xyzw_order(client: httpx.Client, batch_ok: BatchOk) -> None:
     body = {"matrix": [[0, -1, 0], [1, 0, 0], [0, 0, 1]], "order": "xyzw"}
-    q = ok(client, "/v1/rotations/from-matrix", body)["quaternion"]
+    q = batch_ok("/v1/rotations/from-matrix", body)["quaternion"]
     np.testing.assert_allclose(q, [0, 0, np.sqrt(0.5), np.sqrt(0.5)], atol=1e-16)
 
 
-def test_from_matrix_orthonormalize_uses_the_nearest_rotation(client: httpx.Client) -> None:
+def test_from_matrix_orthonormalize_uses_the_nearest_rotation(
+    client: httpx.Client, batch_ok: BatchOk
+) -> None:
     r = Rotation.random(30, rng=17)
     noisy = r.as_matrix() + np.random.default_rng(18).normal(scale=1e-3, size=(30, 3, 3))
     problem(client, "/v1/rotations/from-matrix", 422, json={"matrix": noisy.tolist()})
     body = {"matrix": (3 * noisy).tolist(), "orthonormalize": True}
-    q = array(ok(client, "/v1/rotations/from-matrix", body)["quaternion"])
+    q = array(batch_ok("/v1/rotations/from-matrix", body)["quaternion"])
     u, _, vt = np.linalg.svd(noisy)
     same_rotation(q, Rotation.from_matrix(u @ vt).as_quat(scalar_first=True))
     assert np.max(np.abs(q - r.as_quat(scalar_first=True, canonical=True))) < 1e-2
 
 
-def test_to_matrix_then_from_matrix_is_the_same_rotation(client: httpx.Client) -> None:
+def test_to_matrix_then_from_matrix_is_the_same_rotation(
+    client: httpx.Client, batch_ok: BatchOk
+) -> None:
     q = unit_quaternions(100, seed=19)
-    m = ok(client, "/v1/rotations/to-matrix", {"quaternion": q.tolist()})["matrix"]
-    back = array(ok(client, "/v1/rotations/from-matrix", {"matrix": m})["quaternion"])
+    m = batch_ok("/v1/rotations/to-matrix", {"quaternion": q.tolist()})["matrix"]
+    back = array(batch_ok("/v1/rotations/from-matrix", {"matrix": m})["quaternion"])
     same_rotation(back, q)
 
 
@@ -232,8 +237,9 @@ def test_normalize_true_accepts_any_nonzero_quaternion(
 
 def test_quaternions_just_inside_the_tolerance_are_normalized_before_use(
     client: httpx.Client,
+    batch_ok: BatchOk,
 ) -> None:
-    m = ok(client, "/v1/rotations/to-matrix", {"quaternion": [1 + 9e-7, 0, 0, 0]})["matrix"]
+    m = batch_ok("/v1/rotations/to-matrix", {"quaternion": [1 + 9e-7, 0, 0, 0]})["matrix"]
     assert m == [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [0.0, 0.0, 1.0]]
 
 

@@ -29,16 +29,12 @@ def broadcast(first: Batch, second: Batch) -> int:
     length of 1 pairs with any. Raises a 422 pointing at both fields otherwise."""
     n, m = len(first), len(second)
     if n != m and 1 not in (n, m):
-        message = f"{n} items do not pair with the {m} items of /{{other}}"
         raise ProblemError(
             INVALID,
             "The two fields must hold the same number of items, or one of them a single item.",
             [
-                ErrorItem(pointer=f"/{first.field}", message=message.format(other=second.field)),
-                ErrorItem(
-                    pointer=f"/{second.field}",
-                    message=f"{m} items do not pair with the {n} items of /{first.field}",
-                ),
+                first.error(f"{n} items do not pair with the {m} items of {second.name}"),
+                second.error(f"{m} items do not pair with the {n} items of {first.name}"),
             ],
         )
     return 0 if 0 in (n, m) else max(n, m)
@@ -49,10 +45,7 @@ def _nonzero(values: FloatArray, batch: Batch, what: str, detail: str) -> FloatA
     if zero.any():
         raise _reject(
             detail,
-            (
-                ErrorItem(pointer=batch.pointer(i), message=f"{what} is zero")
-                for i in _flagged(zero)
-            ),
+            (batch.error(f"{what} is zero", i) for i in _flagged(zero)),
             int(zero.sum()),
         )
     return values
@@ -92,11 +85,11 @@ def unit_quaternions(
         raise _reject(
             detail,
             (
-                ErrorItem(
-                    pointer=batch.pointer(i),
-                    message=f"norm {float(norms[i])!r} is not within {tolerance!r} of 1"
+                batch.error(
+                    f"norm {float(norms[i])!r} is not within {tolerance!r} of 1"
                     if not normalize
                     else "quaternion is zero",
+                    i,
                 )
                 for i in _flagged(bad)
             ),
@@ -112,10 +105,7 @@ def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
         raise _reject(
             f"The {what} is beyond the float64 range for some items.",
             (
-                ErrorItem(
-                    pointer=batch.pointer(min(i, len(batch) - 1)),
-                    message=f"{what} is out of the float64 range",
-                )
+                batch.error(f"{what} is out of the float64 range", min(i, len(batch) - 1))
                 for i in _flagged(bad)
                 for batch in inputs
             ),
@@ -162,7 +152,7 @@ def rotation_matrices(batch: Batch, *, orthonormalize: bool, tolerance: float) -
     if bad.any():
         raise _reject(
             detail,
-            (ErrorItem(pointer=batch.pointer(i), message=message(i)) for i in _flagged(bad)),
+            (batch.error(message(i), i) for i in _flagged(bad)),
             int(bad.sum()),
         )
     return matrices

@@ -15,11 +15,14 @@ from fastapi.routing import APIRoute
 from pydantic import BaseModel
 from pydantic.json_schema import models_json_schema
 
-from service.api.body import REQUEST_MODEL_ATTRIBUTE
+from service.api.body import NPY_LAYOUT_ATTRIBUTE, REQUEST_MODEL_ATTRIBUTE
+from service.api.media import JSON, NPY
+from service.api.npy import Layout
 from service.api.problems import (
     INTERNAL,
     INVALID,
     INVALID_JSON,
+    NOT_ACCEPTABLE,
     TOO_LARGE,
     UNSUPPORTED_MEDIA_TYPE,
     Problem,
@@ -29,11 +32,17 @@ from service.api.problems import (
 
 JSON_BODY_PROBLEMS: tuple[ProblemKind, ...] = (
     INVALID_JSON,
+    NOT_ACCEPTABLE,
     TOO_LARGE,
     UNSUPPORTED_MEDIA_TYPE,
     INVALID,
     INTERNAL,
 )
+NPY_SCHEMA = {
+    "type": "string",
+    "contentMediaType": NPY,
+    "description": "A NumPy .npy file: float32 or float64, either byte order, C or Fortran order.",
+}
 
 
 def operation(
@@ -50,13 +59,13 @@ def operation(
         "description": description,
         "response_model": response_model,
         "responses": {
-            200: {"content": {"application/json": {"example": response_example}}},
+            200: {"content": {JSON: {"example": response_example}}},
             **problem_responses(*JSON_BODY_PROBLEMS),
         },
         "openapi_extra": {
             "requestBody": {
                 "required": True,
-                "content": {"application/json": {"example": request_example}},
+                "content": {JSON: {"example": request_example}},
             },
         },
     }
@@ -69,18 +78,44 @@ def documented_examples(
     found = []
     for route in _api_routes(routers):
         if route.openapi_extra:
-            content = route.openapi_extra["requestBody"]["content"]["application/json"]
-            response = route.responses[200]["content"]["application/json"]["example"]
+            content = route.openapi_extra["requestBody"]["content"][JSON]
+            response = route.responses[200]["content"][JSON]["example"]
             found.append((route.path, content["example"], response))
     return found
 
 
-def _request_model(route: APIRoute) -> type[BaseModel] | None:
+def _request_body(route: APIRoute) -> tuple[type[BaseModel], Layout[Any] | None] | None:
     for dependency in route.dependant.dependencies:
         model = getattr(dependency.call, REQUEST_MODEL_ATTRIBUTE, None)
         if model is not None:
-            return cast(type[BaseModel], model)
+            layout = getattr(dependency.call, NPY_LAYOUT_ATTRIBUTE, None)
+            return cast(type[BaseModel], model), cast(Layout[Any] | None, layout)
     return None
+
+
+def _document_npy(operation: dict[str, Any], layout: Layout[Any]) -> None:
+    """Add the .npy form of a route: its body, its query parameters, its response."""
+    operation["requestBody"]["content"][NPY] = {
+        "schema": {**NPY_SCHEMA, "description": f"{layout.description} {NPY_SCHEMA['description']}"}
+    }
+    operation["parameters"] = [
+        {
+            "name": name,
+            "in": "query",
+            "required": False,
+            "description": f"Only with an {NPY} body. {description}",
+            "schema": {"type": "string"},
+        }
+        for name, description in layout.parameters
+    ]
+    operation["responses"]["200"]["content"][NPY] = {
+        "schema": {
+            **NPY_SCHEMA,
+            "description": "The result as a float64 .npy array, when "
+            f"Accept prefers {NPY} (the default for a {NPY} request).",
+        }
+    }
+    operation["responses"]["400"]["description"] += " (or not a .npy file)"
 
 
 def _api_routes(routers: Iterable[APIRouter]) -> Iterator[APIRoute]:
@@ -102,15 +137,18 @@ def build_openapi(app: FastAPI, routers: Iterable[APIRouter]) -> dict[str, Any]:
     )
     models: list[type[BaseModel]] = [Problem]
     for route in _api_routes(routers):
-        model = _request_model(route)
-        if model is None:
+        found = _request_body(route)
+        if found is None:
             continue
+        model, layout = found
         models.append(model)
         for method in route.methods or ():
-            body = spec["paths"][route.path][method.lower()]["requestBody"]
-            body["content"]["application/json"]["schema"] = {
+            operation = spec["paths"][route.path][method.lower()]
+            operation["requestBody"]["content"][JSON]["schema"] = {
                 "$ref": f"#/components/schemas/{model.__name__}"
             }
+            if layout is not None:
+                _document_npy(operation, layout)
     _, schemas = models_json_schema(
         [(model, "validation") for model in models], ref_template="#/components/schemas/{model}"
     )

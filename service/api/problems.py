@@ -11,7 +11,6 @@ from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
 from http import HTTPStatus
 
-import pydantic_core
 from fastapi import FastAPI, Request
 from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, Field
@@ -25,12 +24,18 @@ logger = logging.getLogger("versor")
 
 
 class ErrorItem(BaseModel):
-    """One thing wrong with the request."""
+    """One thing wrong with the request: where (a body pointer or a query parameter) and what."""
 
-    pointer: str = Field(
+    pointer: str | None = Field(
+        default=None,
         description="RFC 6901 JSON pointer to the offending item in the request body "
-        "('' for the body as a whole).",
+        "('' for the body as a whole). For a .npy body, /7 is row 7 of the array.",
         examples=["/quaternion/7"],
+    )
+    parameter: str | None = Field(
+        default=None,
+        description="The offending query parameter, where the error is not in the body.",
+        examples=["quaternion"],
     )
     message: str = Field(examples=["norm 1.5 is not within 1e-06 of 1"])
 
@@ -69,6 +74,8 @@ class ProblemKind:
 
 
 INVALID_JSON = ProblemKind(HTTPStatus.BAD_REQUEST, "invalid-json", "Request body is not JSON")
+INVALID_NPY = ProblemKind(HTTPStatus.BAD_REQUEST, "invalid-npy", "Request body is not a .npy file")
+NOT_ACCEPTABLE = ProblemKind(HTTPStatus.NOT_ACCEPTABLE, "not-acceptable", "Not acceptable")
 NOT_FOUND = ProblemKind(HTTPStatus.NOT_FOUND, "not-found", "Not found")
 METHOD_NOT_ALLOWED = ProblemKind(
     HTTPStatus.METHOD_NOT_ALLOWED, "method-not-allowed", "Method not allowed"
@@ -125,7 +132,7 @@ def problem_response(error: ProblemError) -> Response:
         error_count=error.error_count,
     )
     return Response(
-        content=pydantic_core.to_json(body),
+        content=body.model_dump_json(exclude_none=True),
         status_code=error.kind.status,
         media_type=PROBLEM_MEDIA_TYPE,
         headers=error.headers,

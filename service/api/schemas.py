@@ -10,11 +10,10 @@ from typing import Annotated, Any, Literal
 
 import numpy as np
 import numpy.typing as npt
-import pydantic_core
 from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler
 from pydantic_core import core_schema
-from starlette.responses import Response
 
+from service.api.problems import ErrorItem
 from service.core.quaternion import Order
 
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
@@ -55,20 +54,34 @@ BATCH_TAGS = frozenset((ONE, MANY))
 class Batch:
     """A validated one-or-many field.
 
-    ``values`` has shape (N, *item shape); ``single`` is true when the JSON held one item
-    (then N = 1). ``field`` names the request field, for error pointers.
+    ``values`` has shape (N, *item shape); ``single`` is true when the request held one item
+    (then N = 1). ``field`` names where it came from, for errors: a body field, ``""`` for a
+    whole .npy body, or a query parameter when ``in_query``.
     """
 
     values: npt.NDArray[np.float64]
     single: bool
     field: str
+    in_query: bool = False
 
     def __len__(self) -> int:
         return len(self.values)
 
-    def pointer(self, index: int) -> str:
-        """The JSON pointer of item ``index`` of this field in the request body."""
-        return f"/{self.field}" if self.single else f"/{self.field}/{index}"
+    @property
+    def name(self) -> str:
+        """How messages refer to this field: ``/points``, the body, or ``?quaternion``."""
+        if self.in_query:
+            return f"?{self.field}"
+        return f"/{self.field}" if self.field else "the body"
+
+    def error(self, message: str, index: int | None = None) -> ErrorItem:
+        """An error about item ``index`` of this field (about the whole field if None)."""
+        if self.in_query:
+            return ErrorItem(parameter=self.field, message=message)
+        path = f"/{self.field}" if self.field else ""
+        if index is not None and not self.single:
+            path = f"{path}/{index}"
+        return ErrorItem(pointer=path, message=message)
 
 
 @dataclass(frozen=True, slots=True)
@@ -115,6 +128,16 @@ class OneOrMany:
             depth += 1
             value = value[0] if value else None
         return MANY if depth > self.depth else ONE
+
+
+def batch_fields(model: type[BaseModel]) -> dict[str, OneOrMany]:
+    """The one-or-many fields of a request model, with their item specs."""
+    return {
+        name: spec
+        for name, info in model.model_fields.items()
+        for spec in info.metadata
+        if isinstance(spec, OneOrMany)
+    }
 
 
 Quaternions = Annotated[Batch, OneOrMany(Quaternion, depth=1, item_shape=(4,))]
@@ -241,14 +264,3 @@ class AxisAngleResponse(BaseModel):
 class HealthResponse(BaseModel):
     status: Literal["ok"]
     version: str
-
-
-def answer(values: npt.NDArray[np.float64], single: bool) -> Any:
-    """The JSON value of a result: its one item when every input was one item, else a list."""
-    return values[0].tolist() if single else values.tolist()
-
-
-def respond(**fields: Any) -> Response:
-    """A 200 JSON response. Routes declare their response model for the spec but build the
-    body here, straight from the result arrays, instead of validating it again."""
-    return Response(content=pydantic_core.to_json(fields), media_type="application/json")

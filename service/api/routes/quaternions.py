@@ -5,10 +5,13 @@ from typing import Annotated
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api.body import json_body
+from service.api.body import request_body
 from service.api.checks import broadcast, finite, nonzero_quaternions
 from service.api.docs import operation
+from service.api.npy import Layout, Query
+from service.api.replies import JsonOrNpyReply, JsonReply
 from service.api.schemas import (
+    Batch,
     ConjugateResponse,
     InverseResponse,
     NormResponse,
@@ -17,16 +20,47 @@ from service.api.schemas import (
     QuaternionPair,
     QuaternionResponse,
     SumResponse,
-    answer,
-    respond,
 )
 from service.core import quaternion
-from service.core.quaternion import from_order, to_order
+from service.core.quaternion import FloatArray, from_order, to_order
 
 router = APIRouter(prefix="/v1/quaternions", tags=["quaternions"])
 
-Pair = Annotated[QuaternionPair, Depends(json_body(QuaternionPair))]
-One = Annotated[QuaternionInput, Depends(json_body(QuaternionInput))]
+
+def _pair_from_npy(array: FloatArray, query: Query) -> QuaternionPair:
+    order = query.order()
+    if array.shape[1] == 8:
+        for name in ("a", "b"):
+            query.forbid(name, "not taken with an (N, 8) array, whose rows hold a and b")
+        a, b = Batch(array[:, :4], False, ""), Batch(array[:, 4:], False, "")
+    else:
+        rows = Batch(array, False, "")
+        given_a, given_b = query.quaternion("a"), query.quaternion("b")
+        if given_a is not None and given_b is None:
+            a, b = given_a, rows
+        elif given_b is not None and given_a is None:
+            a, b = rows, given_b
+        else:
+            a = b = query.missing("b", "give exactly one of ?a and ?b with an (N, 4) array")
+    query.check()  # raises for a missing, malformed or unknown parameter
+    return QuaternionPair.model_construct(a=a, b=b, order=order)
+
+
+PAIR_NPY = Layout(
+    item_shapes=((8,), (4,)),
+    build=_pair_from_npy,
+    description="An (N, 8) array whose rows are a then b, or an (N, 4) array of quaternions "
+    "multiplied by the one quaternion of ?a (on the left) or ?b (on the right).",
+    parameters=(
+        ("a", "With an (N, 4) body: the left factor of every product, as w,x,y,z."),
+        ("b", "With an (N, 4) body: the right factor of every product, as w,x,y,z."),
+        ("order", "wxyz (default) or xyzw, for the body, ?a, ?b and the result."),
+    ),
+)
+
+Pair = Annotated[QuaternionPair, Depends(request_body(QuaternionPair, PAIR_NPY))]
+JsonPair = Annotated[QuaternionPair, Depends(request_body(QuaternionPair))]
+One = Annotated[QuaternionInput, Depends(request_body(QuaternionInput))]
 
 ONE_OR_MANY = (
     " Each field takes one quaternion or a list of them; two lists pair up element-wise and a "
@@ -46,11 +80,11 @@ ONE_OR_MANY = (
         response_example={"product": [0.0, 0.0, 0.0, 1.0]},
     ),
 )
-def multiply(body: Pair) -> Response:
+def multiply(reply: JsonOrNpyReply, body: Pair) -> Response:
     broadcast(body.a, body.b)
     a, b = from_order(body.a.values, body.order), from_order(body.b.values, body.order)
     product = finite(quaternion.multiply(a, b), "product", body.a, body.b)
-    return respond(product=answer(to_order(product, body.order), body.a.single and body.b.single))
+    return reply(body.a.single and body.b.single, product=to_order(product, body.order))
 
 
 @router.post(
@@ -63,10 +97,10 @@ def multiply(body: Pair) -> Response:
         response_example={"sum": [[1.5, 2.0, 3.0, 4.0], [1.0, 2.0, 3.0, 0.0]]},
     ),
 )
-def add(body: Pair) -> Response:
+def add(reply: JsonReply, body: JsonPair) -> Response:
     broadcast(body.a, body.b)
     total = finite(quaternion.add(body.a.values, body.b.values), "sum", body.a, body.b)
-    return respond(sum=answer(total, body.a.single and body.b.single))
+    return reply(body.a.single and body.b.single, sum=total)
 
 
 @router.post(
@@ -79,10 +113,10 @@ def add(body: Pair) -> Response:
         response_example={"conjugate": [1.0, -2.0, -3.0, -4.0]},
     ),
 )
-def conjugate(body: One) -> Response:
+def conjugate(reply: JsonReply, body: One) -> Response:
     q = from_order(body.quaternion.values, body.order)
     result = to_order(quaternion.conjugate(q), body.order)
-    return respond(conjugate=answer(result, body.quaternion.single))
+    return reply(body.quaternion.single, conjugate=result)
 
 
 @router.post(
@@ -96,9 +130,9 @@ def conjugate(body: One) -> Response:
         response_example={"norm": [5.477225575051661, 5.0]},
     ),
 )
-def norm(body: One) -> Response:
+def norm(reply: JsonReply, body: One) -> Response:
     norms = finite(quaternion.norm(body.quaternion.values), "norm", body.quaternion)
-    return respond(norm=answer(norms, body.quaternion.single))
+    return reply(body.quaternion.single, norm=norms)
 
 
 @router.post(
@@ -112,10 +146,10 @@ def norm(body: One) -> Response:
         response_example={"inverse": [0.0, 0.0, -0.5, 0.0]},
     ),
 )
-def inverse(body: One) -> Response:
+def inverse(reply: JsonReply, body: One) -> Response:
     q = nonzero_quaternions(body.quaternion, body.order)
     result = finite(quaternion.inverse(q), "inverse", body.quaternion)
-    return respond(inverse=answer(to_order(result, body.order), body.quaternion.single))
+    return reply(body.quaternion.single, inverse=to_order(result, body.order))
 
 
 @router.post(
@@ -129,7 +163,7 @@ def inverse(body: One) -> Response:
         response_example={"quaternion": [0.0, 0.6, 0.0, 0.8]},
     ),
 )
-def normalize(body: One) -> Response:
+def normalize(reply: JsonReply, body: One) -> Response:
     q = nonzero_quaternions(body.quaternion, body.order)
     result = to_order(quaternion.normalize(q), body.order)
-    return respond(quaternion=answer(result, body.quaternion.single))
+    return reply(body.quaternion.single, quaternion=result)

@@ -10,10 +10,12 @@ import numpy as np
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api.body import json_body
+from service.api.body import request_body
 from service.api.checks import broadcast, nonzero_axes, rotation_matrices, unit_quaternions
 from service.api.dependencies import SettingsDep
 from service.api.docs import operation
+from service.api.npy import Layout, Query
+from service.api.replies import JsonOrNpyReply, JsonReply
 from service.api.schemas import (
     AxisAngleResponse,
     Batch,
@@ -26,11 +28,9 @@ from service.api.schemas import (
     QuaternionResponse,
     RotateRequest,
     UnitQuaternionInput,
-    answer,
-    respond,
 )
 from service.core import quaternion, rotation
-from service.core.quaternion import to_order
+from service.core.quaternion import FloatArray, to_order
 
 router = APIRouter(prefix="/v1/rotations", tags=["rotations"])
 
@@ -40,6 +40,69 @@ UNIT = (
 )
 # cos(π/4) = sin(π/4): the quaternion of a quarter turn.
 C = 0.7071067811865476
+
+ORDER = ("order", "wxyz (default) or xyzw, for every quaternion of the request and the result.")
+NORMALIZE = ("normalize", "true to normalize any non-zero quaternion instead of rejecting it.")
+
+
+def _unit_quaternions_from_npy(array: FloatArray, query: Query) -> UnitQuaternionInput:
+    order, normalize = query.order(), query.flag("normalize")
+    query.check()  # raises for a missing, malformed or unknown parameter
+    return UnitQuaternionInput.model_construct(
+        quaternion=Batch(array, False, ""), order=order, normalize=normalize
+    )
+
+
+def _matrices_from_npy(array: FloatArray, query: Query) -> FromMatrixRequest:
+    order, orthonormalize = query.order(), query.flag("orthonormalize")
+    query.check()  # raises for a missing, malformed or unknown parameter
+    return FromMatrixRequest.model_construct(
+        matrix=Batch(array, False, ""), order=order, orthonormalize=orthonormalize
+    )
+
+
+def _rotate_from_npy(array: FloatArray, query: Query) -> RotateRequest:
+    order, normalize = query.order(), query.flag("normalize")
+    if array.shape[1] == 3:
+        quaternion = query.quaternion("quaternion") or query.missing(
+            "quaternion", "required with an (N, 3) array of points"
+        )
+        points = Batch(array, False, "")
+    else:
+        query.forbid("quaternion", "not taken with an (N, 7) array, whose rows hold them")
+        quaternion, points = Batch(array[:, :4], False, ""), Batch(array[:, 4:], False, "")
+    query.check()  # raises for a missing, malformed or unknown parameter
+    return RotateRequest.model_construct(
+        quaternion=quaternion, points=points, order=order, normalize=normalize
+    )
+
+
+TO_MATRIX_NPY = Layout(
+    item_shapes=((4,),),
+    build=_unit_quaternions_from_npy,
+    description="An (N, 4) array of unit quaternions.",
+    parameters=(ORDER, NORMALIZE),
+)
+FROM_MATRIX_NPY = Layout(
+    item_shapes=((3, 3),),
+    build=_matrices_from_npy,
+    description="An (N, 3, 3) array of rotation matrices.",
+    parameters=(
+        ORDER,
+        ("orthonormalize", "true to use the nearest rotation of each non-singular matrix."),
+    ),
+)
+ROTATE_NPY = Layout(
+    item_shapes=((3,), (7,)),
+    build=_rotate_from_npy,
+    description="An (N, 3) array of points rotated by the one quaternion of ?quaternion, or "
+    "an (N, 7) array whose rows are a quaternion then the point it rotates.",
+    parameters=(
+        ("quaternion", "With an (N, 3) body: the unit quaternion rotating every point, w,x,y,z."),
+        ORDER,
+        NORMALIZE,
+    ),
+)
 
 
 @router.post(
@@ -54,14 +117,16 @@ C = 0.7071067811865476
     ),
 )
 def compose(
-    body: Annotated[ComposeRequest, Depends(json_body(ComposeRequest))], settings: SettingsDep
+    reply: JsonReply,
+    body: Annotated[ComposeRequest, Depends(request_body(ComposeRequest))],
+    settings: SettingsDep,
 ) -> Response:
     rotations = Batch(np.asarray(body.rotations, dtype=np.float64), False, "rotations")
     q = unit_quaternions(
         rotations, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
     composed = quaternion.normalize(quaternion.compose(q)[np.newaxis])
-    return respond(quaternion=answer(to_order(composed, body.order), True))
+    return reply(True, quaternion=to_order(composed, body.order))
 
 
 @router.post(
@@ -76,13 +141,14 @@ def compose(
     ),
 )
 def to_matrix(
-    body: Annotated[UnitQuaternionInput, Depends(json_body(UnitQuaternionInput))],
+    reply: JsonOrNpyReply,
+    body: Annotated[UnitQuaternionInput, Depends(request_body(UnitQuaternionInput, TO_MATRIX_NPY))],
     settings: SettingsDep,
 ) -> Response:
     q = unit_quaternions(
         body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
-    return respond(matrix=answer(rotation.to_matrix(q), body.quaternion.single))
+    return reply(body.quaternion.single, matrix=rotation.to_matrix(q))
 
 
 @router.post(
@@ -100,14 +166,15 @@ def to_matrix(
     ),
 )
 def from_matrix(
-    body: Annotated[FromMatrixRequest, Depends(json_body(FromMatrixRequest))],
+    reply: JsonOrNpyReply,
+    body: Annotated[FromMatrixRequest, Depends(request_body(FromMatrixRequest, FROM_MATRIX_NPY))],
     settings: SettingsDep,
 ) -> Response:
     m = rotation_matrices(
         body.matrix, orthonormalize=body.orthonormalize, tolerance=settings.matrix_tolerance
     )
     q = to_order(rotation.from_matrix(m), body.order)
-    return respond(quaternion=answer(q, body.matrix.single))
+    return reply(body.matrix.single, quaternion=q)
 
 
 @router.post(
@@ -122,14 +189,16 @@ def from_matrix(
     ),
 )
 def rotate(
-    body: Annotated[RotateRequest, Depends(json_body(RotateRequest))], settings: SettingsDep
+    reply: JsonOrNpyReply,
+    body: Annotated[RotateRequest, Depends(request_body(RotateRequest, ROTATE_NPY))],
+    settings: SettingsDep,
 ) -> Response:
     broadcast(body.quaternion, body.points)
     q = unit_quaternions(
         body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
     points = rotation.rotate(q, body.points.values)
-    return respond(points=answer(points, body.quaternion.single and body.points.single))
+    return reply(body.quaternion.single and body.points.single, points=points)
 
 
 @router.post(
@@ -145,12 +214,13 @@ def rotate(
     ),
 )
 def from_axis_angle(
-    body: Annotated[FromAxisAngleRequest, Depends(json_body(FromAxisAngleRequest))],
+    reply: JsonReply,
+    body: Annotated[FromAxisAngleRequest, Depends(request_body(FromAxisAngleRequest))],
 ) -> Response:
     broadcast(body.axis, body.angle)
     axes = nonzero_axes(body.axis)
     q = to_order(rotation.from_axis_angle(axes, body.angle.values), body.order)
-    return respond(quaternion=answer(q, body.axis.single and body.angle.single))
+    return reply(body.axis.single and body.angle.single, quaternion=q)
 
 
 @router.post(
@@ -166,12 +236,12 @@ def from_axis_angle(
     ),
 )
 def to_axis_angle(
-    body: Annotated[UnitQuaternionInput, Depends(json_body(UnitQuaternionInput))],
+    reply: JsonReply,
+    body: Annotated[UnitQuaternionInput, Depends(request_body(UnitQuaternionInput))],
     settings: SettingsDep,
 ) -> Response:
     q = unit_quaternions(
         body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
     axis, angle = rotation.to_axis_angle(q)
-    single = body.quaternion.single
-    return respond(axis=answer(axis, single), angle=answer(angle, single))
+    return reply(body.quaternion.single, axis=axis, angle=angle)

@@ -1,0 +1,265 @@
+"""Decoding JSON request bodies into request models, strictly, and fast for large batches.
+
+The strict path is the contract: stdlib ``json`` with hooks that refuse ``NaN``/``Infinity``
+and duplicate keys (400), then the request model in pydantic's strict mode, each error mapped
+to a JSON pointer and a message in JSON's own vocabulary (422).
+
+The strict path builds a Python float per number. For large bodies ``decode`` first tries a
+fast path that parses with simdjson and copies each batch field straight into a NumPy array.
+The fast path only ever *accepts*: whenever it cannot prove the document valid exactly as the
+strict path would judge it, it steps aside and the strict path decides, errors and all.
+"""
+
+import json
+from typing import Any, TypeVar
+
+import numpy as np
+import simdjson
+from pydantic import BaseModel, ValidationError
+from pydantic_core import ErrorDetails
+
+from service.api.problems import (
+    INVALID,
+    INVALID_JSON,
+    TOO_LARGE,
+    ErrorItem,
+    ProblemError,
+    pointer,
+)
+from service.api.schemas import BATCH_TAGS, Batch, OneOrMany, batch_fields
+
+ModelT = TypeVar("ModelT", bound=BaseModel)
+
+# Below this size the strict path is as fast as any, and simpler to reason about.
+FAST_PATH_MIN_BYTES = 32 * 1024
+
+
+class _DuplicateKeyError(ValueError):
+    pass
+
+
+def _reject_constant(token: str) -> float:
+    raise ValueError(f"{token} is not a JSON number")
+
+
+def _object_without_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
+    obj = dict(pairs)
+    if len(obj) != len(pairs):
+        seen: set[str] = set()
+        duplicate = next(key for key, _ in pairs if key in seen or seen.add(key))  # type: ignore[func-returns-value]
+        raise _DuplicateKeyError(f"duplicate key {duplicate!r} in an object")
+    return obj
+
+
+# Integers become floats straight away: every number in this API is a float64, and float()
+# turns a 5000-digit integer into inf (rejected below as out of range) where int() would raise.
+_decoder = json.JSONDecoder(
+    parse_int=float, parse_constant=_reject_constant, object_pairs_hook=_object_without_duplicates
+)
+
+
+def parse_json(body: bytes) -> Any:
+    """Decode a UTF-8 JSON document strictly, or raise a 400 problem saying where it is wrong."""
+    try:
+        text = body.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        raise ProblemError(
+            INVALID_JSON, f"The request body is not valid UTF-8 (at byte offset {exc.start})."
+        ) from None
+    try:
+        return _decoder.decode(text)
+    except json.JSONDecodeError as exc:
+        message = f"{exc.msg} at line {exc.lineno}, column {exc.colno}"
+    except RecursionError:
+        message = "arrays or objects are nested too deeply"
+    except ValueError as exc:  # from the hooks above
+        message = str(exc)
+    raise ProblemError(INVALID_JSON, f"The request body is not valid JSON: {message}.")
+
+
+def _json_type(value: Any) -> str:
+    match value:
+        case bool():
+            return "a boolean"
+        case None:
+            return "null"
+        case str():
+            return "a string"
+        case float() | int():
+            return "a number"
+        case list():
+            return "an array"
+        case dict():
+            return "an object"
+        case _:  # pragma: no cover - JSON has no other types
+            return type(value).__name__
+
+
+def _message(error: ErrorDetails) -> str:
+    """A message for one pydantic error, in the vocabulary of JSON rather than Python."""
+    kind, value, ctx = error["type"], error.get("input"), error.get("ctx", {})
+    match kind:
+        case "missing":
+            return "required field is missing"
+        case "extra_forbidden":
+            return "unknown field"
+        case "float_type":
+            return f"expected a number, got {_json_type(value)}"
+        case "finite_number":
+            return "number is out of the float64 range"
+        case "list_type" | "tuple_type":
+            return f"expected an array, got {_json_type(value)}"
+        case "too_short" | "too_long":
+            expected = ctx.get("min_length") if kind == "too_short" else ctx.get("max_length")
+            return f"expected an array of {expected} items, got {ctx.get('actual_length')}"
+        case "bool_type":
+            return f"expected true or false, got {_json_type(value)}"
+        case "literal_error":
+            return f"expected {ctx.get('expected')}, got {json.dumps(value)[:40]}"
+        case "model_type" | "dict_type" | "model_attributes_type":
+            return f"expected an object, got {_json_type(value)}"
+        case _:
+            return error["msg"]
+
+
+def _pointer(loc: tuple[int | str, ...]) -> str:
+    # Drop the tags of one-or-many fields (schemas.BATCH_TAGS): they are not in the body.
+    return pointer(*(part for i, part in enumerate(loc) if not (i and part in BATCH_TAGS)))
+
+
+def validate(model: type[ModelT], document: Any) -> ModelT:
+    """Validate a decoded JSON document against a request model, or raise a 422 problem."""
+    try:
+        return model.model_validate(document, strict=True)
+    except ValidationError as exc:
+        errors = exc.errors(include_url=False)
+        raise ProblemError(
+            INVALID,
+            f"The request body does not match the {model.__name__} schema.",
+            (ErrorItem(pointer=_pointer(e["loc"]), message=_message(e)) for e in errors),
+        ) from None
+
+
+def check_item_limit(document: Any, limit: int) -> None:
+    """A 413 if any top-level array of the document holds more than ``limit`` items."""
+    if not isinstance(document, dict):
+        return
+    for key, value in document.items():
+        if isinstance(value, list) and len(value) > limit:
+            raise _too_many_items(key, len(value), limit)
+
+
+def _too_many_items(key: str, count: int, limit: int) -> ProblemError:
+    return ProblemError(
+        TOO_LARGE,
+        f"The request holds more items than the limit of {limit} per field.",
+        [ErrorItem(pointer=pointer(key), message=f"{count} items, limit {limit}")],
+    )
+
+
+def decode(model: type[ModelT], body: bytes, max_items: int) -> ModelT:
+    """The body as an instance of ``model``, or a 400, 413 or 422 problem."""
+    if len(body) >= FAST_PATH_MIN_BYTES:
+        decoded = _decode_fast(model, body, max_items)
+        if decoded is not None:
+            return decoded
+    document = parse_json(body)
+    check_item_limit(document, max_items)
+    return validate(model, document)
+
+
+# Bytes that are not brackets or commas in a minified document of numbers: deleting them
+# leaves the skeleton of the arrays, e.g. b"[[,,],[,,]]" for two points.
+_NUMBER_AND_SPACE = b"0123456789.eE+- \t\n\r"
+
+
+def _skeleton(shape: tuple[int, ...]) -> bytes:
+    """The skeleton of a regular array of ``shape``: b"[,,]" for (3,), b"[]" for (0, 3)."""
+    if not shape:
+        return b""
+    if shape[0] == 0:
+        return b"[]"
+    inner = _skeleton(shape[1:])
+    return b"[" + (inner + b",") * (shape[0] - 1) + inner + b"]"
+
+
+def _decode_fast(model: type[ModelT], body: bytes, max_items: int) -> ModelT | None:
+    """``model`` decoded with simdjson, or None to let the strict path decide.
+
+    Accepts only a valid object with unique, known keys whose batch fields are regular arrays
+    of JSON numbers that fit a float64; the small fields go through the strict validation.
+    Regularity is checked on the raw bytes: with numbers and whitespace deleted, the document
+    must equal the skeleton its values imply (so a ragged batch or a nested array, which
+    simdjson's flattening copy would not notice, steps aside).
+    """
+    fields = batch_fields(model)
+    try:
+        document = simdjson.Parser().parse(body)
+    except (ValueError, RuntimeError):  # not JSON or UTF-8, a number out of range, too deep
+        return None
+    if not isinstance(document, simdjson.Object):
+        return None
+    keys = list(document.keys())
+    if len(set(keys)) != len(keys) or not set(keys) <= set(model.model_fields):
+        return None
+
+    small: dict[str, Any] = {}
+    arrays: dict[str, Batch] = {}
+    skeleton_parts = []
+    for key in keys:
+        value = document[key]
+        spec = fields.get(key)
+        if spec is not None and isinstance(value, simdjson.Array) and _is_many(value, spec):
+            if len(value) > max_items:
+                raise _too_many_items(key, len(value), max_items)
+            batch = _copy_batch(value, key, spec)
+            if batch is None:
+                return None
+            arrays[key] = batch
+            small[key] = []  # validated as an empty batch, then replaced
+            part = _skeleton(batch.values.shape)
+        else:
+            small[key] = value.as_list() if isinstance(value, simdjson.Array) else value
+            if isinstance(value, simdjson.Object):
+                return None
+            part = json.dumps(small[key], separators=(",", ":")).encode()
+        skeleton_parts.append(b'"' + key.encode() + b'":' + part)
+    expected = (b"{" + b",".join(skeleton_parts) + b"}").translate(None, _NUMBER_AND_SPACE)
+    if body.translate(None, _NUMBER_AND_SPACE) != expected:
+        return None
+    if any((batch.values == 0).any() for batch in arrays.values()) and _has_integer_minus_zero(
+        body
+    ):
+        return None  # simdjson reads the integer -0 as 0; the strict path keeps its sign
+    try:
+        instance = validate(model, small)
+    except ProblemError:
+        return None
+    return instance.model_copy(update=arrays)
+
+
+def _has_integer_minus_zero(body: bytes) -> bool:
+    return any(b"-0" + end in body for end in (b",", b"]", b" ", b"\n", b"\r", b"\t", b"}"))
+
+
+def _is_many(value: "simdjson.Array", spec: OneOrMany) -> bool:
+    """Whether an array is a list of items (rather than one item) for the field's depth."""
+    depth = 0
+    node: Any = value
+    while isinstance(node, simdjson.Array):
+        depth += 1
+        if not len(node):
+            break
+        node = node[0]
+    return len(value) == 0 or depth > spec.depth
+
+
+def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany) -> Batch | None:
+    try:
+        flat = np.frombuffer(value.as_buffer(of_type="d"), dtype=np.float64)
+    except (TypeError, ValueError):  # an item that is not a number
+        return None
+    size = int(np.prod(spec.item_shape))
+    if flat.size != len(value) * size:
+        return None
+    return Batch(flat.reshape((len(value), *spec.item_shape)), False, key)

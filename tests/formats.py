@@ -1,0 +1,113 @@
+"""Send one request in each of the body formats a batch route takes, and read the answer
+back as the JSON document the JSON route would give, so one test checks every format.
+
+- ``json``: the body as it is (small, so the strict decoder takes it);
+- ``json-fast``: the same JSON padded past json_body.FAST_PATH_MIN_BYTES with trailing
+  whitespace, so the simdjson fast path takes it;
+- ``npy``: the request as a .npy array plus query parameters, answered in .npy.
+"""
+
+import io
+from collections.abc import Callable
+from typing import Any
+
+import httpx
+import numpy as np
+import numpy.typing as npt
+import orjson
+
+from service.api.json_body import FAST_PATH_MIN_BYTES
+
+FloatArray = npt.NDArray[np.float64]
+NPY = "application/x-npy"
+FORMATS = ["json", "json-fast", "npy"]
+RESULT_FIELD = {
+    "/v1/quaternions/multiply": "product",
+    "/v1/rotations/rotate": "points",
+    "/v1/rotations/to-matrix": "matrix",
+    "/v1/rotations/from-matrix": "quaternion",
+}
+ITEM_SHAPE = {"a": (4,), "b": (4,), "quaternion": (4,), "points": (3,), "matrix": (3, 3)}
+
+
+def npy_bytes(array: Any, dtype: str = "<f8", fortran: bool = False) -> bytes:
+    values = np.asarray(array, dtype=dtype)
+    stream = io.BytesIO()
+    np.save(stream, np.asfortranarray(values) if fortran else values, allow_pickle=False)
+    return stream.getvalue()
+
+
+def read_npy(content: bytes) -> FloatArray:
+    array: FloatArray = np.load(io.BytesIO(content), allow_pickle=False)
+    return array
+
+
+def is_single(value: Any, field: str) -> bool:
+    """Whether a one-or-many JSON field holds one item (rather than a list, maybe empty)."""
+    return value != [] and np.asarray(value).ndim == len(ITEM_SHAPE[field])
+
+
+def _batch(value: Any, field: str) -> FloatArray:
+    return np.asarray(value, dtype=np.float64).reshape(-1, *ITEM_SHAPE[field])
+
+
+def _paired(first: FloatArray, second: FloatArray) -> tuple[FloatArray, FloatArray]:
+    n = 0 if 0 in (len(first), len(second)) else max(len(first), len(second))
+    return (
+        np.broadcast_to(first, (n, *first.shape[1:])),
+        np.broadcast_to(second, (n, *second.shape[1:])),
+    )
+
+
+def _text(value: Any) -> str:
+    return ",".join(repr(float(x)) for x in np.asarray(value, dtype=np.float64).ravel())
+
+
+def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, str]]:
+    """The .npy body and query parameters equivalent to a JSON request body."""
+    params = {
+        k: str(v).lower() for k, v in body.items() if k in ("order", "normalize", "orthonormalize")
+    }
+    if path == "/v1/quaternions/multiply":
+        if is_single(body["a"], "a") and not is_single(body["b"], "b"):
+            return npy_bytes(_batch(body["b"], "b")), {**params, "a": _text(body["a"])}
+        if is_single(body["b"], "b") and not is_single(body["a"], "a"):
+            return npy_bytes(_batch(body["a"], "a")), {**params, "b": _text(body["b"])}
+        a, b = _paired(_batch(body["a"], "a"), _batch(body["b"], "b"))
+        return npy_bytes(np.concatenate([a, b], axis=1).reshape(-1, 8)), params
+    if path == "/v1/rotations/rotate":
+        if is_single(body["quaternion"], "quaternion"):
+            points = _batch(body["points"], "points")
+            return npy_bytes(points), {**params, "quaternion": _text(body["quaternion"])}
+        q, p = _paired(_batch(body["quaternion"], "quaternion"), _batch(body["points"], "points"))
+        return npy_bytes(np.concatenate([q, p], axis=1).reshape(-1, 7)), params
+    field = "quaternion" if path == "/v1/rotations/to-matrix" else "matrix"
+    return npy_bytes(_batch(body[field], field)), params
+
+
+def post(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> httpx.Response:
+    """POST a request given as its JSON body, in format ``fmt``."""
+    if fmt == "npy":
+        content, params = as_npy_request(path, body)
+        return client.post(path, content=content, params=params, headers={"content-type": NPY})
+    content = orjson.dumps(body)
+    if fmt == "json-fast":
+        content += b" " * FAST_PATH_MIN_BYTES
+    return client.post(path, content=content, headers={"content-type": "application/json"})
+
+
+def result(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> Any:
+    """The JSON document of a successful answer to ``body`` sent in format ``fmt``."""
+    response = post(client, path, body, fmt)
+    assert response.status_code == 200, response.text
+    if fmt != "npy":
+        assert response.headers["content-type"] == "application/json"
+        return response.json()
+    assert response.headers["content-type"] == NPY
+    array = read_npy(response.content)
+    assert array.dtype == np.float64
+    singles = [is_single(v, k) for k, v in body.items() if k in ITEM_SHAPE]
+    return {RESULT_FIELD[path]: (array[0] if all(singles) else array).tolist()}
+
+
+BatchOk = Callable[[str, dict[str, Any]], Any]
