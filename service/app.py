@@ -1,14 +1,20 @@
 """Building the ASGI application: ``service.app:app``, or ``create_app(settings)`` in tests."""
 
 import logging
+from collections.abc import AsyncIterator
+from contextlib import asynccontextmanager
 from typing import Any
 
+import numpy as np
 from fastapi import FastAPI
 
 from service import __version__
 from service.api.docs import build_openapi
+from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.api.problems import install_problem_handlers
-from service.api.routes import health, quaternions, rotations
+from service.api.routes import operations, quaternions, rotations
+from service.core import rotation
+from service.metrics import Metrics
 from service.settings import Settings
 
 DESCRIPTION = """\
@@ -20,7 +26,19 @@ angles are radians. Fields take one item or a list of items. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
-ROUTERS = (quaternions.router, rotations.router, health.router)
+ROUTERS = (quaternions.router, rotations.router, operations.router)
+
+
+@asynccontextmanager
+async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
+    # Ready once the numerical core answers a known case (and its BLAS has loaded), until
+    # shutdown begins.
+    half_turn = rotation.to_matrix(np.array([[0.0, 0.0, 0.0, 1.0]]))
+    if not np.array_equal(half_turn[0], np.diag([-1.0, -1.0, 1.0])):
+        raise RuntimeError("the rotation core failed its self-check")
+    app.state.ready = True
+    yield
+    app.state.ready = False
 
 
 def create_app(settings: Settings | None = None) -> FastAPI:
@@ -35,12 +53,22 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         openapi_tags=[
             {"name": "quaternions", "description": "The algebra of quaternions, unit or not."},
             {"name": "rotations", "description": "Unit quaternions as 3D rotations."},
-            {"name": "operations", "description": "Health of the service."},
+            {"name": "operations", "description": "Probes and metrics."},
         ],
+        lifespan=_lifespan,
     )
     app.state.settings = settings
+    app.state.ready = False
+    app.state.metrics = Metrics()
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
+    # Added last is outermost: ids, logs and metrics see the 503s of the limit too.
+    app.add_middleware(
+        ConcurrencyLimitMiddleware,
+        limit=settings.max_concurrency,
+        exempt=operations.PROBE_PATHS,
+    )
+    app.add_middleware(RequestContextMiddleware, metrics=app.state.metrics)
     for router in ROUTERS:
         app.include_router(router)
 

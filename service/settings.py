@@ -23,6 +23,10 @@ class Settings(BaseSettings):
     """Most items one field of one request may hold; more is a 413."""
     max_body_bytes: Annotated[int, Field(ge=1)] = 64 * 1024 * 1024
     """Largest accepted request body; a larger one is a 413, refused before it is read."""
+    max_concurrency: Annotated[int, Field(ge=1)] = 64
+    """Requests one worker handles at once; more get a fast 503 with Retry-After."""
+    body_timeout: Annotated[float, Field(gt=0)] = 30.0
+    """Seconds a client may take to send its whole body; slower is a 408."""
     log_level: LogLevel = "info"
     workers: Annotated[int, Field(ge=1)] = 1
     """uvicorn worker processes started by ``python -m service``."""

@@ -9,6 +9,7 @@ import pytest
 from scripts.export_openapi import SPEC_PATH, render
 from service.api.docs import documented_examples
 from service.app import ROUTERS, create_app
+from service.metrics import CONTENT_TYPE as METRICS_TYPE
 from service.settings import Settings
 from tests.support import ok
 
@@ -48,7 +49,7 @@ def test_spec_is_openapi_3_1_with_every_endpoint_of_the_contract(served_spec: An
             "to-axis-angle",
         )
     }
-    assert set(served_spec["paths"]) == expected | {"/health"}
+    assert set(served_spec["paths"]) == expected | {"/health", "/ready", "/metrics"}
 
 
 def test_every_operation_has_a_summary_description_examples_and_problem_responses(
@@ -58,7 +59,11 @@ def test_every_operation_has_a_summary_description_examples_and_problem_response
         for method, operation in item.items():
             assert operation["summary"], (method, path)
             assert operation["description"], (method, path)
-            assert "example" in operation["responses"]["200"]["content"]["application/json"], path
+            content = operation["responses"]["200"]["content"]
+            if path == "/metrics":
+                assert content == {METRICS_TYPE: {"schema": {"type": "string"}}}
+            else:
+                assert "example" in content["application/json"], path
             if method == "post":
                 body = operation["requestBody"]["content"]["application/json"]
                 assert body["schema"]["$ref"].startswith("#/components/schemas/")

@@ -10,16 +10,26 @@ through ``request_body``, which enforces, in this order:
 3. the decoding: json_body.py for JSON, npy.py for .npy (400, 413 or 422).
 """
 
+import asyncio
 from collections.abc import Callable, Coroutine
 from typing import Any, TypeVar
 
 from fastapi import Request
 from pydantic import BaseModel
+from starlette.requests import ClientDisconnect
 
 from service.api import json_body, npy
 from service.api.dependencies import get_settings
 from service.api.media import JSON, NPY, request_media_type
-from service.api.problems import INVALID, TOO_LARGE, ErrorItem, ProblemError
+from service.api.problems import (
+    CLIENT_DISCONNECTED,
+    INVALID,
+    REQUEST_TIMEOUT,
+    TOO_LARGE,
+    ErrorItem,
+    ProblemError,
+)
+from service.api.schemas import Batch
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
@@ -32,18 +42,30 @@ def _too_large(limit: int) -> ProblemError:
     return ProblemError(TOO_LARGE, f"The request body is larger than the limit of {limit} bytes.")
 
 
-async def read_body(request: Request, limit: int) -> bytes:
-    """The whole body, refusing one over ``limit`` bytes without buffering it."""
+async def read_body(request: Request, limit: int, timeout: float) -> bytes:
+    """The whole body, refusing one over ``limit`` bytes without buffering it, or one that
+    takes over ``timeout`` seconds to arrive (a stalled client holds nothing for longer)."""
     declared = request.headers.get("content-length")
     if declared is not None and declared.isdigit() and int(declared) > limit:
         raise _too_large(limit)
     chunks: list[bytes] = []
     size = 0
-    async for chunk in request.stream():
-        size += len(chunk)
-        if size > limit:
-            raise _too_large(limit)
-        chunks.append(chunk)
+    try:
+        async with asyncio.timeout(timeout):
+            async for chunk in request.stream():
+                size += len(chunk)
+                if size > limit:
+                    raise _too_large(limit)
+                chunks.append(chunk)
+    except TimeoutError:
+        raise ProblemError(
+            REQUEST_TIMEOUT, f"The request body did not arrive within {timeout:g} seconds."
+        ) from None
+    except ClientDisconnect:
+        # Nobody will read this answer; it makes the access log and the metrics say why.
+        raise ProblemError(
+            CLIENT_DISCONNECTED, f"The client disconnected after {size} bytes of its body."
+        ) from None
     return b"".join(chunks)
 
 
@@ -61,6 +83,12 @@ def _no_query_parameters(request: Request) -> None:
         )
 
 
+def _item_count(decoded: BaseModel) -> int:
+    """Items in a request, for the metrics: its longest batch field."""
+    lengths = [len(v) for v in vars(decoded).values() if isinstance(v, Batch | list)]
+    return max(lengths, default=1)
+
+
 def request_body(
     model: type[ModelT], npy_layout: "npy.Layout[ModelT] | None" = None
 ) -> Callable[..., Coroutine[Any, Any, ModelT]]:
@@ -74,12 +102,15 @@ def request_body(
     async def dependency(request: Request) -> ModelT:
         settings = get_settings(request)
         media_type = request_media_type(request, media_types)
-        body = await read_body(request, settings.max_body_bytes)
+        body = await read_body(request, settings.max_body_bytes, settings.body_timeout)
         if media_type == NPY and npy_layout is not None:
             array = npy.decode(body, npy_layout.item_shapes, settings.max_items)
-            return npy_layout.build(array, npy.Query(request.query_params))
-        _no_query_parameters(request)
-        return json_body.decode(model, body, settings.max_items)
+            decoded = npy_layout.build(array, npy.Query(request.query_params))
+        else:
+            _no_query_parameters(request)
+            decoded = json_body.decode(model, body, settings.max_items)
+        request.state.items = _item_count(decoded)
+        return decoded
 
     setattr(dependency, REQUEST_MODEL_ATTRIBUTE, model)
     setattr(dependency, NPY_LAYOUT_ATTRIBUTE, npy_layout)

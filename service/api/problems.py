@@ -88,6 +88,12 @@ INVALID = ProblemKind(
     HTTPStatus.UNPROCESSABLE_ENTITY, "invalid", "Request does not satisfy the contract"
 )
 INTERNAL = ProblemKind(HTTPStatus.INTERNAL_SERVER_ERROR, "internal", "Internal server error")
+OVERLOADED = ProblemKind(HTTPStatus.SERVICE_UNAVAILABLE, "overloaded", "Server overloaded")
+NOT_READY = ProblemKind(HTTPStatus.SERVICE_UNAVAILABLE, "not-ready", "Not ready")
+REQUEST_TIMEOUT = ProblemKind(HTTPStatus.REQUEST_TIMEOUT, "request-timeout", "Request timeout")
+CLIENT_DISCONNECTED = ProblemKind(
+    HTTPStatus.BAD_REQUEST, "client-disconnected", "Client disconnected"
+)
 
 _KIND_BY_STATUS = {kind.status: kind for kind in (NOT_FOUND, METHOD_NOT_ALLOWED)}
 
@@ -139,9 +145,15 @@ def problem_response(error: ProblemError) -> Response:
     )
 
 
+def _answer(request: Request, error: ProblemError) -> Response:
+    # The kind goes to the metrics (api/middleware.py counts failures by kind).
+    request.state.problem = error.kind.slug
+    return problem_response(error)
+
+
 async def _on_problem(request: Request, exc: Exception) -> Response:
     assert isinstance(exc, ProblemError)
-    return problem_response(exc)
+    return _answer(request, exc)
 
 
 async def _on_http_exception(request: Request, exc: Exception) -> Response:
@@ -150,7 +162,7 @@ async def _on_http_exception(request: Request, exc: Exception) -> Response:
     status = HTTPStatus(exc.status_code)
     kind = _KIND_BY_STATUS.get(status, ProblemKind(status, status.name.lower(), status.phrase))
     detail = exc.detail if exc.detail != status.phrase else _http_detail(request, status)
-    return problem_response(ProblemError(kind, detail, headers=exc.headers))
+    return _answer(request, ProblemError(kind, detail, headers=exc.headers))
 
 
 def _http_detail(request: Request, status: HTTPStatus) -> str:
@@ -168,14 +180,27 @@ async def _on_request_validation(request: Request, exc: Exception) -> Response:
         ErrorItem(pointer=pointer(*error["loc"][1:]), message=error["msg"])
         for error in exc.errors()
     )
-    return problem_response(ProblemError(INVALID, "The request parameters are invalid.", items))
+    return _answer(request, ProblemError(INVALID, "The request parameters are invalid.", items))
 
 
 async def _on_unexpected(request: Request, exc: Exception) -> Response:
     # A bug: log it with its traceback, answer without one.
-    logger.exception("unhandled error in %s %s", request.method, request.url.path)
-    return problem_response(
-        ProblemError(INTERNAL, "The server failed to handle this request; it has been logged.")
+    request_id = getattr(request.state, "request_id", None)
+    logger.exception(
+        "unhandled error in %s %s",
+        request.method,
+        request.url.path,
+        extra={"fields": {"request_id": request_id}},
+    )
+    # This answer is sent outside the middleware that adds the id to every other one.
+    headers = {"X-Request-ID": request_id} if request_id else None
+    return _answer(
+        request,
+        ProblemError(
+            INTERNAL,
+            "The server failed to handle this request; it has been logged.",
+            headers=headers,
+        ),
     )
 
 

@@ -264,3 +264,7 @@ class AxisAngleResponse(BaseModel):
 class HealthResponse(BaseModel):
     status: Literal["ok"]
     version: str
+
+
+class ReadyResponse(BaseModel):
+    status: Literal["ready"]

@@ -1,0 +1,55 @@
+"""Operations: liveness (/health), readiness (/ready) and Prometheus metrics (/metrics)."""
+
+from fastapi import APIRouter, Request
+from starlette.responses import Response
+
+from service import __version__
+from service.api.problems import NOT_READY, ProblemError, problem_responses
+from service.api.schemas import HealthResponse, ReadyResponse
+from service.metrics import CONTENT_TYPE
+
+router = APIRouter(tags=["operations"])
+PROBE_PATHS = frozenset(("/health", "/ready", "/metrics"))
+
+
+@router.get(
+    "/health",
+    summary="Liveness",
+    description="200 while the process serves requests, with the service version. For a "
+    "liveness probe: it checks nothing else, so a busy server is not restarted.",
+    responses={
+        200: {
+            "content": {"application/json": {"example": {"status": "ok", "version": __version__}}}
+        }
+    },
+)
+async def health() -> HealthResponse:
+    return HealthResponse(status="ok", version=__version__)
+
+
+@router.get(
+    "/ready",
+    summary="Readiness",
+    description="200 once the app has started and checked its numerical core, 503 while it "
+    "starts or shuts down. For a readiness probe: traffic goes elsewhere meanwhile.",
+    responses={
+        200: {"content": {"application/json": {"example": {"status": "ready"}}}},
+        **problem_responses(NOT_READY),
+    },
+)
+async def ready(request: Request) -> ReadyResponse:
+    if not getattr(request.app.state, "ready", False):
+        raise ProblemError(NOT_READY, "The service is starting or shutting down.")
+    return ReadyResponse(status="ready")
+
+
+@router.get(
+    "/metrics",
+    summary="Prometheus metrics",
+    description="Request counts by route and status, a latency histogram, items processed "
+    "and validation failures by kind, in Prometheus' text format, summed over all workers.",
+    response_class=Response,
+    responses={200: {"content": {CONTENT_TYPE: {"schema": {"type": "string"}}}}},
+)
+async def metrics(request: Request) -> Response:
+    return Response(request.app.state.metrics.exposition(), media_type=CONTENT_TYPE)
