@@ -280,7 +280,7 @@ def test_from_matrix_rejects_what_is_not_a_rotation(
     [
         (
             [[1, 0, 0], [0, 1, 0], [0, 0, -1]],
-            "determinant -1.0 is negative: a reflection is not a rotation",
+            "determinant is negative: a reflection is not a rotation",
         ),
         ([[1, 0, 0], [0, 1, 0], [0, 0, 0]], "matrix is singular: it has no nearest rotation"),
         ([[1, 2, 3], [2, 4, 6], [1, 1, 1]], "matrix is singular: it has no nearest rotation"),

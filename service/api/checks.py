@@ -120,18 +120,18 @@ def rotation_matrices(batch: Batch, *, orthonormalize: bool, tolerance: float) -
     With ``orthonormalize``, each non-singular matrix with det > 0 is replaced by its nearest
     rotation instead; reflections and singular matrices are still rejected.
     """
-    det = rotation.determinant(batch.values)
     if orthonormalize:
-        matrices, singular = rotation.nearest_rotation(batch.values)
-        bad = singular | (det < 0)
+        matrices, singular, reflection = rotation.nearest_rotation(batch.values)
+        bad = singular | reflection
         detail = "Only non-singular matrices with a positive determinant can be orthonormalized."
 
         def message(i: int) -> str:
             if singular[i]:
                 return "matrix is singular: it has no nearest rotation"
-            return f"determinant {float(det[i])!r} is negative: a reflection is not a rotation"
+            return "determinant is negative: a reflection is not a rotation"
 
     else:
+        det = rotation.determinant(batch.values)
         matrices = batch.values
         error = rotation.orthonormality_error(matrices)
         not_orthonormal = ~(error <= tolerance)

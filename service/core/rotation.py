@@ -92,13 +92,16 @@ def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
     One quaternion and many points goes through its matrix (one BLAS product); pairs use
     p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded.
     """
-    if len(q) == 1:
-        rotated: FloatArray = points @ to_matrix(q)[0].T
-        return rotated
-    w = q[:, :1]
-    v = q[:, 1:]
-    t = 2 * np.cross(v, points)
-    return points + w * t + np.cross(v, t)
+    # Points near the float64 maximum may rotate out of range: that result is inf, which
+    # callers check for, rather than a warning.
+    with np.errstate(over="ignore", invalid="ignore"):
+        if len(q) == 1:
+            rotated: FloatArray = points @ to_matrix(q)[0].T
+            return rotated
+        w = q[:, :1]
+        v = q[:, 1:]
+        t = 2 * np.cross(v, points)
+        return points + w * t + np.cross(v, t)
 
 
 def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatArray:
@@ -135,29 +138,40 @@ def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:
 
 
 def orthonormality_error(m: FloatArray) -> npt.NDArray[np.float64]:
-    """max |RᵀR − I| over the entries of each (N, 3, 3) matrix, shape (N,)."""
-    gram = np.matmul(np.swapaxes(m, 1, 2), m)
-    error: npt.NDArray[np.float64] = np.max(np.abs(gram - np.eye(3)), axis=(1, 2))
+    """max |RᵀR − I| over the entries of each (N, 3, 3) matrix, shape (N,); inf (or NaN)
+    for a matrix so large that RᵀR overflows, which no tolerance accepts."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        gram = np.matmul(np.swapaxes(m, 1, 2), m)
+        error: npt.NDArray[np.float64] = np.max(np.abs(gram - np.eye(3)), axis=(1, 2))
     return error
 
 
 def determinant(m: FloatArray) -> npt.NDArray[np.float64]:
     """Determinants of (N, 3, 3) matrices, shape (N,), by the rule of Sarrus (exact sign for
-    the well-conditioned matrices this service sees, and no LU pivoting per item)."""
-    return (
-        m[:, 0, 0] * (m[:, 1, 1] * m[:, 2, 2] - m[:, 1, 2] * m[:, 2, 1])
-        - m[:, 0, 1] * (m[:, 1, 0] * m[:, 2, 2] - m[:, 1, 2] * m[:, 2, 0])
-        + m[:, 0, 2] * (m[:, 1, 0] * m[:, 2, 1] - m[:, 1, 1] * m[:, 2, 0])
-    )
+    the well-conditioned matrices this service sees, and no LU pivoting per item). May be
+    inf or NaN for entries so large that their products overflow."""
+    with np.errstate(over="ignore", invalid="ignore"):
+        det: npt.NDArray[np.float64] = (
+            m[:, 0, 0] * (m[:, 1, 1] * m[:, 2, 2] - m[:, 1, 2] * m[:, 2, 1])
+            - m[:, 0, 1] * (m[:, 1, 0] * m[:, 2, 2] - m[:, 1, 2] * m[:, 2, 0])
+            + m[:, 0, 2] * (m[:, 1, 0] * m[:, 2, 1] - m[:, 1, 1] * m[:, 2, 0])
+        )
+    return det
 
 
-def nearest_rotation(m: FloatArray) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
+def nearest_rotation(
+    m: FloatArray,
+) -> tuple[FloatArray, npt.NDArray[np.bool_], npt.NDArray[np.bool_]]:
     """The orthogonal polar factor U Vᵀ of each (N, 3, 3) matrix M = U Σ Vᵀ: the orthogonal
     matrix nearest to M in the Frobenius norm. It is a rotation where det M > 0.
 
     Also returns which matrices are singular (smallest singular value below SINGULAR_RATIO
-    times the largest), for which the factor is not unique and must not be used.
+    times the largest), for which the factor is not unique and must not be used, and which
+    are reflections (det M < 0). The factor does not depend on M's scale, so each M is first
+    scaled by a power of two to entries below 1: no overflow at any finite magnitude.
     """
-    u, sigma, vt = np.linalg.svd(m)
+    _, exponent = np.frexp(np.max(np.abs(m), axis=(1, 2)))
+    scaled = np.ldexp(m, -exponent[:, np.newaxis, np.newaxis])
+    u, sigma, vt = np.linalg.svd(scaled)
     singular = sigma[:, 2] <= SINGULAR_RATIO * sigma[:, 0]
-    return np.matmul(u, vt), singular
+    return np.matmul(u, vt), singular, determinant(scaled) < 0

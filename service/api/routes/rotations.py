@@ -11,7 +11,13 @@ from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
 from service.api.body import request_body
-from service.api.checks import broadcast, nonzero_axes, rotation_matrices, unit_quaternions
+from service.api.checks import (
+    broadcast,
+    finite,
+    nonzero_axes,
+    rotation_matrices,
+    unit_quaternions,
+)
 from service.api.dependencies import SettingsDep
 from service.api.docs import operation
 from service.api.npy import Layout, Query
@@ -197,7 +203,7 @@ def rotate(
     q = unit_quaternions(
         body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
-    points = rotation.rotate(q, body.points.values)
+    points = finite(rotation.rotate(q, body.points.values), "rotated point", body.points)
     return reply(body.quaternion.single and body.points.single, points=points)
 
 
