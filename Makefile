@@ -7,10 +7,11 @@ BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
-.PHONY: help install run test lint typecheck unit openapi lock clean
+.PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
+	container-test fuzz bench bench-smoke
 
 help:  ## List the targets
-	@grep -E '^[a-z-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
+	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
 
 $(STAMP): requirements/dev.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
@@ -23,7 +24,7 @@ install: $(STAMP)  ## Create .venv from the lock file (done by every other targe
 run: $(STAMP)  ## Start the server (VERSOR_HOST, VERSOR_PORT, ... are honoured)
 	$(BIN)/python -m service
 
-test: lint typecheck unit  ## Lint, type-check and run the whole test suite
+test: lint typecheck unit k8s-validate  ## Lint, type-check, the whole test suite, the manifests
 
 lint: $(STAMP)  ## ruff check and ruff format --check
 	$(BIN)/ruff check .
@@ -32,8 +33,17 @@ lint: $(STAMP)  ## ruff check and ruff format --check
 typecheck: $(STAMP)  ## mypy --strict
 	$(BIN)/mypy
 
-unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec)
+unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz)
 	$(BIN)/pytest
+
+fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
+	$(BIN)/python scripts/fuzz.py --max-examples 500
+
+bench: $(STAMP)  ## Benchmarks: core vs SciPy, HTTP, batch, memory (a few minutes; bench/results/)
+	$(BIN)/python bench/run.py
+
+bench-smoke: $(STAMP)  ## A quick smoke run of the benchmark runner (tiny sizes, ~15 s)
+	$(BIN)/python bench/run.py --quick
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
 	$(BIN)/python scripts/export_openapi.py
@@ -41,6 +51,17 @@ openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
 lock: $(STAMP)  ## Re-resolve requirements/*.lock from pyproject.toml
 	$(BIN)/uv pip compile pyproject.toml --python-version 3.11 --universal --generate-hashes -q -o requirements/runtime.lock
 	$(BIN)/uv pip compile pyproject.toml --extra dev --python-version 3.11 --universal --generate-hashes -q -o requirements/dev.lock
+
+container-test: $(STAMP)  ## Build the image with podman and test it (as root; installs podman if missing)
+	bash scripts/container/test.sh
+
+K8S_VERSIONS ?= 1.29.0 1.33.0 1.37.0
+k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kubernetes schemas, offline
+	@for v in $(K8S_VERSIONS); do \
+		$(BIN)/kubernetes-validate --strict --quiet --kubernetes-version $$v deploy/kubernetes/*.yaml || exit 1; \
+		echo "deploy/kubernetes: valid for Kubernetes $$v (strict)"; \
+	done
+	$(BIN)/python scripts/check_kubernetes.py
 
 clean:  ## Remove .venv and caches
 	rm -rf $(VENV) .mypy_cache .pytest_cache .ruff_cache .hypothesis

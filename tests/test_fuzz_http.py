@@ -22,7 +22,7 @@ ROUTES: dict[str, type[BaseModel]] = {
     route.path: route.response_model
     for router in ROUTERS
     for route in router.routes
-    if isinstance(route, APIRoute) and "POST" in route.methods
+    if isinstance(route, APIRoute) and "POST" in (route.methods or ())
 }
 PATHS = sorted(ROUTES)
 FIELDS = [

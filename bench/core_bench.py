@@ -1,0 +1,269 @@
+"""Section 1: the NumPy core against SciPy's ``Rotation``, in this process.
+
+Both contenders get the same float64 C-ordered arrays of unit quaternions, points and rotation
+matrices, each in its library's own component order (SciPy's is scalar-last, so SciPy is
+given ``[x, y, z, w]`` arrays prepared outside the timing). Each contender is timed with the
+best of several repeats of a calibrated loop, and the contenders take turns within every
+repeat, so drift on a shared machine hits both alike.
+
+Two comparisons are made per operation:
+
+* ``ratio`` (the goals): the same work on both sides. SciPy's public ``from_quat`` normalizes
+  its input, and so does the service for every accepted quaternion, so versor's side is
+  ``normalize`` + kernel. Matrix → quaternion is validated on both sides.
+* ``kernel ratio`` (for information): the bare kernels, versor's without ``normalize`` (or
+  without the validation of matrices), SciPy's built with ``Rotation(q, normalize=False,
+  copy=False)`` (or ``from_matrix(m, assume_valid=True)``).
+"""
+
+import inspect
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any
+
+import numpy as np
+import numpy.typing as npt
+from scipy.spatial.transform import Rotation
+from servers import BenchError
+
+from service.core import quaternion, rotation
+
+FloatArray = npt.NDArray[np.float64]
+Thunk = Callable[[], object]
+
+# The service's own matrix check (VERSOR_MATRIX_TOLERANCE's default).
+MATRIX_TOLERANCE = 1e-6
+AGREEMENT = 1e-12
+# SciPy 1.17's from_matrix(m, assume_valid=False) (its default) checks and orthonormalizes its
+# input; older releases have no such parameter and always orthonormalize.
+HAS_ASSUME_VALID = "assume_valid" in inspect.signature(Rotation.from_matrix).parameters
+SCIPY_FROM_MATRIX = "from_matrix(m, assume_valid=False)" if HAS_ASSUME_VALID else "from_matrix(m)"
+
+
+def compare(contenders: dict[str, Thunk], *, repeats: int, min_sample: float) -> dict[str, float]:
+    """Best seconds per call of each contender.
+
+    Each thunk is first called once (warm-up and calibration); then each repeat times a loop
+    of ``number`` calls, with ``number`` chosen so one loop lasts about ``min_sample``
+    seconds. The order of the contenders rotates from one repeat to the next.
+    """
+    numbers: dict[str, int] = {}
+    for name, thunk in contenders.items():
+        start = time.perf_counter()
+        thunk()
+        once = time.perf_counter() - start
+        numbers[name] = max(1, math.ceil(min_sample / max(once, 1e-7)))
+    best = dict.fromkeys(contenders, math.inf)
+    names = list(contenders)
+    for r in range(repeats):
+        for name in names[r % len(names) :] + names[: r % len(names)]:
+            thunk, number = contenders[name], numbers[name]
+            start = time.perf_counter()
+            for _ in range(number):
+                thunk()
+            best[name] = min(best[name], (time.perf_counter() - start) / number)
+    return best
+
+
+def unit_quaternions(rng: np.random.Generator, n: int) -> FloatArray:
+    q = rng.normal(size=(n, 4))
+    unit: FloatArray = q / np.linalg.norm(q, axis=1, keepdims=True)
+    return unit
+
+
+def xyzw(q: FloatArray) -> FloatArray:
+    """[w, x, y, z] rows as a new C-ordered [x, y, z, w] array (SciPy's order)."""
+    return np.ascontiguousarray(q[:, [1, 2, 3, 0]])
+
+
+def as_array(value: Any) -> FloatArray:
+    array: FloatArray = np.asarray(value, dtype=np.float64)
+    return array
+
+
+def check_close(what: str, ours: FloatArray, theirs: FloatArray) -> None:
+    """Fail the run unless the two results agree to ``AGREEMENT`` everywhere."""
+    if ours.shape != theirs.shape or not np.allclose(ours, theirs, rtol=0, atol=AGREEMENT):
+        diff = np.max(np.abs(ours - theirs)) if ours.shape == theirs.shape else math.nan
+        raise BenchError(
+            f"core {what}: versor and SciPy disagree (shapes {ours.shape} and {theirs.shape}, "
+            f"max difference {diff:.3g})"
+        )
+
+
+def validated_from_matrix(m: FloatArray) -> FloatArray:
+    """The service's from-matrix path: reject any matrix that is not a rotation, then convert."""
+    if not (
+        (rotation.orthonormality_error(m) <= MATRIX_TOLERANCE).all()
+        and (rotation.determinant(m) > 0).all()
+    ):
+        raise BenchError("core from_matrix: a generated matrix failed validation")
+    return rotation.from_matrix(m)
+
+
+@dataclass(frozen=True)
+class Operation:
+    name: str
+    versor: Thunk
+    scipy: Thunk
+    versor_kernel: Thunk
+    scipy_kernel: Thunk
+    check: Callable[[], None]
+
+
+def operations(rng: np.random.Generator, n: int) -> list[Operation]:
+    q = unit_quaternions(rng, n)
+    b = unit_quaternions(rng, n)
+    q1 = q[:1].copy()
+    qx, bx, q1x = xyzw(q), xyzw(b), xyzw(q1)[0].copy()
+    points = rng.uniform(-1.0, 1.0, size=(n, 3))
+    matrices = rotation.to_matrix(q)
+
+    def rotate1() -> FloatArray:
+        return rotation.rotate(quaternion.normalize(q1), points)
+
+    def rotate1_scipy() -> FloatArray:
+        return as_array(Rotation.from_quat(q1x).apply(points))
+
+    def rotate_n() -> FloatArray:
+        return rotation.rotate(quaternion.normalize(q), points)
+
+    def rotate_n_scipy() -> FloatArray:
+        return as_array(Rotation.from_quat(qx).apply(points))
+
+    def multiply() -> FloatArray:
+        return quaternion.multiply(q, b)
+
+    def multiply_scipy() -> FloatArray:
+        return as_array((Rotation.from_quat(qx) * Rotation.from_quat(bx)).as_quat())
+
+    def to_matrix() -> FloatArray:
+        return rotation.to_matrix(quaternion.normalize(q))
+
+    def to_matrix_scipy() -> FloatArray:
+        return as_array(Rotation.from_quat(qx).as_matrix())
+
+    def from_matrix() -> FloatArray:
+        return validated_from_matrix(matrices)
+
+    def from_matrix_scipy() -> FloatArray:
+        if HAS_ASSUME_VALID:
+            return as_array(Rotation.from_matrix(matrices, assume_valid=False).as_quat())
+        return as_array(Rotation.from_matrix(matrices).as_quat())
+
+    def from_matrix_scipy_kernel() -> FloatArray:
+        if HAS_ASSUME_VALID:
+            return as_array(Rotation.from_matrix(matrices, assume_valid=True).as_quat())
+        return from_matrix_scipy()
+
+    def raw(quat: FloatArray) -> Any:
+        return Rotation(quat, normalize=False, copy=False)
+
+    def check_rotate1() -> None:
+        check_close("rotate 1-to-N", rotate1(), rotate1_scipy())
+
+    def check_rotate_n() -> None:
+        check_close("rotate N-to-N", rotate_n(), rotate_n_scipy())
+
+    def check_multiply() -> None:
+        # SciPy's composition normalizes; unit inputs make the products agree to rounding.
+        check_close("multiply", xyzw(multiply()), multiply_scipy())
+
+    def check_to_matrix() -> None:
+        check_close("quaternion → matrix", to_matrix(), to_matrix_scipy())
+
+    def check_from_matrix() -> None:
+        theirs = from_matrix_scipy()
+        theirs *= np.where(theirs[:, 3:] < 0, -1.0, 1.0)  # versor returns w ≥ 0
+        check_close("matrix → quaternion", xyzw(from_matrix()), theirs)
+
+    return [
+        Operation(
+            "rotate 1-to-N",
+            rotate1,
+            rotate1_scipy,
+            lambda: rotation.rotate(q1, points),
+            lambda: raw(q1x).apply(points),
+            check_rotate1,
+        ),
+        Operation(
+            "rotate N-to-N",
+            rotate_n,
+            rotate_n_scipy,
+            lambda: rotation.rotate(q, points),
+            lambda: raw(qx).apply(points),
+            check_rotate_n,
+        ),
+        Operation(
+            "multiply",
+            multiply,
+            multiply_scipy,
+            multiply,
+            lambda: (raw(qx) * raw(bx)).as_quat(),
+            check_multiply,
+        ),
+        Operation(
+            "quaternion → matrix",
+            to_matrix,
+            to_matrix_scipy,
+            lambda: rotation.to_matrix(q),
+            lambda: raw(qx).as_matrix(),
+            check_to_matrix,
+        ),
+        Operation(
+            "matrix → quaternion (validated)",
+            from_matrix,
+            from_matrix_scipy,
+            lambda: rotation.from_matrix(matrices),
+            from_matrix_scipy_kernel,
+            check_from_matrix,
+        ),
+    ]
+
+
+def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> list[dict[str, Any]]:
+    """One row per (operation, N): items per second of both contenders and their ratios."""
+    rng = np.random.default_rng(seed)
+    rows: list[dict[str, Any]] = []
+    for n in ns:
+        source = rng.uniform(-1.0, 1.0, size=(n, 3))
+        copy_out = np.empty_like(source)
+
+        def copy(source: FloatArray = source, out: FloatArray = copy_out) -> None:
+            np.copyto(out, source)
+
+        for op in operations(rng, n):
+            op.check()
+            contenders = {
+                "versor": op.versor,
+                "scipy": op.scipy,
+                "versor_kernel": op.versor_kernel,
+                "scipy_kernel": op.scipy_kernel,
+            }
+            if op.versor_kernel is op.versor:  # multiply: versor has no separate kernel
+                del contenders["versor_kernel"]
+            if op.name.startswith("rotate"):
+                contenders["copy"] = copy
+            seconds = compare(contenders, repeats=repeats, min_sample=min_sample)
+            versor_kernel = seconds.get("versor_kernel", seconds["versor"])
+            row: dict[str, Any] = {
+                "operation": op.name,
+                "n": n,
+                "versor_seconds": seconds["versor"],
+                "scipy_seconds": seconds["scipy"],
+                "versor_per_s": n / seconds["versor"],
+                "scipy_per_s": n / seconds["scipy"],
+                "ratio": seconds["scipy"] / seconds["versor"],
+                "versor_kernel_seconds": versor_kernel,
+                "scipy_kernel_seconds": seconds["scipy_kernel"],
+                "kernel_ratio": seconds["scipy_kernel"] / versor_kernel,
+            }
+            if "copy" in seconds:
+                row["copy_seconds"] = seconds["copy"]
+                row["copy_gb_per_s"] = 2 * source.nbytes / seconds["copy"] / 1e9
+                row["rotate_over_copy"] = seconds["versor"] / seconds["copy"]
+                row["scipy_over_copy"] = seconds["scipy"] / seconds["copy"]
+            rows.append(row)
+    return rows

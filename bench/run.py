@@ -1,0 +1,695 @@
+"""versor's benchmark suite: ``python bench/run.py [--quick]``.
+
+Measures, side by side in one run on this machine, and prints as a table with every goal:
+
+1. the NumPy core against SciPy's ``Rotation``, in-process;
+2. small requests over HTTP (``wrk`` against ``multiply`` and ``/health``);
+3. batch rotation over HTTP: the JSON path, the ``.npy`` path, a naive FastAPI + pydantic
+   baseline and the in-process JSON floor;
+4. peak server memory during one large JSON and one large ``.npy`` request.
+
+Writes everything to ``bench/results/<UTC timestamp>.json`` and, when every section ran,
+``bench/results/latest.json`` (``-quick`` in both names in quick mode). Exits 0 whether or
+not the goals are met, 1 if a benchmark could not run or a path answered wrongly. See
+bench/README.md.
+"""
+
+import argparse
+import json
+import os
+import platform
+import subprocess
+import sys
+import textwrap
+import time
+import traceback
+from collections.abc import Callable, Iterator
+from contextlib import ExitStack, contextmanager
+from dataclasses import asdict, dataclass, field
+from datetime import UTC, datetime
+from importlib import metadata
+from pathlib import Path
+from typing import Any
+
+from servers import (
+    BENCH_DIR,
+    PROJECT_DIR,
+    BenchError,
+    Server,
+    naive_server,
+    server_env,
+    versor_server,
+)
+
+SECTIONS = ("core", "small", "batch", "memory")
+# Limits of the servers under test: the 1 M-point JSON body is about 60 MB with full-precision
+# numbers, close to the default 64 MiB limit, so the limit is raised to keep the measurement
+# independent of how many digits the random points happen to need.
+SERVER_SETTINGS = {
+    "VERSOR_LOG_LEVEL": "warning",
+    "VERSOR_WORKERS": "1",
+    "VERSOR_MAX_BODY_BYTES": str(256 * 1024 * 1024),
+    "VERSOR_MAX_ITEMS": str(1_000_000),
+}
+
+
+@dataclass(frozen=True)
+class Config:
+    mode: str
+    core_ns: list[int]
+    core_repeats: int
+    core_min_sample: float
+    core_1_to_n_goal_ns: list[int]
+    wrk_seconds: int
+    wrk_runs: int
+    concurrencies: list[int]
+    batch_ns: list[int]
+    batch_repeats: dict[int, int]
+    naive_goal_ns: list[int]
+    npy_goal_n: int
+    memory_n: int
+
+
+FULL = Config(
+    mode="full",
+    core_ns=[10**3, 10**5, 10**6],
+    core_repeats=7,
+    core_min_sample=0.05,
+    core_1_to_n_goal_ns=[10**5, 10**6],
+    wrk_seconds=2,
+    wrk_runs=5,
+    concurrencies=[1, 32],
+    batch_ns=[10**4, 10**5, 10**6],
+    batch_repeats={10**4: 7, 10**5: 5, 10**6: 3},
+    naive_goal_ns=[10**5, 10**6],
+    npy_goal_n=10**6,
+    memory_n=10**6,
+)
+QUICK = Config(
+    mode="quick",
+    core_ns=[10**3, 10**4],
+    core_repeats=3,
+    core_min_sample=0.005,
+    core_1_to_n_goal_ns=[10**4],
+    wrk_seconds=1,
+    wrk_runs=1,
+    concurrencies=[1, 32],
+    batch_ns=[10**3, 10**4],
+    batch_repeats={10**3: 2, 10**4: 2},
+    naive_goal_ns=[10**4],
+    npy_goal_n=10**4,
+    memory_n=10**4,
+)
+
+
+# -- formatting ---------------------------------------------------------------------------------
+
+
+def fmt_n(n: int) -> str:
+    """1000 → "1e3": the benchmark's sizes are powers of ten."""
+    exponent = len(str(n)) - 1
+    return f"1e{exponent}" if n == 10**exponent else str(n)
+
+
+def fmt_rate(value: float | None) -> str:
+    if value is None:
+        return "-"
+    for unit, scale in (("G", 1e9), ("M", 1e6), ("k", 1e3)):
+        if value >= scale:
+            return f"{value / scale:.3g}{unit}"
+    return f"{value:.3g}"
+
+
+def fmt_ratio(value: float | None) -> str:
+    return "-" if value is None else f"{value:.2f}×"
+
+
+def fmt_mb(value: float) -> str:
+    return f"{value / 1e6:.1f}"
+
+
+def wrap(text: str) -> str:
+    return textwrap.fill(text, width=96, break_on_hyphens=False)
+
+
+def table(headers: list[str], rows: list[list[str]]) -> str:
+    """A plain-text table: the first column left-aligned, the others right-aligned."""
+    widths = [max(len(str(cell)) for cell in column) for column in zip(headers, *rows, strict=True)]
+
+    def line(cells: list[str]) -> str:
+        first, *rest = cells
+        parts = [first.ljust(widths[0])] + [
+            c.rjust(w) for c, w in zip(rest, widths[1:], strict=True)
+        ]
+        return "  ".join(parts).rstrip()
+
+    rule = "  ".join("-" * w for w in widths)
+    return "\n".join([line(headers), rule, *(line(row) for row in rows)])
+
+
+# -- goals --------------------------------------------------------------------------------------
+
+
+@dataclass
+class Goal:
+    section: str
+    goal: str
+    target: str
+    measured: float | None
+    unit: str
+    met: bool | None
+    note: str = ""
+
+    @property
+    def status(self) -> str:
+        if self.met is None:
+            return "unavailable" + (f" ({self.note})" if self.note else "")
+        return "met" if self.met else "NOT MET"
+
+
+def at_least(
+    section: str, goal: str, threshold: float, measured: float | None, note: str = ""
+) -> Goal:
+    met = None if measured is None else measured >= threshold
+    return Goal(section, goal, f"≥ {threshold:.1f}×", measured, "×", met, note)
+
+
+def at_most(
+    section: str, goal: str, threshold: float, measured: float | None, note: str = ""
+) -> Goal:
+    met = None if measured is None else measured <= threshold
+    return Goal(section, goal, f"≤ {threshold:.1f}×", measured, "×", met, note)
+
+
+def core_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
+    by = {(r["operation"], r["n"]): r["ratio"] for r in rows}
+    goals = [
+        at_least("core", f"rotate 1-to-N vs SciPy, N={fmt_n(n)}", 1.0, by.get(("rotate 1-to-N", n)))
+        for n in config.core_1_to_n_goal_ns
+    ]
+    wanted = [
+        ("rotate N-to-N", "rotate N-to-N vs SciPy", 1.3),
+        ("multiply", "multiply vs SciPy", 10.0),
+        ("quaternion → matrix", "quaternion → matrix vs SciPy", 1.0),
+        (
+            "matrix → quaternion (validated)",
+            "matrix → quaternion, validated, vs SciPy validated",
+            1.5,
+        ),
+    ]
+    for operation, text, threshold in wanted:
+        goals.extend(
+            at_least("core", f"{text}, N={fmt_n(n)}", threshold, by.get((operation, n)))
+            for n in config.core_ns
+        )
+    return goals
+
+
+def small_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
+    by = {(r["endpoint"], r["concurrency"]): r for r in rows}
+    goals = [
+        at_least(
+            "small",
+            f"multiply req/s vs /health req/s, c={c}",
+            0.9,
+            by[("multiply", c)]["ratio_to_health"] if ("multiply", c) in by else None,
+        )
+        for c in config.concurrencies
+    ]
+    p99 = by[("multiply", 1)]["p99_ms"] if ("multiply", 1) in by else None
+    goals.append(
+        Goal(
+            "small",
+            "multiply p99 latency, c=1",
+            "< 2 ms",
+            p99,
+            "ms",
+            None if p99 is None else p99 < 2,
+        )
+    )
+    return goals
+
+
+def batch_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
+    by = {r["n"]: r for r in rows}
+    goals = [
+        at_least(
+            "batch",
+            f"JSON vs naive baseline, N={fmt_n(n)}",
+            5.0,
+            by[n]["json_over_naive"] if n in by else None,
+        )
+        for n in config.naive_goal_ns
+    ]
+    goals.extend(
+        at_least(
+            "batch",
+            f"JSON vs JSON floor, N={fmt_n(n)}",
+            1.0,
+            by[n]["json_over_floor"] if n in by else None,
+        )
+        for n in config.batch_ns
+    )
+    row = by.get(config.npy_goal_n)
+    if row is not None and "npy" in row["unavailable"]:
+        goals.append(
+            at_least(
+                "batch",
+                f".npy vs JSON, N={fmt_n(config.npy_goal_n)}",
+                20.0,
+                None,
+                f"status {row['unavailable']['npy']}",
+            )
+        )
+    else:
+        goals.append(
+            at_least(
+                "batch",
+                f".npy vs JSON, N={fmt_n(config.npy_goal_n)}",
+                20.0,
+                None if row is None else row.get("npy_over_json"),
+            )
+        )
+    return goals
+
+
+def memory_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
+    by = {r["kind"]: r for r in rows}
+    goals = []
+    for kind, label, threshold in (("json", "JSON", 4.0), (".npy", ".npy", 3.0)):
+        row = by.get(kind.lstrip("."))
+        text = f"peak RSS growth ÷ body, {label} N={fmt_n(config.memory_n)}"
+        if row is not None and "unavailable" in row:
+            goals.append(at_most("memory", text, threshold, None, f"status {row['unavailable']}"))
+        else:
+            goals.append(
+                at_most("memory", text, threshold, None if row is None else row["growth_over_body"])
+            )
+    return goals
+
+
+# -- section tables -----------------------------------------------------------------------------
+
+
+def core_table(rows: list[dict[str, Any]], scipy_from_matrix: str) -> str:
+    body = [
+        [
+            r["operation"],
+            fmt_n(r["n"]),
+            fmt_rate(r["versor_per_s"]),
+            fmt_rate(r["scipy_per_s"]),
+            fmt_ratio(r["ratio"]),
+            fmt_ratio(r["kernel_ratio"]),
+            f"{r['rotate_over_copy']:.1f}" if "rotate_over_copy" in r else "",
+            f"{r['copy_gb_per_s']:.1f}" if "copy_gb_per_s" in r else "",
+        ]
+        for r in rows
+    ]
+    headers = [
+        "operation",
+        "N",
+        "versor/s",
+        "SciPy/s",
+        "ratio",
+        "kernel ratio",
+        "÷ copy",
+        "copy GB/s",
+    ]
+    notes = (
+        "Items (points, pairs, matrices) per second. ratio = SciPy time ÷ versor time for the "
+        "same work: versor normalizes like SciPy's from_quat, and matrix → quaternion is "
+        f"validated on both sides (SciPy: {scipy_from_matrix}). kernel ratio = the bare "
+        "kernels (SciPy: Rotation(q, normalize=False), from_matrix(m, assume_valid=True)). "
+        "÷ copy = versor rotate time ÷ np.copyto of the (N, 3) points, the memory-bandwidth "
+        "reference."
+    )
+    return table(headers, body) + "\n" + wrap(notes)
+
+
+def small_table(rows: list[dict[str, Any]]) -> str:
+    body = [
+        [
+            ("POST /v1/quaternions/multiply" if r["endpoint"] == "multiply" else "GET /health"),
+            str(r["concurrency"]),
+            f"{r['requests_per_s']:,.0f}",
+            f"{r['p50_ms']:.3f}",
+            f"{r['p99_ms']:.3f}",
+            fmt_ratio(r["ratio_to_health"]),
+        ]
+        for r in rows
+    ]
+    return table(["endpoint", "conns", "req/s", "p50 ms", "p99 ms", "÷ /health"], body)
+
+
+def batch_table(rows: list[dict[str, Any]]) -> str:
+    def rate(r: dict[str, Any], name: str) -> str:
+        if name in r["unavailable"]:
+            return f"unavailable (status {r['unavailable'][name]})"
+        return fmt_rate(r.get(f"{name}_points_per_s"))
+
+    body = [
+        [
+            fmt_n(r["n"]),
+            fmt_mb(r["json_body_bytes"]),
+            fmt_mb(r["npy_body_bytes"]),
+            rate(r, "json"),
+            rate(r, "npy"),
+            rate(r, "naive"),
+            fmt_rate(r["floor_points_per_s"]),
+            fmt_ratio(r["json_over_naive"]),
+            fmt_ratio(r["json_over_floor"]),
+            fmt_ratio(r.get("npy_over_json")),
+        ]
+        for r in rows
+    ]
+    headers = [
+        "N",
+        "JSON MB",
+        ".npy MB",
+        "JSON pts/s",
+        ".npy pts/s",
+        "naive pts/s",
+        "floor pts/s",
+        "JSON÷naive",
+        "JSON÷floor",
+        ".npy÷JSON",
+    ]
+    note = (
+        "Points per second over whole round trips (best of several, a new connection each). "
+        "floor = in-process orjson.loads of the request + np.asarray + orjson.dumps of the "
+        "result, no HTTP."
+    )
+    return table(headers, body) + "\n" + wrap(note)
+
+
+def memory_table(rows: list[dict[str, Any]]) -> str:
+    body = []
+    for r in rows:
+        label = "JSON" if r["kind"] == "json" else ".npy"
+        if "unavailable" in r:
+            body.append(
+                [label, fmt_n(r["n"]), f"unavailable (status {r['unavailable']})", "", "", ""]
+            )
+            continue
+        body.append(
+            [
+                label,
+                fmt_n(r["n"]),
+                fmt_mb(r["body_bytes"]),
+                fmt_mb(r["rss_before_bytes"]),
+                fmt_mb(r["growth_bytes"]),
+                fmt_ratio(r["growth_over_body"]),
+            ]
+        )
+    note = "A fresh server per request; growth = VmHWM after the request − VmRSS before it."
+    return (
+        table(["request", "N", "body MB", "RSS before MB", "peak growth MB", "growth÷body"], body)
+        + "\n"
+        + note
+    )
+
+
+def goals_table(goals: list[Goal]) -> str:
+    body = [
+        [
+            g.goal,
+            g.target,
+            "-"
+            if g.measured is None
+            else (f"{g.measured:.3f} ms" if g.unit == "ms" else fmt_ratio(g.measured)),
+            g.status,
+        ]
+        for g in goals
+    ]
+    met = sum(g.met is True for g in goals)
+    return (
+        table(["goal", "target", "measured", "status"], body)
+        + f"\n{met} of {len(goals)} goals met."
+    )
+
+
+# -- the run ------------------------------------------------------------------------------------
+
+
+@dataclass
+class Run:
+    config: Config
+    results: dict[str, Any] = field(default_factory=dict)
+    goals: list[Goal] = field(default_factory=list)
+    failures: list[dict[str, str]] = field(default_factory=list)
+    output: list[str] = field(default_factory=list)
+
+    def say(self, text: str = "") -> None:
+        print(text, flush=True)
+        self.output.append(text)
+
+    def section(self, key: str, title: str, body: Callable[[], str]) -> None:
+        self.say(f"\n{title}")
+        started = time.monotonic()
+        try:
+            self.say(body())
+        except Exception as exc:
+            detail = describe(exc)
+            self.failures.append({"section": key, "error": detail})
+            self.say(f"FAILED: {detail}")
+        self.say(f"({time.monotonic() - started:.1f} s)")
+
+
+def scrub(text: str) -> str:
+    """``text`` without this machine's directories (server logs and tracebacks name them)."""
+    for directory, name in (
+        (str(PROJECT_DIR), "."),
+        (sys.prefix, "<venv>"),
+        (sys.base_prefix, "<python>"),
+        (str(Path.home()), "~"),
+    ):
+        text = text.replace(directory, name)
+    return text
+
+
+def describe(exc: BaseException) -> str:
+    """A BenchError's message; for anything else its type, message and innermost frames."""
+    if isinstance(exc, BenchError):
+        return scrub(str(exc))
+    frames = traceback.extract_tb(exc.__traceback__)[-4:]
+    where = " < ".join(f"{Path(f.filename).name}:{f.lineno}" for f in reversed(frames))
+    return scrub(f"{type(exc).__name__}: {exc} (at {where})")
+
+
+def cpu_model() -> str:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or platform.machine()
+
+
+def versions() -> dict[str, str]:
+    found = {"python": platform.python_version()}
+    for name in ("numpy", "scipy", "fastapi", "pydantic", "uvicorn", "orjson", "versor"):
+        try:
+            found[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            found[name] = "not installed"
+    return found
+
+
+def wrk_version(wrk: str) -> str:
+    done = subprocess.run([wrk, "--version"], capture_output=True, text=True, check=False)
+    return (
+        (done.stdout or done.stderr).splitlines()[0].strip()
+        if (done.stdout or done.stderr)
+        else "?"
+    )
+
+
+@contextmanager
+def started(servers: list[Server]) -> Iterator[None]:
+    """Start every server at once, wait for each, and stop them all however the block ends."""
+    with ExitStack() as stack:
+        for server in servers:
+            stack.callback(server.stop)
+            server.launch()
+        for server in servers:
+            server.wait_ready()
+        yield
+
+
+def benchmark(
+    run: Run, sections: list[str], wrk_path: str | None, blas_threads: int | None
+) -> None:
+    import core_bench
+    import http_bench
+
+    config = run.config
+    env = server_env(blas_threads, SERVER_SETTINGS)
+    servers: dict[str, Server] = {}
+    if {"small", "batch"} & set(sections):
+        servers["versor"] = versor_server("versor", env)
+    if "batch" in sections:
+        servers["naive"] = naive_server("naive baseline", env)
+    if "memory" in sections:
+        servers["memory-json"] = versor_server("versor (memory, JSON)", env)
+        servers["memory-npy"] = versor_server("versor (memory, .npy)", env)
+
+    def core() -> str:
+        rows = core_bench.run(
+            config.core_ns, repeats=config.core_repeats, min_sample=config.core_min_sample
+        )
+        run.results["core"] = {"rows": rows, "scipy_from_matrix": core_bench.SCIPY_FROM_MATRIX}
+        run.goals.extend(core_goals(rows, config))
+        return core_table(rows, core_bench.SCIPY_FROM_MATRIX)
+
+    def small() -> str:
+        wrk = http_bench.find_wrk(wrk_path)
+        run.results["meta"]["wrk"] = wrk_version(wrk)
+        rows = http_bench.small_requests(
+            servers["versor"],
+            wrk,
+            seconds=config.wrk_seconds,
+            runs=config.wrk_runs,
+            concurrencies=config.concurrencies,
+        )
+        run.results["small"] = {"rows": rows}
+        run.goals.extend(small_goals(rows, config))
+        note = (
+            f"wrk -t1 -c1 and -t2 -c32, {config.wrk_runs} × {config.wrk_seconds} s per endpoint, "
+            "alternating; best run shown."
+        )
+        return small_table(rows) + "\n" + note
+
+    def batch() -> str:
+        rows = http_bench.batch_rotate(
+            servers["versor"], servers["naive"], config.batch_ns, config.batch_repeats
+        )
+        run.results["batch"] = {"rows": rows}
+        run.goals.extend(batch_goals(rows, config))
+        return batch_table(rows)
+
+    def memory() -> str:
+        rows = [
+            http_bench.peak_memory(servers["memory-json"], "json", config.memory_n),
+            http_bench.peak_memory(servers["memory-npy"], "npy", config.memory_n),
+        ]
+        run.results["memory"] = {"rows": rows}
+        run.goals.extend(memory_goals(rows, config))
+        return memory_table(rows)
+
+    bodies: dict[str, tuple[str, Callable[[], str]]] = {
+        "core": ("1. Core vs SciPy, in-process", core),
+        "small": ("2. Small requests over HTTP (wrk, one uvicorn server on loopback)", small),
+        "batch": ("3. Batch rotate over HTTP (one quaternion, N points)", batch),
+        "memory": ("4. Peak server RSS during one large request", memory),
+    }
+    http_sections = [s for s in sections if s != "core"]
+    if "core" in sections:
+        run.section("core", *bodies["core"])
+    if not http_sections:
+        return
+    try:
+        with started(list(servers.values())):
+            for key in http_sections:
+                run.section(key, *bodies[key])
+    except Exception as exc:
+        detail = describe(exc)
+        run.failures.append({"section": "servers", "error": detail})
+        run.say(f"FAILED: {detail}")
+
+
+def write_results(run: Run, results_dir: Path) -> Path:
+    results_dir.mkdir(parents=True, exist_ok=True)
+    stamp = run.results["meta"]["started"].replace("-", "").replace(":", "")
+    suffix = "-quick" if run.config.mode == "quick" else ""
+    document = {
+        **run.results,
+        "goals": [asdict(g) | {"status": g.status} for g in run.goals],
+        "failures": run.failures,
+        "table": "\n".join(run.output),
+    }
+    text = json.dumps(document, indent=2, ensure_ascii=False) + "\n"
+    path = results_dir / f"{stamp}{suffix}.json"
+    path.write_text(text)
+    if run.results["meta"]["sections"] == list(SECTIONS):  # a partial run is not the latest
+        (results_dir / f"latest{suffix}.json").write_text(text)
+    return path
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="bench/run.py",
+        description=__doc__,
+        formatter_class=argparse.RawDescriptionHelpFormatter,
+    )
+    parser.add_argument(
+        "--quick", action="store_true", help="tiny sizes and 1 s wrk runs (a smoke test)"
+    )
+    parser.add_argument(
+        "--only", action="append", choices=SECTIONS, help="run only this section (repeatable)"
+    )
+    parser.add_argument(
+        "--results-dir", type=Path, default=BENCH_DIR / "results", help="default: bench/results"
+    )
+    parser.add_argument("--wrk", help="the wrk executable (default: wrk on PATH)")
+    parser.add_argument(
+        "--blas-threads",
+        type=int,
+        default=1,
+        help="OPENBLAS_NUM_THREADS (and OMP_, MKL_) for this process and the servers; "
+        "0 leaves them as they are (default: 1, see bench/README.md)",
+    )
+    args = parser.parse_args(argv)
+    blas_threads: int | None = args.blas_threads or None
+    if blas_threads is not None:
+        # Before NumPy is first imported (core_bench and http_bench import it).
+        for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+            os.environ[variable] = str(blas_threads)
+    config = QUICK if args.quick else FULL
+    sections = [s for s in SECTIONS if args.only is None or s in args.only]
+
+    run = Run(config)
+    started_at = datetime.now(UTC).replace(microsecond=0)
+    run.results["meta"] = {
+        "started": started_at.strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "mode": config.mode,
+        "sections": sections,
+        "cpu": cpu_model(),
+        "cpus": os.cpu_count(),
+        "cpus_usable": len(os.sched_getaffinity(0)),
+        "platform": platform.platform(),
+        "versions": versions(),
+        "blas_threads": blas_threads,
+        "server_settings": SERVER_SETTINGS,
+        "load_average_start": os.getloadavg(),
+    }
+    run.results["config"] = asdict(config)
+    meta = run.results["meta"]
+    run.say(
+        f"versor benchmarks, {config.mode} mode, {meta['started']}\n"
+        f"{meta['cpu']}, {meta['cpus_usable']} usable CPUs, load average "
+        f"{' '.join(f'{x:.2f}' for x in meta['load_average_start'])}; Python "
+        f"{meta['versions']['python']}, NumPy {meta['versions']['numpy']}, SciPy "
+        f"{meta['versions']['scipy']}; BLAS threads: {blas_threads or 'default'}"
+    )
+    started_clock = time.monotonic()
+    benchmark(run, sections, args.wrk, blas_threads)
+
+    meta["load_average_end"] = os.getloadavg()
+    meta["seconds"] = round(time.monotonic() - started_clock, 1)
+    run.say("\nGoals (reported, not asserted)")
+    run.say(goals_table(run.goals))
+    if run.failures:
+        run.say(
+            f"\n{len(run.failures)} benchmark(s) FAILED: "
+            + ", ".join(f["section"] for f in run.failures)
+        )
+    load = " ".join(f"{x:.2f}" for x in meta["load_average_end"])
+    run.say(f"\ntotal {meta['seconds']} s; load average at the end {load}")
+    path = write_results(run, args.results_dir)
+    print(f"results: {path.relative_to(Path.cwd()) if path.is_relative_to(Path.cwd()) else path}")
+    return 1 if run.failures else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,436 @@
+"""Property tests of the quaternion algebra in ``service.core.quaternion``.
+
+Expected values come from the lecture (the imaginary-unit table, the product formula
+(w1 w2 - v1.v2, w1 v2 + w2 v1 + v1 x v2), q q-bar = |q|^2), re-implemented independently here,
+or from exact references computed with ``decimal``; none is hard-coded.
+"""
+
+import math
+from collections.abc import Iterable
+from decimal import Decimal, localcontext
+
+import numpy as np
+import pytest
+from hypothesis import example, given
+from hypothesis import strategies as st
+
+from service.core.quaternion import (
+    Order,
+    add,
+    compose,
+    conjugate,
+    from_order,
+    inverse,
+    multiply,
+    norm,
+    normalize,
+    to_order,
+)
+from tests.strategies import (
+    CORE_SETTINGS,
+    MAX_FLOAT,
+    SMALLEST_SUBNORMAL,
+    FloatArray,
+    any_magnitude_floats,
+    any_magnitude_quaternions,
+    batch_sizes,
+    finite_floats,
+    quaternions,
+    scaled_quaternions,
+    unit_quaternions,
+)
+
+EPS = float(np.finfo(np.float64).eps)  # 2**-52, one ulp of 1.0
+#: Absolute slack for results that underflow into the subnormals, where relative bounds fail.
+FLOOR = 64 * SMALLEST_SUBNORMAL
+ORDERS: tuple[Order, ...] = ("wxyz", "xyzw")
+
+# ---------------------------------------------------------------------------------------------
+# Independent references
+
+
+def lecture_product(a: FloatArray, b: FloatArray) -> FloatArray:
+    """(w1 w2 - <v1, v2>, w1 v2 + w2 v1 + v1 x v2), the lecture's formula, written with
+    NumPy's dot and cross rather than the core's expanded components."""
+    w1, v1 = a[:, 0], a[:, 1:]
+    w2, v2 = b[:, 0], b[:, 1:]
+    w = w1 * w2 - np.sum(v1 * v2, axis=1)
+    v = w1[:, np.newaxis] * v2 + w2[:, np.newaxis] * v1 + np.cross(v1, v2)
+    return np.concatenate([w[:, np.newaxis], v], axis=1)
+
+
+def row_norms(q: FloatArray) -> FloatArray:
+    """Plain Euclidean norms of the rows, for moderate magnitudes only."""
+    norms: FloatArray = np.hypot.reduce(q, axis=-1)
+    return norms
+
+
+def exact_norm(values: Iterable[float]) -> Decimal:
+    """sqrt(sum of squares) of float64 values to 60 significant digits, at any magnitude."""
+    with localcontext() as ctx:
+        ctx.prec = 60
+        ctx.Emin, ctx.Emax = -999_999, 999_999
+        total = sum((Decimal(v) * Decimal(v) for v in values), Decimal(0))
+        return total.sqrt()
+
+
+def ulps_from(got: float, exact: Decimal) -> float:
+    """|got - exact| in units of the last place of the float nearest to ``exact``."""
+    nearest = min(float(exact), MAX_FLOAT)  # an exact value rounding to inf: ulps of the max
+    with localcontext() as ctx:
+        ctx.prec = 60
+        ctx.Emin, ctx.Emax = -999_999, 999_999
+        return float(abs(Decimal(got) - exact) / Decimal(math.ulp(nearest)))
+
+
+def basis(k: int, n: int = 1) -> FloatArray:
+    """n copies of the k-th basis quaternion (0: 1, 1: i, 2: j, 3: k)."""
+    e = np.zeros((n, 4))
+    e[:, k] = 1.0
+    return e
+
+
+UNIT_1, UNIT_I, UNIT_J, UNIT_K = 0, 1, 2, 3
+NAMES = {UNIT_1: "1", UNIT_I: "i", UNIT_J: "j", UNIT_K: "k"}
+
+#: The lecture's table of imaginary units: (left, right, sign, result), left·right = sign·result.
+LECTURE_TABLE: tuple[tuple[int, int, float, int], ...] = (
+    (UNIT_1, UNIT_I, 1.0, UNIT_I),
+    (UNIT_1, UNIT_J, 1.0, UNIT_J),
+    (UNIT_1, UNIT_K, 1.0, UNIT_K),
+    (UNIT_I, UNIT_I, -1.0, UNIT_1),
+    (UNIT_J, UNIT_J, -1.0, UNIT_1),
+    (UNIT_K, UNIT_K, -1.0, UNIT_1),
+    (UNIT_I, UNIT_J, 1.0, UNIT_K),
+    (UNIT_J, UNIT_I, -1.0, UNIT_K),
+    (UNIT_J, UNIT_K, 1.0, UNIT_I),
+    (UNIT_K, UNIT_J, -1.0, UNIT_I),
+    (UNIT_K, UNIT_I, 1.0, UNIT_J),
+    (UNIT_I, UNIT_K, -1.0, UNIT_J),
+)
+
+# ---------------------------------------------------------------------------------------------
+# The imaginary units
+
+
+@pytest.mark.parametrize(
+    ("left", "right", "sign", "result"),
+    LECTURE_TABLE,
+    ids=[f"{NAMES[a]}*{NAMES[b]}" for a, b, _, _ in LECTURE_TABLE],
+)
+def test_imaginary_units_multiply_as_in_the_lecture_table(
+    left: int, right: int, sign: float, result: int
+) -> None:
+    np.testing.assert_array_equal(multiply(basis(left), basis(right)), sign * basis(result))
+
+
+@CORE_SETTINGS
+@given(
+    st.sampled_from(LECTURE_TABLE),
+    finite_floats(-1e150, 1e150),
+    finite_floats(-1e150, 1e150),
+)
+def test_scaled_imaginary_units_multiply_by_the_table_exactly(
+    entry: tuple[int, int, float, int], s: float, t: float
+) -> None:
+    left, right, sign, result = entry
+    product = multiply(s * basis(left), t * basis(right))
+    np.testing.assert_array_equal(product, sign * (s * t) * basis(result))
+
+
+def test_product_is_not_commutative_ij_is_k_but_ji_is_minus_k() -> None:
+    ij = multiply(basis(UNIT_I), basis(UNIT_J))
+    ji = multiply(basis(UNIT_J), basis(UNIT_I))
+    assert not np.array_equal(ij, ji)
+    np.testing.assert_array_equal(ij, -ji)
+
+
+@CORE_SETTINGS
+@given(batch_sizes().flatmap(lambda n: st.tuples(quaternions(size=n), quaternions(size=n))))
+def test_commutator_is_twice_the_cross_product_of_the_vector_parts(
+    pair: tuple[FloatArray, FloatArray],
+) -> None:
+    a, b = pair
+    commutator = multiply(a, b) - multiply(b, a)
+    expected = np.concatenate([np.zeros((len(a), 1)), 2 * np.cross(a[:, 1:], b[:, 1:])], axis=1)
+    tolerance = 8 * EPS * (row_norms(a) * row_norms(b))[:, np.newaxis] + FLOOR
+    assert np.all(np.abs(commutator - expected) <= tolerance)
+
+
+# ---------------------------------------------------------------------------------------------
+# The product
+
+
+@CORE_SETTINGS
+@given(batch_sizes().flatmap(lambda n: st.tuples(quaternions(size=n), quaternions(size=n))))
+def test_product_matches_the_lecture_formula(pair: tuple[FloatArray, FloatArray]) -> None:
+    a, b = pair
+    tolerance = 4 * EPS * (row_norms(a) * row_norms(b))[:, np.newaxis] + FLOOR
+    assert np.all(np.abs(multiply(a, b) - lecture_product(a, b)) <= tolerance)
+
+
+@CORE_SETTINGS
+@given(
+    batch_sizes().flatmap(
+        lambda n: st.tuples(quaternions(size=n), quaternions(size=n), quaternions(size=n))
+    )
+)
+def test_product_is_associative_to_rounding(
+    triple: tuple[FloatArray, FloatArray, FloatArray],
+) -> None:
+    a, b, c = triple
+    left = multiply(multiply(a, b), c)
+    right = multiply(a, multiply(b, c))
+    tolerance = 16 * EPS * (row_norms(a) * row_norms(b) * row_norms(c))[:, np.newaxis] + FLOOR
+    assert np.all(np.abs(left - right) <= tolerance)
+
+
+@CORE_SETTINGS
+@given(any_magnitude_quaternions())
+def test_one_is_the_identity_of_the_product(q: FloatArray) -> None:
+    one = basis(UNIT_1)
+    np.testing.assert_array_equal(multiply(one, q), q)
+    np.testing.assert_array_equal(multiply(q, one), q)
+
+
+@CORE_SETTINGS
+@given(
+    batch_sizes().flatmap(lambda n: st.tuples(unit_quaternions(size=n), unit_quaternions(size=n)))
+)
+def test_product_of_unit_quaternions_is_a_unit_quaternion(
+    pair: tuple[FloatArray, FloatArray],
+) -> None:
+    a, b = pair
+    assert np.all(np.abs(row_norms(multiply(a, b)) - 1) <= 8 * EPS)
+
+
+@CORE_SETTINGS
+@given(
+    batch_sizes().flatmap(
+        lambda n: st.tuples(
+            scaled_quaternions(size=n, min_exp=-200, max_exp=200), quaternions(size=n)
+        )
+    )
+)
+def test_norm_is_multiplicative(pair: tuple[FloatArray, FloatArray]) -> None:
+    a, b = pair
+    expected = norm(a) * norm(b)
+    assert np.all(np.abs(norm(multiply(a, b)) - expected) <= 8 * EPS * expected)
+
+
+# ---------------------------------------------------------------------------------------------
+# Conjugate and inverse
+
+
+@CORE_SETTINGS
+@given(any_magnitude_quaternions())
+def test_conjugate_keeps_w_negates_the_vector_part_and_is_an_involution(q: FloatArray) -> None:
+    q_bar = conjugate(q)
+    np.testing.assert_array_equal(q_bar[:, 0], q[:, 0])
+    np.testing.assert_array_equal(q_bar[:, 1:], -q[:, 1:])
+    np.testing.assert_array_equal(conjugate(q_bar), q)
+
+
+@CORE_SETTINGS
+@given(quaternions())
+def test_quaternion_times_its_conjugate_is_its_squared_norm(q: FloatArray) -> None:
+    squared = np.sum(q * q, axis=1)
+    expected = np.zeros_like(q)
+    expected[:, 0] = squared
+    tolerance = 4 * EPS * squared[:, np.newaxis]
+    assert np.all(np.abs(multiply(q, conjugate(q)) - expected) <= tolerance)
+    assert np.all(np.abs(multiply(conjugate(q), q) - expected) <= tolerance)
+
+
+@CORE_SETTINGS
+@given(batch_sizes().flatmap(lambda n: st.tuples(quaternions(size=n), quaternions(size=n))))
+def test_conjugate_of_a_product_is_the_reversed_product_of_conjugates(
+    pair: tuple[FloatArray, FloatArray],
+) -> None:
+    a, b = pair
+    left = conjugate(multiply(a, b))
+    right = multiply(conjugate(b), conjugate(a))
+    tolerance = 4 * EPS * (row_norms(a) * row_norms(b))[:, np.newaxis] + FLOOR
+    assert np.all(np.abs(left - right) <= tolerance)
+
+
+@CORE_SETTINGS
+@given(scaled_quaternions())
+def test_quaternion_times_its_inverse_is_one(q: FloatArray) -> None:
+    one = basis(UNIT_1, len(q))
+    q_inv = inverse(q)
+    assert np.all(np.isfinite(q_inv))
+    assert np.all(np.abs(multiply(q, q_inv) - one) <= 8 * EPS)
+    assert np.all(np.abs(multiply(q_inv, q) - one) <= 8 * EPS)
+
+
+@CORE_SETTINGS
+@given(unit_quaternions())
+def test_inverse_of_a_unit_quaternion_is_its_conjugate(q: FloatArray) -> None:
+    assert np.all(np.abs(inverse(q) - conjugate(q)) <= 4 * EPS)
+
+
+# ---------------------------------------------------------------------------------------------
+# Norm and normalize at every magnitude
+
+EXTREME_ROWS = (
+    [SMALLEST_SUBNORMAL, 0.0, 0.0, 0.0],
+    [SMALLEST_SUBNORMAL, SMALLEST_SUBNORMAL, SMALLEST_SUBNORMAL, SMALLEST_SUBNORMAL],
+    [3e-320, -1e-320, 5e-324, 0.0],
+    [1e-310, 3e-320, 0.0, -2e-315],
+    [MAX_FLOAT, 0.0, 0.0, 0.0],
+    [MAX_FLOAT, MAX_FLOAT, 0.0, 0.0],
+    [MAX_FLOAT / 2, -MAX_FLOAT / 2, 0.0, 0.0],
+    [MAX_FLOAT, SMALLEST_SUBNORMAL, 1.0, -1e-300],
+    [0.0, 0.0, 0.0, 0.0],
+)
+
+
+@CORE_SETTINGS
+@given(any_magnitude_quaternions())
+@example(np.array(EXTREME_ROWS))
+def test_norm_is_correct_to_a_few_ulps_at_every_magnitude(q: FloatArray) -> None:
+    got = norm(q)
+    assert got.shape == (len(q),)
+    for row, value in zip(q.tolist(), got.tolist(), strict=True):
+        exact = exact_norm(row)
+        if math.isinf(value):
+            # Only where the exact norm is within rounding of (or beyond) the float64 maximum.
+            assert exact >= Decimal(MAX_FLOAT) * (1 - Decimal(4 * EPS)), (row, exact)
+        else:
+            # Within a few ulps of the exact norm, including where it rounds to inf by a hair.
+            assert ulps_from(value, exact) <= 2, (row, value, exact)
+        if exact <= Decimal(MAX_FLOAT) * (1 - Decimal(4 * EPS)):
+            assert math.isfinite(value), (row, exact)
+        if exact >= Decimal(MAX_FLOAT) * (1 + Decimal(4 * EPS)):
+            assert math.isinf(value), (row, value)
+
+
+@CORE_SETTINGS
+@given(any_magnitude_floats(), st.integers(0, 3))
+def test_norm_of_a_scaled_basis_quaternion_is_the_absolute_scale_exactly(s: float, k: int) -> None:
+    q = np.zeros((1, 4))
+    q[0, k] = s
+    assert norm(q)[0] == abs(s)
+
+
+@CORE_SETTINGS
+@given(any_magnitude_quaternions(nonzero=True))
+@example(np.array(EXTREME_ROWS[:-1]))
+def test_normalize_gives_unit_norm_within_4_ulps(q: FloatArray) -> None:
+    unit = normalize(q)
+    assert np.all(np.isfinite(unit))
+    for row in unit.tolist():
+        assert abs(exact_norm(row) - 1) <= Decimal(4 * EPS / 2), row  # ulp below 1 is eps/2
+
+
+@CORE_SETTINGS
+@given(any_magnitude_quaternions(nonzero=True))
+@example(np.array(EXTREME_ROWS[:-1]))
+def test_normalize_keeps_the_direction_componentwise_to_a_few_ulps(q: FloatArray) -> None:
+    unit = normalize(q)
+    for row, got in zip(q.tolist(), unit.tolist(), strict=True):
+        length = exact_norm(row)
+        for component, value in zip(row, got, strict=True):
+            with localcontext() as ctx:
+                ctx.prec = 60
+                ctx.Emin, ctx.Emax = -999_999, 999_999
+                exact = Decimal(component) / length
+            # 4 ulps of the exact component, or 2 of the smallest subnormal where it underflows
+            ulp = max(math.ulp(float(exact)), SMALLEST_SUBNORMAL)
+            assert abs(Decimal(value) - exact) <= Decimal(4 * ulp), (row, got)
+
+
+@CORE_SETTINGS
+@given(any_magnitude_floats().filter(lambda s: s != 0.0), st.integers(0, 3))
+def test_normalize_of_a_scaled_basis_quaternion_is_the_signed_basis_quaternion(
+    s: float, k: int
+) -> None:
+    q = np.zeros((1, 4))
+    q[0, k] = s
+    np.testing.assert_array_equal(normalize(q), math.copysign(1.0, s) * basis(k))
+
+
+# ---------------------------------------------------------------------------------------------
+# compose
+
+
+@CORE_SETTINGS
+@given(st.integers(1, 33).flatmap(lambda n: unit_quaternions(size=n)))
+@example(np.array([[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 1.0, 0.0]]))  # j·i = -k, not i·j = k
+def test_compose_equals_the_right_to_left_product(q: FloatArray) -> None:
+    expected = q[:1]
+    for later in q[1:]:
+        expected = lecture_product(later[np.newaxis], expected)
+    got = compose(q)
+    assert got.shape == (4,)
+    assert np.all(np.abs(got - expected[0]) <= 4 * len(q) * EPS)
+
+
+@CORE_SETTINGS
+@given(quaternions(size=1))
+def test_compose_of_a_single_quaternion_is_that_quaternion(q: FloatArray) -> None:
+    np.testing.assert_array_equal(compose(q), q[0])
+
+
+@pytest.mark.parametrize("n", [2, 3, 4, 5, 8, 15, 16, 17, 1000, 1001])
+def test_compose_of_odd_and_even_lengths_equals_the_right_to_left_product(n: int) -> None:
+    rng = np.random.default_rng(n)
+    q = rng.normal(size=(n, 4))
+    q /= row_norms(q)[:, np.newaxis]
+    expected = q[:1]
+    for later in q[1:]:
+        expected = lecture_product(later[np.newaxis], expected)
+    assert np.max(np.abs(compose(q) - expected[0])) <= 4 * n * EPS
+
+
+# ---------------------------------------------------------------------------------------------
+# Component orders
+
+
+@CORE_SETTINGS
+@given(any_magnitude_quaternions(min_size=0), st.sampled_from(ORDERS))
+def test_from_order_and_to_order_round_trip_exactly(q: FloatArray, order: Order) -> None:
+    np.testing.assert_array_equal(to_order(from_order(q, order), order), q)
+    np.testing.assert_array_equal(from_order(to_order(q, order), order), q)
+
+
+@CORE_SETTINGS
+@given(any_magnitude_quaternions(min_size=0))
+def test_xyzw_order_has_the_scalar_last(q_xyzw: FloatArray) -> None:
+    q = from_order(q_xyzw, "xyzw")
+    np.testing.assert_array_equal(q[:, 0], q_xyzw[:, 3])
+    np.testing.assert_array_equal(q[:, 1:], q_xyzw[:, :3])
+    np.testing.assert_array_equal(from_order(q_xyzw, "wxyz"), q_xyzw)
+
+
+# ---------------------------------------------------------------------------------------------
+# Broadcasting of the leading axis
+
+
+@CORE_SETTINGS
+@given(quaternions(size=1), quaternions())
+def test_product_broadcasts_one_against_many_and_many_against_one(
+    one: FloatArray, many: FloatArray
+) -> None:
+    repeated = np.repeat(one, len(many), axis=0)
+    np.testing.assert_array_equal(multiply(one, many), multiply(repeated, many))
+    np.testing.assert_array_equal(multiply(many, one), multiply(many, repeated))
+
+
+@CORE_SETTINGS
+@given(quaternions(size=1))
+def test_product_with_an_empty_batch_is_empty(one: FloatArray) -> None:
+    empty = np.zeros((0, 4))
+    assert multiply(empty, one).shape == (0, 4)
+    assert multiply(one, empty).shape == (0, 4)
+    assert add(empty, one).shape == (0, 4)
+
+
+@CORE_SETTINGS
+@given(quaternions(size=1), quaternions())
+def test_sum_is_componentwise_and_broadcasts(one: FloatArray, many: FloatArray) -> None:
+    total = add(one, many)
+    for column in range(4):
+        np.testing.assert_array_equal(total[:, column], one[0, column] + many[:, column])
+    np.testing.assert_array_equal(add(many, one), total)
