@@ -21,7 +21,7 @@ CORE_PACKAGE = ["service", "core"]
 MODULES = sorted(CORE_DIR.glob("*.py"))
 
 #: Top-level packages the core may import.
-ALLOWED_IMPORT_ROOTS = frozenset({"typing", "numpy", "service"})
+ALLOWED_IMPORT_ROOTS = frozenset({"typing", "collections", "numpy", "service"})
 #: Packages below ``service`` the core may import: only itself.
 ALLOWED_SERVICE_PREFIX = "service.core"
 #: Named explicitly, so that a change of the allow-list cannot quietly admit them.
@@ -31,6 +31,8 @@ FORBIDDEN_IMPORT_ROOTS = frozenset({"fastapi", "starlette", "pydantic", "pydanti
 #: core may contain a for, while, async for or comprehension.
 ALLOWED_LOOPS: dict[tuple[str, str], Counter[str]] = {
     ("quaternion.py", "compose"): Counter({"While": 1}),
+    # over blocks of BLOCK items, never over items (see its docstring)
+    ("quaternion.py", "blockwise"): Counter({"For": 1, "comprehension": 4}),
 }
 LOOP_NODES = (ast.For, ast.AsyncFor, ast.While, ast.comprehension)
 #: NumPy helpers that are Python loops per item in disguise.

@@ -4,6 +4,7 @@ Quaternions are arrays of shape (N, 4) in ``[w, x, y, z]`` order. Binary operati
 their leading axis (N with N, 1 with N, N with 1).
 """
 
+from collections.abc import Callable
 from typing import Literal
 
 import numpy as np
@@ -27,25 +28,65 @@ def to_order(q: FloatArray, order: Order) -> FloatArray:
     return q if order == "wxyz" else q[:, _WXYZ_TO_XYZW]
 
 
+# Items per block in ``blockwise``: small enough that a block's temporaries stay in the CPU's
+# cache between NumPy steps, large enough that the per-step call overhead vanishes.
+BLOCK = 8192
+
+
+def blockwise(kernel: Callable[..., FloatArray], *arrays: FloatArray) -> FloatArray:
+    """``kernel(*arrays)``, computed BLOCK items at a time into one result.
+
+    The kernels are sequences of whole-array NumPy steps; on a large batch each step would
+    stream every temporary through main memory. Block by block, they stay in cache, which
+    makes the kernels several times faster. Arrays of length 1 broadcast: each block gets
+    them whole. The loop is over blocks, never over items.
+    """
+    n = max(len(a) for a in arrays) if all(len(a) for a in arrays) else 0
+    if n <= BLOCK:
+        return kernel(*arrays)
+    first = kernel(*(a[:1] for a in arrays))
+    out = np.empty((n, *first.shape[1:]))
+    for start in range(0, n, BLOCK):
+        block = slice(start, start + BLOCK)
+        out[block] = kernel(*(a if len(a) == 1 else a[block] for a in arrays))
+    return out
+
+
+def components(a: FloatArray) -> FloatArray:
+    """The (k, N) transpose of an (N, k) array, contiguous: each component one row.
+
+    The kernels here compute on whole components, so every NumPy operation streams through
+    contiguous memory rather than a strided column; that is most of their speed.
+    """
+    return np.ascontiguousarray(a.T)
+
+
+def items(columns: FloatArray) -> FloatArray:
+    """The contiguous (N, k) array of (k, N) components: the inverse of ``components``."""
+    return np.ascontiguousarray(columns.T)
+
+
 def multiply(a: FloatArray, b: FloatArray) -> FloatArray:
     """Hamilton product a·b of (N, 4) quaternions (broadcasting the leading axis).
 
     (w1, v1)·(w2, v2) = (w1 w2 − v1·v2, w1 v2 + w2 v1 + v1 × v2). Not commutative: i·j = k,
     j·i = −k. Defined for any quaternions, not only unit ones.
     """
-    w1, x1, y1, z1 = a[:, 0], a[:, 1], a[:, 2], a[:, 3]
-    w2, x2, y2, z2 = b[:, 0], b[:, 1], b[:, 2], b[:, 3]
+    return blockwise(_multiply, a, b)
+
+
+def _multiply(a: FloatArray, b: FloatArray) -> FloatArray:
+    w1, x1, y1, z1 = components(a)
+    w2, x2, y2, z2 = components(b)
+    n = 0 if 0 in (len(a), len(b)) else max(len(a), len(b))
+    out = np.empty((4, n))
     # Products of huge finite inputs may overflow; callers check the result for finiteness.
     with np.errstate(over="ignore", invalid="ignore"):
-        return np.stack(
-            [
-                w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
-                w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
-                w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
-                w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
-            ],
-            axis=1,
-        )
+        out[0] = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
+        out[1] = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
+        out[2] = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
+        out[3] = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
+    return items(out)
 
 
 def conjugate(q: FloatArray) -> FloatArray:
@@ -53,6 +94,12 @@ def conjugate(q: FloatArray) -> FloatArray:
     out = -q
     out[:, 0] = q[:, 0]
     return out
+
+
+# Where every sum of squares of a block lies in this range, no square has overflowed or lost
+# precision to underflow, and the plain formulas are as exact as the scaled ones (and faster):
+# the common case. A block with anything outside takes the scaled path.
+_SAFE_SQUARES = (1e-290, 1e290)
 
 
 def _scaled(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.int64]]:
@@ -68,6 +115,14 @@ def norm(q: FloatArray) -> FloatArray:
     Correct to a few ulps for every finite magnitude, subnormal to near the float64 maximum;
     a norm above the float64 maximum is ``inf``.
     """
+    return blockwise(_norm, q)
+
+
+def _norm(q: FloatArray) -> FloatArray:
+    squares = np.einsum("ij,ij->i", q, q)
+    if np.all((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])):
+        plain: FloatArray = np.sqrt(squares)
+        return plain
     r, exponent = _scaled(q)
     with np.errstate(over="ignore"):
         result: FloatArray = np.ldexp(np.sqrt(np.einsum("ij,ij->i", r, r)), exponent)
@@ -79,6 +134,14 @@ def normalize(q: FloatArray) -> FloatArray:
 
     A zero row gives NaN: callers reject zero quaternions first.
     """
+    return blockwise(_normalize, q)
+
+
+def _normalize(q: FloatArray) -> FloatArray:
+    squares = np.einsum("ij,ij->i", q, q)
+    if np.all((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])):
+        unit: FloatArray = q / np.sqrt(squares)[:, np.newaxis]
+        return unit
     r, _ = _scaled(q)
     with np.errstate(invalid="ignore"):
         result: FloatArray = r / np.sqrt(np.einsum("ij,ij->i", r, r))[:, np.newaxis]

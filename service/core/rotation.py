@@ -8,7 +8,7 @@ arrays; q and −q are the same rotation.
 import numpy as np
 import numpy.typing as npt
 
-from service.core.quaternion import FloatArray, norm, normalize
+from service.core.quaternion import FloatArray, blockwise, components, items, norm, normalize
 
 # A matrix whose smallest singular value is below this fraction of its largest has no
 # well-defined nearest rotation in float64: it is treated as singular.
@@ -17,35 +17,45 @@ SINGULAR_RATIO = 1e-12
 
 def to_matrix(q: FloatArray) -> FloatArray:
     """The (N, 3, 3) rotation matrices R_q of unit quaternions q, p' = R p (the lecture's)."""
-    w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
+    return blockwise(lambda block: items(_matrix_components(block)), q).reshape(-1, 3, 3)
+
+
+def _matrix_components(q: FloatArray) -> FloatArray:
+    """R_q as (9, N) components, row-major: R[0, 0], R[0, 1], ..., R[2, 2]."""
+    w, x, y, z = components(q)
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
-    xy, xz, yz = x * y, x * z, y * z
-    wx, wy, wz = w * x, w * y, w * z
     # The lecture's first, homogeneous form (w² + x² − y² − z², 2(xy − wz), ...), divided by
     # ‖q‖²: a unit quaternion rounded to float64 is off unit by an ulp or so, and dividing
     # takes that out, so a quarter turn gives exact 0s and 1s rather than 1 ± 2e-16.
-    n2 = (ww + xx) + (yy + zz)
-    m = np.empty((len(q), 3, 3))
-    m[:, 0, 0] = (ww + xx) - (yy + zz)
-    m[:, 0, 1] = 2 * (xy - wz)
-    m[:, 0, 2] = 2 * (xz + wy)
-    m[:, 1, 0] = 2 * (xy + wz)
-    m[:, 1, 1] = (ww + yy) - (xx + zz)
-    m[:, 1, 2] = 2 * (yz - wx)
-    m[:, 2, 0] = 2 * (xz - wy)
-    m[:, 2, 1] = 2 * (yz + wx)
-    m[:, 2, 2] = (ww + zz) - (xx + yy)
-    m /= n2[:, np.newaxis, np.newaxis]
+    w2_x2, y2_z2 = ww + xx, yy + zz
+    inverse = 1 / (w2_x2 + y2_z2)
+    twice = 2 * inverse
+    xy, xz, yz = x * y, x * z, y * z
+    wx, wy, wz = w * x, w * y, w * z
+    m = np.empty((9, len(w)))
+    m[0] = (w2_x2 - y2_z2) * inverse
+    m[1] = (xy - wz) * twice
+    m[2] = (xz + wy) * twice
+    m[3] = (xy + wz) * twice
+    m[4] = ((ww + yy) - (xx + zz)) * inverse
+    m[5] = (yz - wx) * twice
+    m[6] = (xz - wy) * twice
+    m[7] = (yz + wx) * twice
+    m[8] = ((ww + zz) - (xx + yy)) * inverse
     return m
 
 
 def canonical(q: FloatArray) -> FloatArray:
     """Choose the sign of each (N, 4) quaternion so that w > 0, or, where w = 0, the first
     non-zero of x, y, z is positive. q and −q are the same rotation; this picks one."""
-    nonzero = q != 0
-    first = np.argmax(nonzero, axis=1)  # index of the first non-zero component
-    sign = np.where(np.take_along_axis(q, first[:, np.newaxis], axis=1) < 0, -1.0, 1.0)
-    return q * sign
+    sign = np.where(q[:, 0] < 0, -1.0, 1.0)
+    half_turns = np.flatnonzero(q[:, 0] == 0)
+    if half_turns.size:  # rare: decided on their rows alone
+        rows = q[half_turns]
+        first = np.argmax(rows != 0, axis=1)
+        sign[half_turns] = np.where(rows[np.arange(len(rows)), first] < 0, -1.0, 1.0)
+    result: FloatArray = q * sign[:, np.newaxis]
+    return result
 
 
 def from_matrix(m: FloatArray) -> FloatArray:
@@ -56,52 +66,53 @@ def from_matrix(m: FloatArray) -> FloatArray:
     number. This is exact to rounding everywhere, at and near 180° included, where the
     trace-only formula loses all precision.
     """
-    n = len(m)
-    trace = m[:, 0, 0] + m[:, 1, 1] + m[:, 2, 2]
-    # Pivot 0 is w (from the trace), pivots 1-3 are x, y, z (from the diagonal).
-    pivots = np.empty((n, 4))
-    pivots[:, 0] = trace
-    pivots[:, 1:] = np.diagonal(m, axis1=1, axis2=2)
-    choice = np.argmax(pivots, axis=1)
+    return canonical(blockwise(_from_matrix, m.reshape(-1, 9)))
 
-    # Each row of `candidates` is proportional to the quaternion, with the chosen component
-    # equal to 1 + 2·pivot − trace (= 4·component², always ≥ 1).
-    candidates = np.empty((n, 4, 4))
-    r = m
-    skew_x, skew_y, skew_z = (
-        r[:, 2, 1] - r[:, 1, 2],
-        r[:, 0, 2] - r[:, 2, 0],
-        r[:, 1, 0] - r[:, 0, 1],
-    )
-    sym_xy, sym_xz, sym_yz = (
-        r[:, 0, 1] + r[:, 1, 0],
-        r[:, 0, 2] + r[:, 2, 0],
-        r[:, 1, 2] + r[:, 2, 1],
-    )
-    candidates[:, 0] = np.stack([1 + trace, skew_x, skew_y, skew_z], axis=1)
-    candidates[:, 1] = np.stack([skew_x, 1 + 2 * r[:, 0, 0] - trace, sym_xy, sym_xz], axis=1)
-    candidates[:, 2] = np.stack([skew_y, sym_xy, 1 + 2 * r[:, 1, 1] - trace, sym_yz], axis=1)
-    candidates[:, 3] = np.stack([skew_z, sym_xz, sym_yz, 1 + 2 * r[:, 2, 2] - trace], axis=1)
-    q = candidates[np.arange(n), choice]
-    return canonical(normalize(q))
+
+def _from_matrix(m: FloatArray) -> FloatArray:
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = components(m)
+    trace = r00 + r11 + r22
+    # Pivot 0 is w (from the trace), pivots 1-3 are x, y, z (from the diagonal).
+    choice = np.argmax(np.stack([trace, r00, r11, r22]), axis=0)
+    skew_x, skew_y, skew_z = r21 - r12, r02 - r20, r10 - r01
+    sym_xy, sym_xz, sym_yz = r01 + r10, r02 + r20, r12 + r21
+    # Candidate k is proportional to the quaternion, its pivot component equal to
+    # 1 + 2·pivot − trace (= 4·component², at least 1 for the chosen, largest pivot).
+    w = np.choose(choice, (1 + trace, skew_x, skew_y, skew_z))
+    x = np.choose(choice, (skew_x, 1 + 2 * r00 - trace, sym_xy, sym_xz))
+    y = np.choose(choice, (skew_y, sym_xy, 1 + 2 * r11 - trace, sym_yz))
+    z = np.choose(choice, (skew_z, sym_xz, sym_yz, 1 + 2 * r22 - trace))
+    # The chosen pivot is at least 1 and no entry exceeds 4 in size: plain normalizing
+    # neither overflows nor underflows.
+    scale = 1 / np.sqrt(w * w + x * x + y * y + z * z)
+    return items(np.stack([w * scale, x * scale, y * scale, z * scale]))
 
 
 def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
     """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis.
 
-    One quaternion and many points goes through its matrix (one BLAS product); pairs use
-    p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded.
+    One quaternion and many points goes through its matrix (one product for all points);
+    pairs use p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded.
     """
-    # Points near the float64 maximum may rotate out of range: that result is inf, which
-    # callers check for, rather than a warning.
+    if len(q) == 1:
+        # Points near the float64 maximum may rotate out of range: that result is inf,
+        # which callers check for, rather than a warning.
+        with np.errstate(over="ignore", invalid="ignore"):
+            rotated: FloatArray = np.einsum("nj,ij->ni", points, to_matrix(q)[0], optimize=True)
+        return rotated
+    return blockwise(_rotate_pairs, q, points)
+
+
+def _rotate_pairs(q: FloatArray, points: FloatArray) -> FloatArray:
+    w, vx, vy, vz = components(q)
+    px, py, pz = components(points)
+    out = np.empty((3, max(len(q), len(points)) if len(points) else 0))
     with np.errstate(over="ignore", invalid="ignore"):
-        if len(q) == 1:
-            rotated: FloatArray = points @ to_matrix(q)[0].T
-            return rotated
-        w = q[:, :1]
-        v = q[:, 1:]
-        t = 2 * np.cross(v, points)
-        return points + w * t + np.cross(v, t)
+        tx, ty, tz = 2 * (vy * pz - vz * py), 2 * (vz * px - vx * pz), 2 * (vx * py - vy * px)
+        out[0] = px + w * tx + (vy * tz - vz * ty)
+        out[1] = py + w * ty + (vz * tx - vx * tz)
+        out[2] = pz + w * tz + (vx * ty - vy * tx)
+    return items(out)
 
 
 def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatArray:
@@ -140,9 +151,24 @@ def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:
 def orthonormality_error(m: FloatArray) -> npt.NDArray[np.float64]:
     """max |RᵀR − I| over the entries of each (N, 3, 3) matrix, shape (N,); inf (or NaN)
     for a matrix so large that RᵀR overflows, which no tolerance accepts."""
+    return blockwise(_orthonormality_error, m.reshape(-1, 9))
+
+
+def _orthonormality_error(m: FloatArray) -> npt.NDArray[np.float64]:
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = components(m)
     with np.errstate(over="ignore", invalid="ignore"):
-        gram = np.matmul(np.swapaxes(m, 1, 2), m)
-        error: npt.NDArray[np.float64] = np.max(np.abs(gram - np.eye(3)), axis=(1, 2))
+        # (RᵀR)[i, j] is the dot product of columns i and j of R.
+        deviations = np.stack(
+            [
+                r00 * r00 + r10 * r10 + r20 * r20 - 1,
+                r01 * r01 + r11 * r11 + r21 * r21 - 1,
+                r02 * r02 + r12 * r12 + r22 * r22 - 1,
+                r00 * r01 + r10 * r11 + r20 * r21,
+                r00 * r02 + r10 * r12 + r20 * r22,
+                r01 * r02 + r11 * r12 + r21 * r22,
+            ]
+        )
+        error: npt.NDArray[np.float64] = np.max(np.abs(deviations), axis=0)
     return error
 
 
@@ -150,11 +176,16 @@ def determinant(m: FloatArray) -> npt.NDArray[np.float64]:
     """Determinants of (N, 3, 3) matrices, shape (N,), by the rule of Sarrus (exact sign for
     the well-conditioned matrices this service sees, and no LU pivoting per item). May be
     inf or NaN for entries so large that their products overflow."""
+    return blockwise(_determinant, m.reshape(-1, 9))
+
+
+def _determinant(m: FloatArray) -> npt.NDArray[np.float64]:
+    r00, r01, r02, r10, r11, r12, r20, r21, r22 = components(m)
     with np.errstate(over="ignore", invalid="ignore"):
         det: npt.NDArray[np.float64] = (
-            m[:, 0, 0] * (m[:, 1, 1] * m[:, 2, 2] - m[:, 1, 2] * m[:, 2, 1])
-            - m[:, 0, 1] * (m[:, 1, 0] * m[:, 2, 2] - m[:, 1, 2] * m[:, 2, 0])
-            + m[:, 0, 2] * (m[:, 1, 0] * m[:, 2, 1] - m[:, 1, 1] * m[:, 2, 0])
+            r00 * (r11 * r22 - r12 * r21)
+            - r01 * (r10 * r22 - r12 * r20)
+            + r02 * (r10 * r21 - r11 * r20)
         )
     return det
 
