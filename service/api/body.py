@@ -18,8 +18,8 @@ from fastapi import Request
 from pydantic import BaseModel
 from starlette.requests import ClientDisconnect
 
-from service.api import json_body, npy
-from service.api.dependencies import get_settings
+from service.api import json_body, npy, offload
+from service.api.dependencies import settings_of
 from service.api.media import JSON, NPY, request_media_type
 from service.api.problems import (
     CLIENT_DISCONNECTED,
@@ -29,7 +29,6 @@ from service.api.problems import (
     ErrorItem,
     ProblemError,
 )
-from service.api.schemas import Batch
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
@@ -42,21 +41,30 @@ def _too_large(limit: int) -> ProblemError:
     return ProblemError(TOO_LARGE, f"The request body is larger than the limit of {limit} bytes.")
 
 
-async def read_body(request: Request, limit: int, timeout: float) -> bytes:
+async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
     """The whole body, refusing one over ``limit`` bytes without buffering it, or one that
-    takes over ``timeout`` seconds to arrive (a stalled client holds nothing for longer)."""
+    takes over ``timeout`` seconds to arrive (a stalled client holds nothing for longer).
+
+    With a Content-Length the body is read straight into a buffer of that size: a large body
+    is held once, not once in chunks and again joined.
+    """
     declared = request.headers.get("content-length")
-    if declared is not None and declared.isdigit() and int(declared) > limit:
+    expected = int(declared) if declared is not None and declared.isdigit() else None
+    if expected is not None and expected > limit:
         raise _too_large(limit)
-    chunks: list[bytes] = []
+    body = bytearray(expected or 0)
     size = 0
     try:
         async with asyncio.timeout(timeout):
             async for chunk in request.stream():
-                size += len(chunk)
-                if size > limit:
+                end = size + len(chunk)
+                if end > limit:
                     raise _too_large(limit)
-                chunks.append(chunk)
+                if expected is not None and end <= expected:
+                    body[size:end] = chunk
+                else:  # no Content-Length (chunked): grow as it comes
+                    body[size:] = chunk
+                size = end
     except TimeoutError:
         raise ProblemError(
             REQUEST_TIMEOUT, f"The request body did not arrive within {timeout:g} seconds."
@@ -66,7 +74,8 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytes:
         raise ProblemError(
             CLIENT_DISCONNECTED, f"The client disconnected after {size} bytes of its body."
         ) from None
-    return b"".join(chunks)
+    del body[size:]  # the server refuses more than Content-Length; this trims nothing else
+    return body
 
 
 def _no_query_parameters(request: Request) -> None:
@@ -83,12 +92,6 @@ def _no_query_parameters(request: Request) -> None:
         )
 
 
-def _item_count(decoded: BaseModel) -> int:
-    """Items in a request, for the metrics: its longest batch field."""
-    lengths = [len(v) for v in vars(decoded).values() if isinstance(v, Batch | list)]
-    return max(lengths, default=1)
-
-
 def request_body(
     model: type[ModelT], npy_layout: "npy.Layout[ModelT] | None" = None
 ) -> Callable[..., Coroutine[Any, Any, ModelT]]:
@@ -100,16 +103,21 @@ def request_body(
     media_types = (JSON, NPY) if npy_layout else (JSON,)
 
     async def dependency(request: Request) -> ModelT:
-        settings = get_settings(request)
+        settings = settings_of(request)
         media_type = request_media_type(request, media_types)
         body = await read_body(request, settings.max_body_bytes, settings.body_timeout)
+        inline = len(body) <= offload.INLINE_BODY_BYTES
         if media_type == NPY and npy_layout is not None:
-            array = npy.decode(body, npy_layout.item_shapes, settings.max_items)
+            array = await offload.run(
+                npy.decode, body, npy_layout.item_shapes, settings.max_items, inline=inline
+            )
             decoded = npy_layout.build(array, npy.Query(request.query_params))
         else:
             _no_query_parameters(request)
-            decoded = json_body.decode(model, body, settings.max_items)
-        request.state.items = _item_count(decoded)
+            decoded = await offload.run(
+                json_body.decode, model, body, settings.max_items, inline=inline
+            )
+        request.state.items = offload.item_count(decoded)
         return decoded
 
     setattr(dependency, REQUEST_MODEL_ATTRIBUTE, model)

@@ -58,7 +58,7 @@ _decoder = json.JSONDecoder(
 )
 
 
-def parse_json(body: bytes) -> Any:
+def parse_json(body: bytes | bytearray) -> Any:
     """Decode a UTF-8 JSON document strictly, or raise a 400 problem saying where it is wrong."""
     try:
         text = body.decode("utf-8")
@@ -157,7 +157,7 @@ def _too_many_items(key: str, count: int, limit: int) -> ProblemError:
     )
 
 
-def decode(model: type[ModelT], body: bytes, max_items: int) -> ModelT:
+def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> ModelT:
     """The body as an instance of ``model``, or a 400, 413 or 422 problem."""
     if len(body) >= FAST_PATH_MIN_BYTES:
         decoded = _decode_fast(model, body, max_items)
@@ -183,7 +183,7 @@ def _skeleton(shape: tuple[int, ...]) -> bytes:
     return b"[" + (inner + b",") * (shape[0] - 1) + inner + b"]"
 
 
-def _decode_fast(model: type[ModelT], body: bytes, max_items: int) -> ModelT | None:
+def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -> ModelT | None:
     """``model`` decoded with simdjson, or None to let the strict path decide.
 
     Accepts only a valid object with unique, known keys whose batch fields are regular arrays
@@ -238,7 +238,7 @@ def _decode_fast(model: type[ModelT], body: bytes, max_items: int) -> ModelT | N
     return instance.model_copy(update=arrays)
 
 
-def _has_integer_minus_zero(body: bytes) -> bool:
+def _has_integer_minus_zero(body: bytes | bytearray) -> bool:
     return any(b"-0" + end in body for end in (b",", b"]", b" ", b"\n", b"\r", b"\t", b"}"))
 
 

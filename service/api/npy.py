@@ -37,13 +37,16 @@ def _shape_text(shapes: tuple[tuple[int, ...], ...]) -> str:
     return " or ".join(str((-1, *shape)).replace("-1", "N") for shape in shapes)
 
 
-def decode(body: bytes, item_shapes: tuple[tuple[int, ...], ...], max_items: int) -> FloatArray:
+def decode(
+    body: bytes | bytearray, item_shapes: tuple[tuple[int, ...], ...], max_items: int
+) -> FloatArray:
     """The array of a .npy body as C-ordered native float64 of shape (N, *one of item_shapes).
 
     400 for a body that is not a .npy file, 422 for a dtype, shape or value the route does not
     take (non-finite numbers are named by index), 413 for more than ``max_items`` rows.
     """
-    stream = io.BytesIO(body)
+    # Only the header goes through a stream (a stream of the whole body would copy it).
+    stream = io.BytesIO(body[: _MAX_HEADER_BYTES + 16])
     try:
         version = np.lib.format.read_magic(stream)
         if version == (1, 0):
@@ -112,11 +115,18 @@ def _require_finite(values: FloatArray) -> None:
         )
 
 
-def encode(array: FloatArray) -> bytes:
-    """A .npy file of ``array`` as C-ordered little-endian float64."""
-    stream = io.BytesIO()
-    np.lib.format.write_array(stream, np.ascontiguousarray(array, dtype="<f8"), allow_pickle=False)
-    return stream.getvalue()
+def encode(array: FloatArray) -> memoryview:
+    """A .npy file of ``array`` as C-ordered little-endian float64, written in one buffer
+    (the array is copied once, into place after the header)."""
+    header = io.BytesIO()
+    np.lib.format.write_array_header_1_0(
+        header, {"descr": "<f8", "fortran_order": False, "shape": array.shape}
+    )
+    start = header.tell()
+    out = bytearray(start + array.size * 8)
+    out[:start] = header.getvalue()
+    np.frombuffer(out, dtype="<f8", offset=start).reshape(array.shape)[...] = array
+    return memoryview(out)
 
 
 _NUMBER = re.compile(r"-?(?:0|[1-9]\d*)(?:\.\d+)?(?:[eE][+-]?\d+)?")

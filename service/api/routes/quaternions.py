@@ -9,6 +9,7 @@ from service.api.body import request_body
 from service.api.checks import broadcast, finite, nonzero_quaternions
 from service.api.docs import operation
 from service.api.npy import Layout, Query
+from service.api.offload import offloaded
 from service.api.replies import JsonOrNpyReply, JsonReply
 from service.api.schemas import (
     Batch,
@@ -80,6 +81,7 @@ ONE_OR_MANY = (
         response_example={"product": [0.0, 0.0, 0.0, 1.0]},
     ),
 )
+@offloaded
 def multiply(reply: JsonOrNpyReply, body: Pair) -> Response:
     broadcast(body.a, body.b)
     a, b = from_order(body.a.values, body.order), from_order(body.b.values, body.order)
@@ -97,6 +99,7 @@ def multiply(reply: JsonOrNpyReply, body: Pair) -> Response:
         response_example={"sum": [[1.5, 2.0, 3.0, 4.0], [1.0, 2.0, 3.0, 0.0]]},
     ),
 )
+@offloaded
 def add(reply: JsonReply, body: JsonPair) -> Response:
     broadcast(body.a, body.b)
     total = finite(quaternion.add(body.a.values, body.b.values), "sum", body.a, body.b)
@@ -113,6 +116,7 @@ def add(reply: JsonReply, body: JsonPair) -> Response:
         response_example={"conjugate": [1.0, -2.0, -3.0, -4.0]},
     ),
 )
+@offloaded
 def conjugate(reply: JsonReply, body: One) -> Response:
     q = from_order(body.quaternion.values, body.order)
     result = to_order(quaternion.conjugate(q), body.order)
@@ -130,6 +134,7 @@ def conjugate(reply: JsonReply, body: One) -> Response:
         response_example={"norm": [5.477225575051661, 5.0]},
     ),
 )
+@offloaded
 def norm(reply: JsonReply, body: One) -> Response:
     norms = finite(quaternion.norm(body.quaternion.values), "norm", body.quaternion)
     return reply(body.quaternion.single, norm=norms)
@@ -146,6 +151,7 @@ def norm(reply: JsonReply, body: One) -> Response:
         response_example={"inverse": [0.0, 0.0, -0.5, 0.0]},
     ),
 )
+@offloaded
 def inverse(reply: JsonReply, body: One) -> Response:
     q = nonzero_quaternions(body.quaternion, body.order)
     result = finite(quaternion.inverse(q), "inverse", body.quaternion)
@@ -163,6 +169,7 @@ def inverse(reply: JsonReply, body: One) -> Response:
         response_example={"quaternion": [0.0, 0.6, 0.0, 0.8]},
     ),
 )
+@offloaded
 def normalize(reply: JsonReply, body: One) -> Response:
     q = nonzero_quaternions(body.quaternion, body.order)
     result = to_order(quaternion.normalize(q), body.order)

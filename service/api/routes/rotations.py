@@ -21,6 +21,7 @@ from service.api.checks import (
 from service.api.dependencies import SettingsDep
 from service.api.docs import operation
 from service.api.npy import Layout, Query
+from service.api.offload import offloaded
 from service.api.replies import JsonOrNpyReply, JsonReply
 from service.api.schemas import (
     AxisAngleResponse,
@@ -122,6 +123,7 @@ ROTATE_NPY = Layout(
         response_example={"quaternion": [0.5, 0.5, 0.5, 0.5]},
     ),
 )
+@offloaded
 def compose(
     reply: JsonReply,
     body: Annotated[ComposeRequest, Depends(request_body(ComposeRequest))],
@@ -146,6 +148,7 @@ def compose(
         response_example={"matrix": [[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]},
     ),
 )
+@offloaded
 def to_matrix(
     reply: JsonOrNpyReply,
     body: Annotated[UnitQuaternionInput, Depends(request_body(UnitQuaternionInput, TO_MATRIX_NPY))],
@@ -171,6 +174,7 @@ def to_matrix(
         response_example={"quaternion": [0.7071067811865475, 0.0, 0.0, 0.7071067811865475]},
     ),
 )
+@offloaded
 def from_matrix(
     reply: JsonOrNpyReply,
     body: Annotated[FromMatrixRequest, Depends(request_body(FromMatrixRequest, FROM_MATRIX_NPY))],
@@ -194,6 +198,7 @@ def from_matrix(
         response_example={"points": [[0.0, 1.0, 0.0], [-2.0, 0.0, 0.0]]},
     ),
 )
+@offloaded
 def rotate(
     reply: JsonOrNpyReply,
     body: Annotated[RotateRequest, Depends(request_body(RotateRequest, ROTATE_NPY))],
@@ -219,6 +224,7 @@ def rotate(
         response_example={"quaternion": [C, 0.0, 0.0, 0.7071067811865475]},
     ),
 )
+@offloaded
 def from_axis_angle(
     reply: JsonReply,
     body: Annotated[FromAxisAngleRequest, Depends(request_body(FromAxisAngleRequest))],
@@ -241,6 +247,7 @@ def from_axis_angle(
         response_example={"axis": [-0.0, -0.0, -1.0], "angle": 1.5707963267948966},
     ),
 )
+@offloaded
 def to_axis_angle(
     reply: JsonReply,
     body: Annotated[UnitQuaternionInput, Depends(request_body(UnitQuaternionInput))],
