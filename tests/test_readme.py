@@ -34,3 +34,18 @@ def test_readme_example_gives_the_output_shown(
         example["path"], content=example["body"], headers={"content-type": "application/json"}
     )
     assert response.json() == json.loads(example["output"])
+
+
+def test_readme_errors_table_is_built_from_the_catalogue() -> None:
+    from scripts.errors_table import table
+
+    assert table() in README.read_text()
+
+
+PYTHON_BLOCK = re.compile(r"```python\n(?P<code>.*?)```", re.DOTALL)
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("code", [m["code"] for m in PYTHON_BLOCK.finditer(README.read_text())])
+def test_readme_python_example_runs_against_the_server(base_url: str, code: str) -> None:
+    exec(compile(code.replace("http://127.0.0.1:8000", base_url), "README.md", "exec"), {})

@@ -1,0 +1,43 @@
+"""Print the README's table of bad requests, built from the catalogue the tests send.
+
+tests/test_api_errors.py holds one row per kind of bad request with the exact status and
+errors it must get; the README shows the same rows (a test checks they agree). Run it after
+changing the catalogue and paste the output between the README's markers.
+"""
+
+from tests.test_api_errors import CATALOGUE
+
+BEGIN = "<!-- errors table: python -m scripts.errors_table -->"
+END = "<!-- end of errors table -->"
+
+
+def table() -> str:
+    lines = ["| bad request | status | pointer and message (or detail) |", "|---|---|---|"]
+    for bad in sorted(CATALOGUE, key=lambda bad: bad.status):
+        if bad.errors:
+            what = "; ".join(
+                f"`{pointer or '(body)'}` {message}" for pointer, message in bad.errors
+            )
+        else:
+            what = f"detail: …{bad.detail}…" if bad.detail else "(detail names the problem)"
+        escaped = what.replace("|", "\\|")  # a literal | inside a Markdown table cell
+        lines.append(f"| {bad.name} | {bad.status} | {escaped} |")
+    lines += [f"| {name} | {status} | {what} |" for name, status, what in ELSEWHERE]
+    return "\n".join([BEGIN, *lines, END])
+
+
+# Rows whose tests need a server with other settings, or a large body (same file).
+ELSEWHERE = [
+    ("a body over VERSOR_MAX_BODY_BYTES", 413, "detail: the limit, in bytes; refused unread"),
+    ("a field over VERSOR_MAX_ITEMS items", 413, "`/points` 11 items, limit 10"),
+    ("100 000 bad items", 422, "the first 50 errors, `error_count` 100000"),
+    ("an unknown path", 404, "detail: there is no resource at the path"),
+    ("a method the path does not take", 405, "detail: the method and the path; `Allow` header"),
+    ("an Accept the route cannot serve", 406, "detail: the media types it answers in"),
+    ("a body slower than VERSOR_BODY_TIMEOUT", 408, "detail: the timeout"),
+    ("over VERSOR_MAX_CONCURRENCY in flight", 503, "detail: the limit; `Retry-After: 1`"),
+]
+
+
+if __name__ == "__main__":
+    print(table())
