@@ -82,11 +82,14 @@ COPY scripts/healthcheck.py /opt/versor/healthcheck.py
 # port; on SIGTERM each stops accepting, lets in-flight requests finish for up to
 # VERSOR_SHUTDOWN_TIMEOUT seconds and exits. Keep that below the orchestrator's grace
 # period (docker/podman stop: 10 s unless -t/--stop-timeout; Kubernetes: 30 s).
-# One BLAS thread per process: concurrency comes from workers and replicas.
+# One BLAS thread per process: concurrency comes from workers and replicas. Two malloc
+# arenas: with one per thread-pool thread, glibc kept growing RSS under sustained load
+# (make load: +10.5% over 200 s, flat at +3% with MALLOC_ARENA_MAX=2).
 ENV PATH=/opt/venv/bin:$PATH \
     PYTHONUNBUFFERED=1 \
     PYTHONDONTWRITEBYTECODE=1 \
     OPENBLAS_NUM_THREADS=1 \
+    MALLOC_ARENA_MAX=2 \
     VERSOR_HOST=0.0.0.0 \
     VERSOR_PORT=8000 \
     VERSOR_WORKERS=1 \

@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
-	container-test fuzz bench bench-smoke
+	container-test fuzz bench bench-smoke load load-smoke
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -44,6 +44,12 @@ bench: $(STAMP)  ## Benchmarks: core vs SciPy, HTTP, batch, memory (a few minute
 
 bench-smoke: $(STAMP)  ## A quick smoke run of the benchmark runner (tiny sizes, ~15 s)
 	$(BIN)/python bench/run.py --quick
+
+load: $(STAMP)  ## Load run: 60 s, 2 workers, 64 connections of mixed requests (load/README.md)
+	$(BIN)/python -m load.run
+
+load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped connection
+	$(BIN)/python -m load.run --short
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
 	$(BIN)/python scripts/export_openapi.py
