@@ -40,10 +40,10 @@ fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few mi
 	$(BIN)/python scripts/fuzz.py --max-examples 500
 
 bench: $(STAMP)  ## Benchmarks: core vs SciPy, HTTP, batch, memory (a few minutes; bench/results/)
-	$(BIN)/python bench/run.py
+	$(BIN)/python -m bench.run
 
 bench-smoke: $(STAMP)  ## A quick smoke run of the benchmark runner (tiny sizes, ~15 s)
-	$(BIN)/python bench/run.py --quick
+	$(BIN)/python -m bench.run --quick
 
 load: $(STAMP)  ## Load run: 60 s, 2 workers, 64 connections of mixed requests (load/README.md)
 	$(BIN)/python -m load.run

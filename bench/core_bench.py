@@ -26,8 +26,8 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 from scipy.spatial.transform import Rotation
-from servers import BenchError
 
+from bench.servers import BenchError
 from service.core import quaternion, rotation
 
 FloatArray = npt.NDArray[np.float64]

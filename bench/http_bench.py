@@ -17,7 +17,6 @@ import io
 import json
 import math
 import os
-import shutil
 import subprocess
 import time
 from collections.abc import Callable
@@ -27,8 +26,9 @@ from typing import Any
 import numpy as np
 import numpy.typing as npt
 import orjson
-from servers import BENCH_DIR, HOST, BenchError, Server
 
+from bench.servers import BENCH_DIR, BenchError, Server
+from scripts.processes import HOST, debian_command
 from service.core import quaternion, rotation
 
 FloatArray = npt.NDArray[np.float64]
@@ -149,28 +149,12 @@ def npy_points(what: str, reply: Reply) -> FloatArray:
 
 
 def find_wrk(explicit: str | None) -> str:
-    """The wrk executable: ``explicit``, else on PATH, else installed from Debian's packages
-    when running as root with apt-get, else a BenchError saying how to get it."""
-    if explicit:
-        return explicit
-    found = shutil.which("wrk")
-    if found:
-        return found
-    apt = shutil.which("apt-get")
-    if apt and os.geteuid() == 0:
-        env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-
-        def apt_get(*args: str) -> int:
-            quiet = subprocess.DEVNULL
-            return subprocess.run([apt, *args], env=env, stdout=quiet, stderr=quiet).returncode
-
-        if apt_get("install", "-y", "wrk") != 0:
-            apt_get("update")
-            apt_get("install", "-y", "wrk")
-        found = shutil.which("wrk")
-        if found:
-            return found
-    raise BenchError("wrk is not installed: apt-get install wrk (Debian), or pass --wrk PATH")
+    """The wrk executable: ``explicit``, else on PATH (installed with apt-get when missing and
+    running as root), else a BenchError saying how to get it."""
+    found = explicit or debian_command("wrk", "wrk")
+    if not found:
+        raise BenchError("wrk is not installed: apt-get install wrk (Debian), or pass --wrk PATH")
+    return found
 
 
 def run_wrk(

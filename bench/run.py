@@ -1,4 +1,4 @@
-"""versor's benchmark suite: ``python bench/run.py [--quick]``.
+"""versor's benchmark suite: ``python -m bench.run [--quick]``.
 
 Measures, side by side in one run on this machine, and prints as a table with every goal:
 
@@ -31,7 +31,7 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from servers import (
+from bench.servers import (
     BENCH_DIR,
     PROJECT_DIR,
     BenchError,
@@ -520,8 +520,7 @@ def started(servers: list[Server]) -> Iterator[None]:
 def benchmark(
     run: Run, sections: list[str], wrk_path: str | None, blas_threads: int | None
 ) -> None:
-    import core_bench
-    import http_bench
+    from bench import core_bench, http_bench
 
     config = run.config
     env = server_env(blas_threads, SERVER_SETTINGS)
@@ -618,7 +617,7 @@ def write_results(run: Run, results_dir: Path) -> Path:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(
-        prog="bench/run.py",
+        prog="python -m bench.run",
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )

@@ -7,7 +7,6 @@ process's resident set size from ``/proc`` for the memory benchmark.
 
 import http.client
 import os
-import socket
 import subprocess
 import sys
 import tempfile
@@ -16,21 +15,14 @@ from pathlib import Path
 from types import TracebackType
 from typing import IO, Self
 
+from scripts.processes import HOST, free_port
+
 BENCH_DIR = Path(__file__).resolve().parent
 PROJECT_DIR = BENCH_DIR.parent
-HOST = "127.0.0.1"
 
 
 class BenchError(RuntimeError):
     """A benchmark could not run or measured a broken path: the run fails."""
-
-
-def free_port() -> int:
-    """An ephemeral TCP port that is free on the loopback interface right now."""
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
-        sock.bind((HOST, 0))
-        port: int = sock.getsockname()[1]
-        return port
 
 
 def read_status_kib(pid: int, field: str) -> int:

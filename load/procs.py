@@ -7,9 +7,7 @@ import contextlib
 import http.client
 import os
 import re
-import shutil
 import signal
-import socket
 import subprocess
 import sys
 import tempfile
@@ -20,23 +18,16 @@ from pathlib import Path
 from types import TracebackType
 from typing import IO, Self
 
+from scripts.processes import HOST, debian_command, free_port
+
 LOAD_DIR = Path(__file__).resolve().parent
 PROJECT_DIR = LOAD_DIR.parent
-HOST = "127.0.0.1"
 TCP_ESTABLISHED = "01"
 TCP_LISTEN = "0A"
 
 
 class LoadError(RuntimeError):
     """The run could not be carried out as designed: an infrastructure failure."""
-
-
-def free_port() -> int:
-    """An ephemeral TCP port that is free on the loopback interface right now."""
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
-        sock.bind((HOST, 0))
-        port: int = sock.getsockname()[1]
-        return port
 
 
 # -- /proc --------------------------------------------------------------------------------------
@@ -281,19 +272,10 @@ def server_env(workers: int, extra: dict[str, str] | None = None) -> dict[str, s
 def find_ss() -> str:
     """The ``ss`` executable (iproute2), installed with apt-get when missing and running as
     root, else a LoadError."""
-    found = shutil.which("ss")
-    if found:
-        return found
-    apt = shutil.which("apt-get")
-    if apt and os.geteuid() == 0:
-        env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-        quiet = subprocess.DEVNULL
-        for args in (["install", "-y", "iproute2"], ["update"], ["install", "-y", "iproute2"]):
-            subprocess.run([apt, *args], env=env, stdout=quiet, stderr=quiet, check=False)
-            found = shutil.which("ss")
-            if found:
-                return found
-    raise LoadError("ss is not installed: apt-get install iproute2 (Debian, Ubuntu)")
+    found = debian_command("ss", "iproute2")
+    if not found:
+        raise LoadError("ss is not installed: apt-get install iproute2 (Debian, Ubuntu)")
+    return found
 
 
 _LAST = re.compile(r"\blast(snd|rcv):(\d+)")

@@ -9,8 +9,6 @@ must be; ``load.lua`` compares them byte for byte.
 
 import io
 import json
-import os
-import shutil
 import subprocess
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,6 +20,7 @@ import numpy.typing as npt
 import orjson
 
 from load.procs import LOAD_DIR, LoadError
+from scripts.processes import debian_command
 from service.core import quaternion, rotation
 
 FloatArray = npt.NDArray[np.float64]
@@ -269,30 +268,12 @@ def precompute(base_url: str, kinds: list[Kind], checks: dict[str, Any]) -> None
 
 
 def find_wrk(explicit: str | None) -> str:
-    """The wrk executable: ``explicit``, else on PATH, else installed with apt-get when running
-    as root (so a fresh Debian or Ubuntu machine needs nothing first), else a LoadError."""
-    if explicit:
-        return explicit
-    found = shutil.which("wrk")
-    if found:
-        return found
-    apt = shutil.which("apt-get")
-    if apt and os.geteuid() == 0:
-        env = dict(os.environ, DEBIAN_FRONTEND="noninteractive")
-
-        def apt_get(*args: str) -> int:
-            quiet = subprocess.DEVNULL
-            return subprocess.run([apt, *args], env=env, stdout=quiet, stderr=quiet).returncode
-
-        if apt_get("install", "-y", "wrk") != 0:
-            apt_get("update")
-            apt_get("install", "-y", "wrk")
-        found = shutil.which("wrk")
-        if found:
-            return found
-    raise LoadError(
-        "wrk is not installed: apt-get install wrk (Debian, Ubuntu), or pass --wrk PATH"
-    )
+    """The wrk executable: ``explicit``, else on PATH (installed with apt-get when missing and
+    running as root, so a fresh machine needs nothing first), else a LoadError."""
+    found = explicit or debian_command("wrk", "wrk")
+    if not found:
+        raise LoadError("wrk is not installed: apt-get install wrk (Debian), or pass --wrk PATH")
+    return found
 
 
 class WrkRun:

@@ -15,10 +15,11 @@ import httpx
 import pytest
 from prometheus_client.parser import text_string_to_metric_families
 
+from scripts.processes import free_port
 from service.app import create_app
 from service.settings import Settings
 from tests.conftest import ServerFactory
-from tests.test_main import free_port, running, wait_healthy
+from tests.test_main import running, wait_healthy
 
 MULTIPLY = "/v1/quaternions/multiply"
 PAIR = {"a": [1, 0, 0, 0], "b": [0, 1, 0, 0]}
