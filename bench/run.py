@@ -33,13 +33,13 @@ from typing import Any
 
 from bench.servers import (
     BENCH_DIR,
-    PROJECT_DIR,
     BenchError,
     Server,
     naive_server,
     server_env,
     versor_server,
 )
+from scripts.processes import PROJECT_DIR
 
 SECTIONS = ("core", "small", "batch", "memory")
 # Limits of the servers under test: the 1 M-point JSON body is about 60 MB with full-precision

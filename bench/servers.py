@@ -5,20 +5,13 @@ the process again (terminate, then kill) when its ``with`` block ends. It also r
 process's resident set size from ``/proc`` for the memory benchmark.
 """
 
-import http.client
 import os
-import subprocess
 import sys
-import tempfile
-import time
 from pathlib import Path
-from types import TracebackType
-from typing import IO, Self
 
-from scripts.processes import HOST, free_port
+from scripts.processes import HOST, ServerProcess, free_port
 
 BENCH_DIR = Path(__file__).resolve().parent
-PROJECT_DIR = BENCH_DIR.parent
 
 
 class BenchError(RuntimeError):
@@ -33,8 +26,10 @@ def read_status_kib(pid: int, field: str) -> int:
     raise BenchError(f"/proc/{pid}/status has no {field} line")
 
 
-class Server:
-    """A server process on ``HOST``:``port``; use as a context manager (``start`` + ``stop``)."""
+class Server(ServerProcess):
+    """A server process (see scripts.processes.ServerProcess) whose memory can be read."""
+
+    error = BenchError
 
     def __init__(
         self,
@@ -44,90 +39,13 @@ class Server:
         env: dict[str, str],
         health_path: str = "/health",
     ) -> None:
-        self.name = name
-        self.argv = argv
-        self.port = port
-        self.env = env
-        self.health_path = health_path
-        self._process: subprocess.Popen[bytes] | None = None
-        self._log: IO[bytes] | None = None
-
-    @property
-    def pid(self) -> int:
-        if self._process is None:
-            raise BenchError(f"{self.name} is not running")
-        return self._process.pid
-
-    def launch(self) -> None:
-        """Start the process without waiting for it (see ``wait_ready``)."""
-        # Closed by stop(): the file lives as long as the process writing to it.
-        self._log = tempfile.TemporaryFile()  # noqa: SIM115
-        self._process = subprocess.Popen(
-            self.argv,
-            cwd=PROJECT_DIR,
-            env=self.env,
-            stdin=subprocess.DEVNULL,
-            stdout=self._log,
-            stderr=subprocess.STDOUT,
-        )
-
-    def log_tail(self, limit: int = 2000) -> str:
-        if self._log is None:
-            return ""
-        self._log.seek(0)
-        return self._log.read().decode("utf-8", "replace")[-limit:]
-
-    def wait_ready(self, timeout: float = 60.0) -> None:
-        """Poll the health path until it answers 200, or fail naming the server's output."""
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if self._process is None or self._process.poll() is not None:
-                raise BenchError(f"{self.name} exited during start-up:\n{self.log_tail()}")
-            try:
-                conn = http.client.HTTPConnection(HOST, self.port, timeout=2)
-                try:
-                    conn.request("GET", self.health_path)
-                    if conn.getresponse().status == 200:
-                        return
-                finally:
-                    conn.close()
-            except OSError:
-                pass
-            time.sleep(0.05)
-        raise BenchError(f"{self.name} did not answer within {timeout:.0f} s:\n{self.log_tail()}")
+        super().__init__(name, argv, port, env, ready_path=health_path)
 
     def rss_kib(self) -> int:
         return read_status_kib(self.pid, "VmRSS")
 
     def hwm_kib(self) -> int:
         return read_status_kib(self.pid, "VmHWM")
-
-    def stop(self) -> None:
-        process, self._process = self._process, None
-        if process is not None and process.poll() is None:
-            process.terminate()
-            try:
-                process.wait(timeout=10)
-            except subprocess.TimeoutExpired:
-                process.kill()
-                process.wait()
-        if self._log is not None:
-            self._log.close()
-            self._log = None
-
-    def __enter__(self) -> Self:
-        if self._process is None:
-            self.launch()
-        self.wait_ready()
-        return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        traceback: TracebackType | None,
-    ) -> None:
-        self.stop()
 
 
 def server_env(blas_threads: int | None, extra: dict[str, str]) -> dict[str, str]:

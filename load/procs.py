@@ -3,25 +3,20 @@ says about it: the processes of its tree, their resident memory, and which worke
 client connection.
 """
 
-import contextlib
 import http.client
 import os
 import re
-import signal
 import subprocess
 import sys
-import tempfile
 import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
-from types import TracebackType
-from typing import IO, Self
+from typing import Self
 
-from scripts.processes import HOST, debian_command, free_port
+from scripts.processes import HOST, ServerProcess, debian_command, free_port
 
 LOAD_DIR = Path(__file__).resolve().parent
-PROJECT_DIR = LOAD_DIR.parent
 TCP_ESTABLISHED = "01"
 TCP_LISTEN = "0A"
 
@@ -101,70 +96,18 @@ def tcp_sockets(port: int, state: str) -> list[tuple[int, int]]:
 # -- the server ---------------------------------------------------------------------------------
 
 
-class Server:
+class Server(ServerProcess):
     """``python -m service`` with ``env`` on a free loopback port; a context manager that starts
     it, waits for ``GET /ready`` and for every worker to accept connections, and always stops
     the whole process group again."""
 
+    error = LoadError
+
     def __init__(self, name: str, env: dict[str, str], workers: int) -> None:
-        self.name = name
-        self.port = free_port()
-        self.env = env
+        port = free_port()
+        argv = [sys.executable, "-m", "service", "--host", HOST, "--port", str(port)]
+        super().__init__(name, argv, port, env, ready_path="/ready")
         self.workers = workers
-        self._process: subprocess.Popen[bytes] | None = None
-        self._log: IO[bytes] | None = None
-
-    @property
-    def pid(self) -> int:
-        if self._process is None:
-            raise LoadError(f"{self.name} is not running")
-        return self._process.pid
-
-    @property
-    def base_url(self) -> str:
-        return f"http://{HOST}:{self.port}"
-
-    def running(self) -> bool:
-        return self._process is not None and self._process.poll() is None
-
-    def start(self) -> None:
-        # Closed by stop(): the file lives as long as the process writing to it.
-        self._log = tempfile.TemporaryFile()  # noqa: SIM115
-        argv = [sys.executable, "-m", "service", "--host", HOST, "--port", str(self.port)]
-        self._process = subprocess.Popen(
-            argv,
-            cwd=PROJECT_DIR,
-            env=self.env,
-            stdin=subprocess.DEVNULL,
-            stdout=self._log,
-            stderr=subprocess.STDOUT,
-            start_new_session=True,  # its own process group, so stop() reaches the workers
-        )
-
-    def log_tail(self, limit: int = 3000) -> str:
-        if self._log is None:
-            return ""
-        self._log.seek(0)
-        return self._log.read().decode("utf-8", "replace")[-limit:]
-
-    def wait_ready(self, timeout: float = 90.0) -> None:
-        """Poll ``GET /ready`` until it answers 200, or fail with the server's output."""
-        deadline = time.monotonic() + timeout
-        while time.monotonic() < deadline:
-            if not self.running():
-                raise LoadError(f"{self.name} exited during start-up:\n{self.log_tail()}")
-            try:
-                conn = http.client.HTTPConnection(HOST, self.port, timeout=5)
-                try:
-                    conn.request("GET", "/ready")
-                    if conn.getresponse().status == 200:
-                        return
-                finally:
-                    conn.close()
-            except OSError:
-                pass
-            time.sleep(0.1)
-        raise LoadError(f"{self.name} was not ready within {timeout:.0f} s:\n{self.log_tail()}")
 
     def worker_pids(self) -> list[int]:
         """The processes that accept connections: the descendants holding the listening
@@ -217,41 +160,14 @@ class Server:
             for conn in held:
                 conn.close()
 
-    def stop(self) -> None:
-        """SIGTERM to the server's process group, then SIGKILL if it has not exited in 20 s."""
-        process, self._process = self._process, None
-        if process is not None:
-            if process.poll() is None:
-                os.killpg(process.pid, signal.SIGTERM)
-                try:
-                    process.wait(timeout=20)
-                except subprocess.TimeoutExpired:
-                    os.killpg(process.pid, signal.SIGKILL)
-                    process.wait()
-            # Workers outliving their parent would still be in the group.
-            with contextlib.suppress(ProcessLookupError):
-                os.killpg(process.pid, signal.SIGKILL)
-        if self._log is not None:
-            self._log.close()
-            self._log = None
-
     def __enter__(self) -> Self:
-        self.start()
+        super().__enter__()
         try:
-            self.wait_ready()
             self.wait_workers()
         except BaseException:
             self.stop()
             raise
         return self
-
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        traceback: TracebackType | None,
-    ) -> None:
-        self.stop()
 
 
 def server_env(workers: int, extra: dict[str, str] | None = None) -> dict[str, str]:

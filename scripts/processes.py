@@ -1,12 +1,21 @@
-"""Small helpers shared by the tools that start servers and drive them (tests, fuzz, bench,
-load): a free loopback port, and a Debian command installed on demand."""
+"""Helpers shared by the tools that start servers and drive them (tests, fuzz, bench, load):
+a free loopback port, a Debian command installed on demand, and a server process."""
 
+import contextlib
+import http.client
 import os
 import shutil
+import signal
 import socket
 import subprocess
+import tempfile
+import time
+from pathlib import Path
+from types import TracebackType
+from typing import IO, Self
 
 HOST = "127.0.0.1"
+PROJECT_DIR = Path(__file__).resolve().parent.parent
 
 
 def free_port() -> int:
@@ -32,3 +41,111 @@ def debian_command(command: str, package: str) -> str | None:
         if found:
             return found
     return None
+
+
+class ServerProcess:
+    """A server command in its own process group on ``HOST``:``port``, its output kept in a
+    temporary file. ``launch`` starts it, ``wait_ready`` polls ``GET ready_path`` for a 200,
+    ``stop`` ends the whole group (SIGTERM, then SIGKILL), so no worker outlives it. As a
+    context manager it launches, waits, and always stops. Failures raise ``error``."""
+
+    error: type[Exception] = RuntimeError
+
+    def __init__(
+        self, name: str, argv: list[str], port: int, env: dict[str, str], ready_path: str
+    ) -> None:
+        self.name = name
+        self.argv = argv
+        self.port = port
+        self.env = env
+        self.ready_path = ready_path
+        self._process: subprocess.Popen[bytes] | None = None
+        self._log: IO[bytes] | None = None
+
+    @property
+    def pid(self) -> int:
+        if self._process is None:
+            raise self.error(f"{self.name} is not running")
+        return self._process.pid
+
+    @property
+    def base_url(self) -> str:
+        return f"http://{HOST}:{self.port}"
+
+    def running(self) -> bool:
+        return self._process is not None and self._process.poll() is None
+
+    def launch(self) -> None:
+        """Start the process without waiting for it (see ``wait_ready``)."""
+        # Closed by stop(): the file lives as long as the process writing to it.
+        self._log = tempfile.TemporaryFile()  # noqa: SIM115
+        self._process = subprocess.Popen(
+            self.argv,
+            cwd=PROJECT_DIR,
+            env=self.env,
+            stdin=subprocess.DEVNULL,
+            stdout=self._log,
+            stderr=subprocess.STDOUT,
+            start_new_session=True,  # its own process group, so stop() reaches the workers
+        )
+
+    def log_tail(self, limit: int = 3000) -> str:
+        if self._log is None:
+            return ""
+        self._log.seek(0)
+        return self._log.read().decode("utf-8", "replace")[-limit:]
+
+    def wait_ready(self, timeout: float = 90.0) -> None:
+        """Poll ``GET ready_path`` until it answers 200, or fail with the server's output."""
+        deadline = time.monotonic() + timeout
+        while time.monotonic() < deadline:
+            if not self.running():
+                raise self.error(f"{self.name} exited during start-up:\n{self.log_tail()}")
+            try:
+                conn = http.client.HTTPConnection(HOST, self.port, timeout=5)
+                try:
+                    conn.request("GET", self.ready_path)
+                    if conn.getresponse().status == 200:
+                        return
+                finally:
+                    conn.close()
+            except OSError:
+                pass
+            time.sleep(0.05)
+        raise self.error(f"{self.name} was not ready within {timeout:.0f} s:\n{self.log_tail()}")
+
+    def stop(self) -> None:
+        """SIGTERM to the process group, then SIGKILL if it has not exited in 20 s."""
+        process, self._process = self._process, None
+        if process is not None:
+            if process.poll() is None:
+                os.killpg(process.pid, signal.SIGTERM)
+                try:
+                    process.wait(timeout=20)
+                except subprocess.TimeoutExpired:
+                    os.killpg(process.pid, signal.SIGKILL)
+                    process.wait()
+            # Workers outliving their parent would still be in the group.
+            with contextlib.suppress(ProcessLookupError):
+                os.killpg(process.pid, signal.SIGKILL)
+        if self._log is not None:
+            self._log.close()
+            self._log = None
+
+    def __enter__(self) -> Self:
+        if self._process is None:
+            self.launch()
+        try:
+            self.wait_ready()
+        except BaseException:
+            self.stop()
+            raise
+        return self
+
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        traceback: TracebackType | None,
+    ) -> None:
+        self.stop()

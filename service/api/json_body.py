@@ -11,6 +11,7 @@ strict path would judge it, it steps aside and the strict path decides, errors a
 """
 
 import json
+from collections import Counter
 from typing import Any, TypeVar
 
 import numpy as np
@@ -34,10 +35,6 @@ ModelT = TypeVar("ModelT", bound=BaseModel)
 FAST_PATH_MIN_BYTES = 32 * 1024
 
 
-class _DuplicateKeyError(ValueError):
-    pass
-
-
 def _reject_constant(token: str) -> float:
     raise ValueError(f"{token} is not a JSON number")
 
@@ -45,9 +42,9 @@ def _reject_constant(token: str) -> float:
 def _object_without_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     obj = dict(pairs)
     if len(obj) != len(pairs):
-        seen: set[str] = set()
-        duplicate = next(key for key, _ in pairs if key in seen or seen.add(key))  # type: ignore[func-returns-value]
-        raise _DuplicateKeyError(f"duplicate key {duplicate!r} in an object")
+        counts = Counter(key for key, _ in pairs)
+        duplicate = next(key for key, count in counts.items() if count > 1)
+        raise ValueError(f"duplicate key {duplicate!r} in an object")
     return obj
 
 

@@ -161,7 +161,7 @@ NormalizeField = Annotated[
 class RequestModel(BaseModel):
     """Base of request bodies: unknown fields are an error, nothing is coerced."""
 
-    model_config = ConfigDict(extra="forbid", strict=True, arbitrary_types_allowed=True)
+    model_config = ConfigDict(extra="forbid", strict=True)
 
 
 class QuaternionPair(RequestModel):
