@@ -28,7 +28,8 @@ def same_rotation(a: FloatArray, b: FloatArray) -> None:
 
 
 @pytest.mark.parametrize(
-    ("n_q", "n_p"), [(None, None), (None, 50), (50, None), (50, 50), (1, 50), (0, 0)]
+    ("n_q", "n_p"),
+    [(None, None), (None, 50), (50, None), (50, 50), (1, 50), (0, 0), (0, None), (1, 0), (0, 1)],
 )
 def test_rotate_matches_scipy_for_one_to_many_many_to_one_and_pairs(
     client: httpx.Client, batch_ok: BatchOk, n_q: int | None, n_p: int | None

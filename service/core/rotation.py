@@ -106,7 +106,7 @@ def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
 def _rotate_pairs(q: FloatArray, points: FloatArray) -> FloatArray:
     w, vx, vy, vz = components(q)
     px, py, pz = components(points)
-    out = np.empty((3, max(len(q), len(points)) if len(points) else 0))
+    out = np.empty((3, 0 if 0 in (len(q), len(points)) else max(len(q), len(points))))
     with np.errstate(over="ignore", invalid="ignore"):
         tx, ty, tz = 2 * (vy * pz - vz * py), 2 * (vz * px - vx * pz), 2 * (vx * py - vy * px)
         out[0] = px + w * tx + (vy * tz - vz * ty)
