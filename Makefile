@@ -37,7 +37,7 @@ unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, f
 	$(BIN)/pytest
 
 fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
-	$(BIN)/python scripts/fuzz.py --max-examples 500
+	$(BIN)/python -m scripts.fuzz --max-examples 500
 
 bench: $(STAMP)  ## Benchmarks: core vs SciPy, HTTP, batch, memory (a few minutes; bench/results/)
 	$(BIN)/python -m bench.run
@@ -52,7 +52,7 @@ load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped conne
 	$(BIN)/python -m load.run --short
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
-	$(BIN)/python scripts/export_openapi.py
+	$(BIN)/python -m scripts.export_openapi
 
 lock: $(STAMP)  ## Re-resolve requirements/*.lock from pyproject.toml
 	$(BIN)/uv pip compile pyproject.toml --python-version 3.11 --universal --generate-hashes -q -o requirements/runtime.lock
