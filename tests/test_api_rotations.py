@@ -310,3 +310,15 @@ def test_tolerances_are_settings(client_with: Any) -> None:
     ]
     tilted = [[1, 1e-9, 0], [0, 1, 0], [0, 0, 1]]
     problem(strict, "/v1/rotations/from-matrix", 422, json={"matrix": tilted})
+
+
+def test_to_axis_angle_gives_q_and_minus_q_the_same_axis_even_for_half_turns(
+    client: httpx.Client,
+) -> None:
+    q = [[0, 0.6, -0.8, 0], [0.5, 0.5, -0.5, 0.5]]
+    minus = (-np.array(q)).tolist()
+    forward = ok(client, "/v1/rotations/to-axis-angle", {"quaternion": q})
+    backward = ok(client, "/v1/rotations/to-axis-angle", {"quaternion": minus})
+    assert forward == backward
+    assert forward["axis"][0] == [0.6, -0.8, 0.0]
+    assert forward["angle"][0] == pytest.approx(np.pi, abs=1e-15)

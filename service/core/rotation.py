@@ -130,12 +130,12 @@ def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatAr
 def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:
     """Unit axes (N, 3) and angles (N,) in [0, π] of unit quaternions.
 
-    The angle is 2·atan2(‖v‖, |w|), exact for tiny angles where acos(w) is not. The sign of
-    q is taken so that w ≥ 0; the identity (and a rotation too small to resolve) gets the
+    The angle is 2·atan2(‖v‖, |w|), exact for tiny angles where acos(w) is not. q is taken
+    with its canonical sign (see ``canonical``), so q and −q, the same rotation, get the same
+    axis, half turns included; the identity (and a rotation too small to resolve) gets the
     x axis.
     """
-    sign = np.where(q[:, :1] < 0, -1.0, 1.0)
-    v = q[:, 1:] * sign
+    v = canonical(q)[:, 1:]
     v_as_quaternion = np.concatenate([np.zeros((len(v), 1)), v], axis=1)
     # The scaled norm: a plain sum of squares underflows to 0 for |v| below ~1e-154, which
     # would turn a tiny rotation (e.g. by 1e-200 rad) into the identity.
