@@ -1,7 +1,7 @@
 """Shared fixtures: a real uvicorn server on a loopback socket, and httpx clients for it.
 
 The contract suite (marker ``contract``) runs against ``VERSOR_TEST_BASE_URL`` when it is set
-(a container, a deployed instance), else against a server this session starts in-process.
+(a container, a deployed instance), else against a server the test run starts in-process.
 """
 
 import os
