@@ -60,10 +60,10 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
                 end = size + len(chunk)
                 if end > limit:
                     raise _too_large(limit)
-                if expected is not None and end <= expected:
+                if expected is None:  # chunked: grow as it comes
+                    body += chunk
+                else:  # uvicorn never delivers more than the Content-Length
                     body[size:end] = chunk
-                else:  # no Content-Length (chunked): grow as it comes
-                    body[size:] = chunk
                 size = end
     except TimeoutError:
         raise ProblemError(
@@ -74,7 +74,7 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
         raise ProblemError(
             CLIENT_DISCONNECTED, f"The client disconnected after {size} bytes of its body."
         ) from None
-    del body[size:]  # the server refuses more than Content-Length; this trims nothing else
+    del body[size:]  # a body that ended short of its Content-Length
     return body
 
 

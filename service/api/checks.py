@@ -95,7 +95,11 @@ def unit_quaternions(
             ),
             int(bad.sum()),
         )
-    return quaternion.normalize(q)
+    if normalize:
+        return quaternion.normalize(q)  # any magnitude: the scaled, overflow-safe path
+    # Within the tolerance of 1, dividing by the norms already computed is as exact.
+    unit: FloatArray = q / norms[:, np.newaxis]
+    return unit
 
 
 def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:

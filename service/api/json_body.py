@@ -216,9 +216,9 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
             small[key] = []  # validated as an empty batch, then replaced
             part = _skeleton(batch.values.shape)
         else:
-            small[key] = value.as_list() if isinstance(value, simdjson.Array) else value
             if isinstance(value, simdjson.Object):
-                return None
+                return None  # no field of a request model is an object
+            small[key] = value.as_list() if isinstance(value, simdjson.Array) else value
             part = json.dumps(small[key], separators=(",", ":")).encode()
         skeleton_parts.append(b'"' + key.encode() + b'":' + part)
     expected = (b"{" + b",".join(skeleton_parts) + b"}").translate(None, _NUMBER_AND_SPACE)
