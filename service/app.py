@@ -16,6 +16,7 @@ from service.api.routes import operations, quaternions, rotations
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
+from service.web.pages import install_pages
 
 DESCRIPTION = """\
 Unit quaternions and 3D rotations, exact to rounding.
@@ -56,6 +57,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "operations", "description": "Probes and metrics."},
         ],
         lifespan=_lifespan,
+        # Served by service.web from the service itself, not from a CDN.
+        docs_url=None,
+        redoc_url=None,
     )
     app.state.settings = settings
     app.state.ready = False
@@ -71,6 +75,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(RequestContextMiddleware, metrics=app.state.metrics)
     for router in ROUTERS:
         app.include_router(router)
+    install_pages(app)
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
