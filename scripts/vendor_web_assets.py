@@ -10,6 +10,9 @@ checks the files against it, so an edit by hand does not go unnoticed.
     python -m scripts.vendor_web_assets --swagger-ui 5.37.0   # move one of them
 
 ReDoc stays on its 2.x line: the 3.x bundles send telemetry to the vendor's host by default.
+The 2.x bundle loads the vendor's logo from its CDN into the sidebar; PATCHES replaces that
+URL with an empty inline image (each patch must match exactly once, so that a new version
+that moved it is noticed), and the manifest lists the patches applied.
 """
 
 import argparse
@@ -50,6 +53,18 @@ PACKAGES: dict[str, tuple[str, str, tuple[str, ...]]] = {
     ),
 }
 
+#: (directory, file) -> [(what, upstream text, replacement)], applied to the copied file.
+EMPTY_SVG = "data:image/svg+xml,%3Csvg xmlns='http://www.w3.org/2000/svg' width='1' height='1'/%3E"
+PATCHES: dict[tuple[str, str], list[tuple[str, str, str]]] = {
+    ("redoc", "redoc.standalone.js"): [
+        (
+            "the sidebar's logo is not loaded from cdn.redoc.ly",
+            '"https://cdn.redoc.ly/redoc/logo-mini.svg"',
+            f'"{EMPTY_SVG}"',
+        ),
+    ],
+}
+
 
 def sha256(path: Path) -> str:
     return hashlib.sha256(path.read_bytes()).hexdigest()
@@ -87,7 +102,12 @@ def vendor(versions: dict[str, str]) -> dict[str, object]:
                     source = archive.extractfile(f"package/{member}")
                     if source is None:
                         raise SystemExit(f"{package}@{version} has no {member}")
-                    (target / Path(member).name).write_bytes(source.read())
+                    data = source.read()
+                    for _, old, new in PATCHES.get((name, Path(member).name), []):
+                        if data.count(old.encode()) != 1:
+                            raise SystemExit(f"{package}@{version}: {member} has no one {old}")
+                        data = data.replace(old.encode(), new.encode())
+                    (target / Path(member).name).write_bytes(data)
             manifest[name] = {
                 "package": package,
                 "version": version,
@@ -95,6 +115,12 @@ def vendor(versions: dict[str, str]) -> dict[str, object]:
                 "files": {
                     Path(member).name: sha256(target / Path(member).name) for member in files
                 },
+                "patches": [
+                    f"{file}: {what}"
+                    for (directory, file), patches in PATCHES.items()
+                    if directory == name
+                    for what, _, _ in patches
+                ],
             }
     return manifest
 

@@ -312,7 +312,7 @@
         wrap.append(input, element("label", { for: id }, option.label));
       }
       form.options[option.key] = input;
-      input.addEventListener("change", () => optionChanged(form, option.key));
+      input.addEventListener("change", () => track(() => optionChanged(form, option.key)));
       optionRow.append(wrap);
     }
     const body = element("div", { class: "groups" });
@@ -420,29 +420,53 @@
     if (!errors.some((e) => e.pointer === `/${key}` && /^norm /.test(e.message))) return;
     const g = form.groups[key];
     const button = element("button", { type: "button", class: "normalize" }, "Normalize");
-    button.addEventListener("click", async () => {
+    button.addEventListener("click", () => track(async () => {
       try {
         const answer = await call("/v1/quaternions/normalize", { quaternion: readGroup(g) });
         writeGroup(g, answer.quaternion);
-        form.afterNormalize();
+        await form.afterNormalize();
       } catch (problem) {
         clearErrors(form);
         showProblem(form, problem);
       }
-    });
+    }));
     g.error.append(button);
   }
 
   // ---- Updating every form from one ------------------------------------------------------
 
   let generation = 0;
-  const timers = {};
   const status = document.getElementById("status");
 
-  function edited(id) {
-    clearTimeout(timers[id]);
-    timers[id] = setTimeout(() => update(id), 180);
+  // Work not yet answered (debounced edits and their requests), in body[data-pending], so
+  // that whoever drives the page (the browser test) can wait until it has settled.
+  let pending = 0;
+  function settle(delta) {
+    pending += delta;
+    document.body.dataset.pending = String(pending);
   }
+  async function track(work) {
+    settle(1);
+    try {
+      return await work();
+    } finally {
+      settle(-1);
+    }
+  }
+  const timers = {};
+  function later(key, work) {
+    if (timers[key]) clearTimeout(timers[key]);
+    else settle(1);
+    timers[key] = setTimeout(async () => {
+      timers[key] = null;
+      try {
+        await work();
+      } finally {
+        settle(-1);
+      }
+    }, 180);
+  }
+  const edited = (id) => later(id, () => update(id));
 
   async function update(sourceId) {
     const mine = ++generation;
@@ -504,7 +528,7 @@
       buildPair();
       pairGroups.forEach((g, i) => writeGroup(g, fromWxyz(pairs[i])));
       if (previous) state.current = fromWxyz(previous);
-      runPair("compose");
+      await runPair("compose");
       return;
     }
     renderGroups(form);
@@ -603,14 +627,10 @@
     if (!json) return;
     const form = forms.quaternion;
     writeGroup(form.groups.quaternion, JSON.parse(json));
-    update("quaternion");
+    track(() => update("quaternion"));
   }
 
-  let pairTimer;
-  function pairEdited() {
-    clearTimeout(pairTimer);
-    pairTimer = setTimeout(() => runPair(), 180);
-  }
+  const pairEdited = () => later("pair", () => runPair());
 
   const slider = document.getElementById("slerp-t");
   const sliderValue = document.getElementById("slerp-t-value");
@@ -630,7 +650,8 @@
       if (a.status === "fulfilled") {
         job.row.value.textContent = `[${a.value.quaternion.map(show).join(", ")}]`;
         job.row.value.dataset.value = JSON.stringify(a.value.quaternion);
-        if (job.r.view) showRotation(a.value.quaternion, `slerp(q1, q2, ${p.t.toFixed(2)}) from the API.`);
+        // The view follows slerp while the slider or Play moves it.
+        if (job.r.view && only === "slerp") showRotation(a.value.quaternion, `slerp(q1, q2, ${p.t.toFixed(2)}) from the API.`);
       } else {
         job.row.value.textContent = "—";
         job.row.value.dataset.value = "";
@@ -653,12 +674,18 @@
     document.getElementById("q2-current").addEventListener("click", () => fromCurrent(1));
     slider.addEventListener("input", () => {
       sliderValue.textContent = Number(slider.value).toFixed(2);
-      runPair("slerp");
+      track(() => runPair("slerp"));
     });
     const play = document.getElementById("slerp-play");
     let playing = false;
-    play.addEventListener("click", async () => {
-      if (playing) { playing = false; return; }
+    play.addEventListener("click", () => {
+      if (playing) {
+        playing = false;
+        return;
+      }
+      track(animate);
+    });
+    async function animate() {
       playing = true;
       play.textContent = "Stop";
       play.setAttribute("aria-pressed", "true");
@@ -672,13 +699,13 @@
       playing = false;
       play.textContent = "Play";
       play.setAttribute("aria-pressed", "false");
-    });
+    }
   }
 
   function fromCurrent(i) {
     if (!state.current) return;
     writeGroup(pairGroups[i], state.current);
-    runPair();
+    track(() => runPair());
   }
 
   // ---- Start -----------------------------------------------------------------------------
@@ -701,8 +728,10 @@
     const first = forms[INITIAL.source];
     writeForm(first, Object.fromEntries(Object.entries(INITIAL.values)
       .map(([k, v]) => [k, Array.isArray(v) ? v.map((t) => new Raw(t)) : new Raw(v)])));
-    await update(INITIAL.source);
-    await runPair("compose");
+    await track(async () => {
+      await update(INITIAL.source);
+      await runPair();
+    });
     document.body.dataset.ready = "true";
   }
 

@@ -1,0 +1,442 @@
+"""The playground and the docs pages in a real browser (``make browser-test``).
+
+Headless Chromium from Debian's packages, driven by Selenium, against ``python -m service`` on
+a loopback port (or the server at ``VERSOR_TEST_BASE_URL``). Every number the playground shows is compared with what the API answers for
+the same request; every test fails on a console error or on a request to another origin. The
+one kind of console entry allowed is Chromium's note that an API request got a 4xx answer:
+the page sends what is typed, half-typed numbers included, and shows the API's problem; those
+answers are what the page is for (the tests check the messages shown). The
+forms for endpoints the server does not list in /openapi.json must be disabled, and are
+exercised when it does. Screenshots go to build/browser/.
+"""
+
+import json
+import math
+import os
+import re
+import shutil
+import subprocess
+from collections.abc import Iterator
+from pathlib import Path
+from typing import Any
+
+import httpx
+import pytest
+from selenium.webdriver import Chrome
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.remote.webelement import WebElement
+from selenium.webdriver.support.ui import Select
+
+from scripts.browser import (
+    DESKTOP,
+    PHONE_WIDTH,
+    emulate_width,
+    find_browser,
+    foreign,
+    full_page_png,
+    requested_urls,
+    start_chromium,
+    versor_server,
+    wait_for,
+)
+from scripts.processes import PROJECT_DIR
+from tests.conftest import BASE_URL_VARIABLE
+from tests.support import ok
+
+pytestmark = pytest.mark.browser
+
+API_REFUSAL = re.compile(
+    r"\S+/v1/\S+ - Failed to load resource: the server responded with a status of 4\d\d .*"
+)
+SHOTS = PROJECT_DIR / "build" / "browser"
+C = 0.7071067811865476
+# The endpoints that may or may not be there: the page enables their forms from the spec.
+OPTIONAL_PATHS = {
+    "euler": ("/v1/rotations/from-euler", "/v1/rotations/to-euler"),
+    "rotation-vector": ("/v1/rotations/from-rotation-vector", "/v1/rotations/to-rotation-vector"),
+    "slerp": ("/v1/rotations/slerp",),
+}
+
+
+class Page:
+    """The browser on one server: helpers to drive the playground and read what it shows."""
+
+    def __init__(self, driver: Chrome, base_url: str, api: httpx.Client) -> None:
+        self.driver = driver
+        self.base_url = base_url
+        self.api = api
+        self.spec: dict[str, Any] = api.get("/openapi.json").json()
+
+    def open(self, path: str = "/") -> None:
+        self.driver.get(self.base_url + path)
+        if path == "/":
+            wait_for(lambda: self.script("return document.body.dataset.ready"), what="playground")
+            self.settle()
+
+    def script(self, source: str, *args: Any) -> Any:
+        return self.driver.execute_script(source, *args)
+
+    def settle(self) -> None:
+        wait_for(lambda: self.script("return document.body.dataset.pending") == "0", what="answers")
+
+    def offers(self, name: str) -> bool:
+        return all(path in self.spec["paths"] for path in OPTIONAL_PATHS[name])
+
+    def inputs(self, form: str, key: str) -> list[WebElement]:
+        found = self.driver.find_elements(By.CSS_SELECTOR, f"#{form} [data-key='{key}'] input")
+        assert found, (form, key)
+        return found
+
+    def type(self, form: str, key: str, values: list[Any]) -> None:
+        """Type ``values`` into the inputs of ``key``, as a person would, then wait."""
+        fields = self.inputs(form, key)
+        assert len(fields) == len(values)
+        for field, value in zip(fields, values, strict=True):
+            field.send_keys(Keys.CONTROL, "a")
+            field.send_keys(Keys.DELETE)
+            field.send_keys(str(value))
+        self.settle()
+
+    def numbers(self, form: str, key: str) -> list[float]:
+        return [float(field.get_attribute("value") or "nan") for field in self.inputs(form, key)]
+
+    def error(self, form: str, key: str) -> str:
+        node = self.driver.find_element(By.CSS_SELECTOR, f"#{form} [data-key='{key}'] .error")
+        return str(node.text) if node.is_displayed() else ""
+
+    def curls(self) -> list[str]:
+        return [pre.text for pre in self.driver.find_elements(By.CSS_SELECTOR, "#log .curl")]
+
+    def canvas_pixels(self) -> tuple[int, str]:
+        """How many pixels differ from the background, and the picture as a data URL."""
+        counted = self.script(
+            """const c = document.getElementById('view');
+            const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+            let n = 0;
+            for (let i = 0; i < d.length; i += 4) {
+              if (d[i] !== 247 || d[i + 1] !== 248 || d[i + 2] !== 251) n++;
+            }
+            return [n, c.toDataURL()];"""
+        )
+        return int(counted[0]), str(counted[1])
+
+    def check_clean(self) -> None:
+        """No console error (but 4xx answers of the API), no request to another origin."""
+        log = self.driver.get_log("browser")
+        errors = [
+            entry["message"]
+            for entry in log
+            if entry["level"] == "SEVERE" and not API_REFUSAL.fullmatch(entry["message"])
+        ]
+        assert errors == [], errors
+        elsewhere = foreign(requested_urls(self.driver), self.base_url)
+        assert elsewhere == [], elsewhere
+
+
+@pytest.fixture(scope="module")
+def browser_paths() -> tuple[str, str]:
+    paths = find_browser(install=False)
+    if paths is None:
+        pytest.skip("chromium and chromedriver are not installed (make browser-test installs them)")
+    return paths
+
+
+@pytest.fixture(scope="module")
+def server_url() -> Iterator[str]:
+    external = os.environ.get(BASE_URL_VARIABLE)
+    if external:
+        yield external.rstrip("/")
+        return
+    with versor_server() as running:
+        yield running.base_url
+
+
+@pytest.fixture(scope="module")
+def driver(browser_paths: tuple[str, str]) -> Iterator[Chrome]:
+    chrome = start_chromium(browser_paths, *DESKTOP)
+    try:
+        yield chrome
+    finally:
+        chrome.quit()
+
+
+@pytest.fixture
+def page(driver: Chrome, server_url: str) -> Iterator[Page]:
+    emulate_width(driver, *DESKTOP)
+    with httpx.Client(base_url=server_url, timeout=30) as api:
+        browser = Page(driver, server_url, api)
+        driver.get_log("browser")  # what earlier tests left
+        requested_urls(driver)
+        yield browser
+        browser.check_clean()
+
+
+def test_typed_quaternion_shows_the_matrix_and_axis_angle_the_api_answers(page: Page) -> None:
+    page.open()
+    q = [0.9238795325112867, 0.0, 0.3826834323650898, 0.0]  # 45 degrees about y
+    page.type("form-quaternion", "quaternion", q)
+    matrix = ok(page.api, "/v1/rotations/to-matrix", {"quaternion": q})["matrix"]
+    assert page.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+    axis_angle = ok(page.api, "/v1/rotations/to-axis-angle", {"quaternion": q})
+    assert page.numbers("form-axis-angle", "axis") == axis_angle["axis"]
+    assert page.numbers("form-axis-angle", "angle") == [axis_angle["angle"]]
+
+
+def test_each_request_is_shown_as_a_curl_command_that_gives_the_same_answer(page: Page) -> None:
+    page.open()
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    commands = page.curls()
+    matrix_command = next(c for c in commands if "/v1/rotations/to-matrix" in c)
+    assert '{"quaternion": [0.5, 0.5, 0.5, 0.5]}' in matrix_command
+    if shutil.which("curl") is None:
+        pytest.skip("curl is not installed: the command's answer was not checked")
+    run = subprocess.run(["bash", "-c", matrix_command], capture_output=True, text=True, timeout=30)
+    assert json.loads(run.stdout) == {"matrix": [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]}
+
+
+def test_non_unit_quaternion_shows_the_api_message_and_normalize_fixes_it(page: Page) -> None:
+    page.open()
+    page.type("form-quaternion", "quaternion", [1.5, 0, 0, 0])
+    assert "norm 1.5 is not within 1e-06 of 1" in page.error("form-quaternion", "quaternion")
+    field = page.inputs("form-quaternion", "quaternion")[0]
+    assert field.get_attribute("aria-invalid") == "true"
+    page.driver.find_element(By.CSS_SELECTOR, "#form-quaternion button.normalize").click()
+    page.settle()
+    normalized = ok(page.api, "/v1/quaternions/normalize", {"quaternion": [1.5, 0, 0, 0]})
+    assert page.numbers("form-quaternion", "quaternion") == normalized["quaternion"]
+    assert page.error("form-quaternion", "quaternion") == ""
+    assert page.numbers("form-matrix", "matrix") == [1, 0, 0, 0, 1, 0, 0, 0, 1]
+
+
+def test_a_value_that_is_not_a_number_gets_the_api_message(page: Page) -> None:
+    page.open()
+    page.type("form-axis-angle", "axis", ["0", "x", "1"])
+    assert "expected a number, got a string" in page.error("form-axis-angle", "axis")
+    assert page.inputs("form-axis-angle", "axis")[1].get_attribute("aria-invalid") == "true"
+
+
+def test_axis_angle_and_matrix_forms_give_the_api_quaternion(page: Page) -> None:
+    page.open()
+    page.type("form-axis-angle", "axis", [0, 0, 2])
+    page.type("form-axis-angle", "angle", [1.5707963267948966])
+    answer = ok(page.api, "/v1/rotations/from-axis-angle", {"axis": [0, 0, 2], "angle": 1.5707963267948966})
+    assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
+    matrix = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]
+    page.type("form-matrix", "matrix", [v for row in matrix for v in row])
+    answer = ok(page.api, "/v1/rotations/from-matrix", {"matrix": matrix})
+    assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
+    axis_angle = ok(page.api, "/v1/rotations/to-axis-angle", {"quaternion": answer["quaternion"]})
+    assert page.numbers("form-axis-angle", "axis") == axis_angle["axis"]
+
+
+def test_scalar_last_order_is_sent_to_the_api_and_labels_follow(page: Page) -> None:
+    page.open()
+    Select(page.driver.find_element(By.ID, "quaternion-order")).select_by_value("xyzw")
+    page.settle()
+    labels = page.driver.find_elements(By.CSS_SELECTOR, "#form-quaternion .cell label")
+    assert [label.text for label in labels] == ["x", "y", "z", "w"]
+    q = [0, 0, C, C]  # x, y, z, w: a quarter turn about z
+    page.type("form-quaternion", "quaternion", q)
+    matrix = ok(page.api, "/v1/rotations/to-matrix", {"quaternion": q, "order": "xyzw"})["matrix"]
+    assert page.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+    assert any('"order": "xyzw"' in command for command in page.curls())
+    page.type("form-axis-angle", "angle", [1.0])
+    axis = page.numbers("form-axis-angle", "axis")
+    answer = ok(page.api, "/v1/rotations/from-axis-angle", {"axis": axis, "angle": 1.0, "order": "xyzw"})
+    assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
+
+
+def test_compose_shows_both_products_as_the_api_answers_them(page: Page) -> None:
+    page.open()
+    q1, q2 = [C, C, 0, 0], [C, 0, 0, C]
+    page.type("pair-inputs", "q1", q1)
+    page.type("pair-inputs", "q2", q2)
+    shown = [
+        json.loads(out.get_attribute("data-value") or "null")
+        for out in page.driver.find_elements(By.CSS_SELECTOR, "#compose output")
+    ]
+    assert shown == [
+        ok(page.api, "/v1/rotations/compose", {"rotations": [q1, q2]})["quaternion"],
+        ok(page.api, "/v1/rotations/compose", {"rotations": [q2, q1]})["quaternion"],
+    ]
+    assert shown[0] != shown[1]  # the order matters, and the page says which is which
+    assert "Rq2 Rq1 = Rq2·q1" in page.driver.find_element(By.CSS_SELECTOR, "#compose .rule").text
+    page.driver.find_element(By.CSS_SELECTOR, "#compose .use").click()
+    page.settle()
+    assert page.numbers("form-quaternion", "quaternion") == shown[0]
+
+
+def test_3d_view_draws_and_changes_with_the_rotation_and_the_camera(page: Page) -> None:
+    page.open()
+    drawn, before = page.canvas_pixels()
+    assert drawn > 5000  # frames, aircraft, axis and arc: far from blank
+    page.type("form-quaternion", "quaternion", [C, 0, 0, C])
+    _, turned = page.canvas_pixels()
+    assert turned != before
+    canvas = page.driver.find_element(By.ID, "view")
+    assert "90.0 degrees" in (canvas.get_attribute("aria-label") or "")
+    ActionChains(page.driver).click_and_hold(canvas).move_by_offset(60, 20).release().perform()
+    _, dragged = page.canvas_pixels()
+    assert dragged != turned
+    canvas.send_keys(Keys.ARROW_LEFT)
+    _, keyed = page.canvas_pixels()
+    assert keyed != dragged
+
+
+def test_forms_follow_what_the_server_offers(page: Page) -> None:
+    page.open()
+    for name, paths in OPTIONAL_PATHS.items():
+        form = page.driver.find_element(By.ID, name if name == "slerp" else f"form-{name}")
+        disabled = form.get_attribute("disabled") is not None
+        assert disabled is not page.offers(name), name
+        if disabled:
+            missing = (form.get_attribute("data-missing") or "").split()
+            assert missing == [p for p in paths if p not in page.spec["paths"]]
+            assert f"does not offer POST {missing[0]}" in form.text
+
+
+def test_controls_have_names_for_screen_readers(page: Page) -> None:
+    page.open()
+    controls = page.driver.find_elements(By.CSS_SELECTOR, "input, select, button, canvas")
+    assert len(controls) > 30
+    unnamed = [c.get_attribute("id") or c.tag_name for c in controls if not c.accessible_name]
+    assert unnamed == []
+
+
+def test_the_page_fits_a_375_pixel_screen(page: Page) -> None:
+    emulate_width(page.driver, PHONE_WIDTH, 812, scale=2)
+    page.open()
+    assert page.script("return document.documentElement.scrollWidth") <= PHONE_WIDTH
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    assert page.numbers("form-matrix", "matrix") == [0, 0, 1, 1, 0, 0, 0, 1, 0]
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "playground-375.png").write_bytes(full_page_png(page.driver))
+
+
+def test_desktop_screenshot(page: Page) -> None:
+    page.open()
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "playground-desktop.png").write_bytes(page.driver.get_screenshot_as_png())
+
+
+def test_euler_form_gives_the_api_answers_and_flags_gimbal_lock(page: Page) -> None:
+    page.open()
+    if not page.offers("euler"):
+        pytest.skip("this server does not offer from-euler and to-euler yet: re-run after merging")
+    Select(page.driver.find_element(By.ID, "euler-sequence")).select_by_value("xyz")
+    page.settle()
+    degrees = page.driver.find_element(By.ID, "euler-degrees").is_selected()
+    page.type("form-euler", "angles", [30, 20, 10])
+    body = {"sequence": "xyz", "angles": [30, 20, 10], "degrees": degrees}
+    q = ok(page.api, "/v1/rotations/from-euler", body)["quaternion"]
+    assert page.numbers("form-quaternion", "quaternion") == q
+    page.type("form-quaternion", "quaternion", q)
+    back = ok(page.api, "/v1/rotations/to-euler", {"quaternion": q, "sequence": "xyz", "degrees": degrees})
+    assert page.numbers("form-euler", "angles") == back["angles"]
+    note = page.driver.find_element(By.CSS_SELECTOR, "#form-euler .note")
+    assert not note.is_displayed()
+    middle = 90 if degrees else math.pi / 2
+    page.type("form-euler", "angles", [10, middle, 20])
+    lock = ok(page.api, "/v1/rotations/to-euler", {
+        "quaternion": ok(page.api, "/v1/rotations/from-euler", {**body, "angles": [10, middle, 20]})["quaternion"],
+        "sequence": "xyz", "degrees": degrees,
+    })
+    assert lock["gimbal_lock"] is True
+    assert "Gimbal lock" in note.text
+
+
+def test_rotation_vector_form_gives_the_api_answers(page: Page) -> None:
+    page.open()
+    if not page.offers("rotation-vector"):
+        pytest.skip("this server does not offer the rotation-vector endpoints yet: re-run after merging")
+    degrees = page.driver.find_element(By.ID, "rotation-vector-degrees").is_selected()
+    vector = [0, 0, 90] if degrees else [0, 0, math.pi / 2]
+    page.type("form-rotation-vector", "rotation_vector", vector)
+    body = {"rotation_vector": vector, "degrees": degrees}
+    q = ok(page.api, "/v1/rotations/from-rotation-vector", body)["quaternion"]
+    assert page.numbers("form-quaternion", "quaternion") == q
+    page.type("form-quaternion", "quaternion", [C, C, 0, 0])
+    back = ok(page.api, "/v1/rotations/to-rotation-vector", {"quaternion": [C, C, 0, 0], "degrees": degrees})
+    assert page.numbers("form-rotation-vector", "rotation_vector") == back["rotation_vector"]
+
+
+def test_slerp_slider_shows_the_api_answer_and_moves_the_view(page: Page) -> None:
+    page.open()
+    if not page.offers("slerp"):
+        pytest.skip("this server does not offer /v1/rotations/slerp yet: re-run after merging")
+    q1, q2 = [1, 0, 0, 0], [0, 0, 0, 1]
+    page.type("pair-inputs", "q1", q1)
+    page.type("pair-inputs", "q2", q2)
+    slider = page.driver.find_element(By.ID, "slerp-t")
+    slider.send_keys(Keys.HOME)
+    page.settle()
+    _, start = page.canvas_pixels()
+    for _ in range(25):
+        slider.send_keys(Keys.ARROW_RIGHT)
+    page.settle()
+    t = float(slider.get_attribute("value") or "nan")
+    assert t == pytest.approx(0.25)
+    shown = json.loads(page.driver.find_element(By.CSS_SELECTOR, "#slerp output[id^='slerp-0']").get_attribute("data-value") or "null")
+    assert shown == ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": t})["quaternion"]
+    _, moved = page.canvas_pixels()
+    assert moved != start
+
+
+def operations(spec: dict[str, Any]) -> list[tuple[str, str, str]]:
+    """(method, path, summary) of every operation the spec lists."""
+    return [
+        (method, path, operation["summary"])
+        for path, item in spec["paths"].items()
+        for method, operation in item.items()
+    ]
+
+
+def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(page: Page) -> None:
+    page.open("/docs")
+    listed = operations(page.spec)
+    blocks = wait_for(
+        lambda: (found := page.driver.find_elements(By.CSS_SELECTOR, ".opblock"))
+        and len(found) == len(listed) and found,
+        what="the operations",
+    )
+    assert {b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text for b in blocks} == {
+        path for _, path, _ in listed
+    }
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "docs.png").write_bytes(page.driver.get_screenshot_as_png())
+    for block in blocks:
+        if "opblock-post" not in (block.get_attribute("class") or ""):
+            continue
+        path = block.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text
+        page.script("arguments[0].scrollIntoView({block: 'center'})", block)
+        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()
+        wait_for(lambda b=block: b.find_elements(By.CSS_SELECTOR, "button.execute"), what=path)[0].click()
+        status = wait_for(
+            lambda b=block: [
+                cell.text
+                for cell in b.find_elements(By.CSS_SELECTOR, ".live-responses-table tbody .response-col_status")
+                if cell.text
+            ],
+            what=f"the answer of {path}",
+        )
+        assert status == ["200"], path
+        body = block.find_element(By.CSS_SELECTOR, ".live-responses-table tbody .response-col_description pre")
+        example = page.spec["paths"][path]["post"]["responses"]["200"]["content"]["application/json"]["example"]
+        assert json.loads(body.text) == example, path
+        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()  # fold it again
+
+
+def test_redoc_lists_every_operation(page: Page) -> None:
+    page.open("/redoc")
+    listed = operations(page.spec)
+    sections = wait_for(
+        lambda: (found := page.driver.find_elements(By.CSS_SELECTOR, "[data-section-id^='operation/']"))
+        and len(found) == len(listed) and found,
+        what="the operations",
+    )
+    text = page.driver.find_element(By.TAG_NAME, "body").text
+    for _, _, summary in listed:
+        assert summary in text, summary
+    assert len(sections) == len(listed)
