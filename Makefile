@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
-	container-test fuzz bench bench-smoke load load-smoke
+	container-test fuzz bench bench-smoke load load-smoke browser-test screenshots vendor-web
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -34,7 +34,7 @@ typecheck: $(STAMP)  ## mypy --strict
 	$(BIN)/mypy
 
 unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz)
-	$(BIN)/pytest
+	$(BIN)/pytest -m "not browser"
 
 fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
 	$(BIN)/python -m scripts.fuzz --max-examples 500
@@ -68,6 +68,16 @@ k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kuberne
 		echo "deploy/kubernetes: valid for Kubernetes $$v (strict)"; \
 	done
 	$(BIN)/python scripts/check_kubernetes.py
+
+browser-test: $(STAMP)  ## The playground and docs pages in headless Chromium (installs Debian's chromium if missing)
+	$(BIN)/python -m scripts.browser --install
+	$(BIN)/pytest -m browser tests/test_browser_pages.py
+
+screenshots: $(STAMP)  ## Regenerate docs/playground.png, the README's picture (headless Chromium)
+	$(BIN)/python -m scripts.browser --install --screenshot docs/playground.png
+
+vendor-web: $(STAMP)  ## Re-vendor Swagger UI and ReDoc from the npm registry (needs npm)
+	$(BIN)/python -m scripts.vendor_web_assets
 
 clean:  ## Remove .venv and caches
 	rm -rf $(VENV) .mypy_cache .pytest_cache .ruff_cache .hypothesis

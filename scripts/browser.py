@@ -10,6 +10,7 @@ No browser is downloaded: Chromium and its driver are Debian's ``chromium`` and
 
 import argparse
 import base64
+import json
 import os
 import shutil
 import sys
@@ -100,10 +101,8 @@ def full_page_png(driver: webdriver.Chrome) -> bytes:
 
 def requested_urls(driver: webdriver.Chrome) -> list[str]:
     """The URLs the page requested since the last call (from the performance log)."""
-    import json
-
     urls = []
-    for entry in driver.get_log("performance"):
+    for entry in driver.get_log("performance"):  # type: ignore[no-untyped-call]
         message = json.loads(entry["message"])["message"]
         if message["method"] == "Network.requestWillBeSent":
             urls.append(message["params"]["request"]["url"])
@@ -136,7 +135,12 @@ def wait_for(condition: Callable[[], Any], timeout: float = 15, what: str = "con
 def versor_server() -> Iterator[ServerProcess]:
     """``python -m service`` on a free loopback port, stopped (its process group) at exit."""
     port = free_port()
-    env = {**os.environ, "VERSOR_HOST": HOST, "VERSOR_PORT": str(port), "VERSOR_LOG_LEVEL": "warning"}
+    env = {
+        **os.environ,
+        "VERSOR_HOST": HOST,
+        "VERSOR_PORT": str(port),
+        "VERSOR_LOG_LEVEL": "warning",
+    }
     argv = [sys.executable, "-m", "service"]
     with ServerProcess("versor", argv, port, env, ready_path="/ready") as server:
         yield server
@@ -156,7 +160,9 @@ def screenshot(target: Path) -> None:
             target.write_bytes(driver.get_screenshot_as_png())
         finally:
             driver.quit()
-    print(f"wrote {target.relative_to(PROJECT_DIR) if target.is_relative_to(PROJECT_DIR) else target}")
+    print(
+        f"wrote {target.relative_to(PROJECT_DIR) if target.is_relative_to(PROJECT_DIR) else target}"
+    )
 
 
 def main() -> int:

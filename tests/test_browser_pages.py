@@ -1,13 +1,13 @@
 """The playground and the docs pages in a real browser (``make browser-test``).
 
 Headless Chromium from Debian's packages, driven by Selenium, against ``python -m service`` on
-a loopback port (or the server at ``VERSOR_TEST_BASE_URL``). Every number the playground shows is compared with what the API answers for
-the same request; every test fails on a console error or on a request to another origin. The
-one kind of console entry allowed is Chromium's note that an API request got a 4xx answer:
-the page sends what is typed, half-typed numbers included, and shows the API's problem; those
-answers are what the page is for (the tests check the messages shown). The
-forms for endpoints the server does not list in /openapi.json must be disabled, and are
-exercised when it does. Screenshots go to build/browser/.
+a loopback port (or the server at ``VERSOR_TEST_BASE_URL``). Every number the playground shows
+is compared with what the API answers for the same request; every test fails on a console
+error or on a request to another origin. The one kind of console entry allowed is Chromium's
+note that an API request got a 4xx answer: the page sends what is typed, half-typed numbers
+included, and shows the API's problem; those answers are what the page is for (the tests check
+the messages shown). The forms for endpoints the server does not list in /openapi.json must be
+disabled, and are exercised when it does. Screenshots go to build/browser/.
 """
 
 import json
@@ -16,8 +16,7 @@ import os
 import re
 import shutil
 import subprocess
-from collections.abc import Iterator
-from pathlib import Path
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import httpx
@@ -124,7 +123,7 @@ class Page:
 
     def check_clean(self) -> None:
         """No console error (but 4xx answers of the API), no request to another origin."""
-        log = self.driver.get_log("browser")
+        log = self.driver.get_log("browser")  # type: ignore[no-untyped-call]
         errors = [
             entry["message"]
             for entry in log
@@ -167,7 +166,7 @@ def page(driver: Chrome, server_url: str) -> Iterator[Page]:
     emulate_width(driver, *DESKTOP)
     with httpx.Client(base_url=server_url, timeout=30) as api:
         browser = Page(driver, server_url, api)
-        driver.get_log("browser")  # what earlier tests left
+        driver.get_log("browser")  # type: ignore[no-untyped-call]  # what earlier tests left
         requested_urls(driver)
         yield browser
         browser.check_clean()
@@ -221,7 +220,9 @@ def test_axis_angle_and_matrix_forms_give_the_api_quaternion(page: Page) -> None
     page.open()
     page.type("form-axis-angle", "axis", [0, 0, 2])
     page.type("form-axis-angle", "angle", [1.5707963267948966])
-    answer = ok(page.api, "/v1/rotations/from-axis-angle", {"axis": [0, 0, 2], "angle": 1.5707963267948966})
+    answer = ok(
+        page.api, "/v1/rotations/from-axis-angle", {"axis": [0, 0, 2], "angle": 1.5707963267948966}
+    )
     assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
     matrix = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]
     page.type("form-matrix", "matrix", [v for row in matrix for v in row])
@@ -244,7 +245,9 @@ def test_scalar_last_order_is_sent_to_the_api_and_labels_follow(page: Page) -> N
     assert any('"order": "xyzw"' in command for command in page.curls())
     page.type("form-axis-angle", "angle", [1.0])
     axis = page.numbers("form-axis-angle", "axis")
-    answer = ok(page.api, "/v1/rotations/from-axis-angle", {"axis": axis, "angle": 1.0, "order": "xyzw"})
+    answer = ok(
+        page.api, "/v1/rotations/from-axis-angle", {"axis": axis, "angle": 1.0, "order": "xyzw"}
+    )
     assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
 
 
@@ -333,16 +336,25 @@ def test_euler_form_gives_the_api_answers_and_flags_gimbal_lock(page: Page) -> N
     q = ok(page.api, "/v1/rotations/from-euler", body)["quaternion"]
     assert page.numbers("form-quaternion", "quaternion") == q
     page.type("form-quaternion", "quaternion", q)
-    back = ok(page.api, "/v1/rotations/to-euler", {"quaternion": q, "sequence": "xyz", "degrees": degrees})
+    back = ok(
+        page.api, "/v1/rotations/to-euler", {"quaternion": q, "sequence": "xyz", "degrees": degrees}
+    )
     assert page.numbers("form-euler", "angles") == back["angles"]
     note = page.driver.find_element(By.CSS_SELECTOR, "#form-euler .note")
     assert not note.is_displayed()
     middle = 90 if degrees else math.pi / 2
     page.type("form-euler", "angles", [10, middle, 20])
-    lock = ok(page.api, "/v1/rotations/to-euler", {
-        "quaternion": ok(page.api, "/v1/rotations/from-euler", {**body, "angles": [10, middle, 20]})["quaternion"],
-        "sequence": "xyz", "degrees": degrees,
-    })
+    lock = ok(
+        page.api,
+        "/v1/rotations/to-euler",
+        {
+            "quaternion": ok(
+                page.api, "/v1/rotations/from-euler", {**body, "angles": [10, middle, 20]}
+            )["quaternion"],
+            "sequence": "xyz",
+            "degrees": degrees,
+        },
+    )
     assert lock["gimbal_lock"] is True
     assert "Gimbal lock" in note.text
 
@@ -350,7 +362,9 @@ def test_euler_form_gives_the_api_answers_and_flags_gimbal_lock(page: Page) -> N
 def test_rotation_vector_form_gives_the_api_answers(page: Page) -> None:
     page.open()
     if not page.offers("rotation-vector"):
-        pytest.skip("this server does not offer the rotation-vector endpoints yet: re-run after merging")
+        pytest.skip(
+            "this server does not offer the rotation-vector endpoints yet: re-run after merging"
+        )
     degrees = page.driver.find_element(By.ID, "rotation-vector-degrees").is_selected()
     vector = [0, 0, 90] if degrees else [0, 0, math.pi / 2]
     page.type("form-rotation-vector", "rotation_vector", vector)
@@ -358,7 +372,11 @@ def test_rotation_vector_form_gives_the_api_answers(page: Page) -> None:
     q = ok(page.api, "/v1/rotations/from-rotation-vector", body)["quaternion"]
     assert page.numbers("form-quaternion", "quaternion") == q
     page.type("form-quaternion", "quaternion", [C, C, 0, 0])
-    back = ok(page.api, "/v1/rotations/to-rotation-vector", {"quaternion": [C, C, 0, 0], "degrees": degrees})
+    back = ok(
+        page.api,
+        "/v1/rotations/to-rotation-vector",
+        {"quaternion": [C, C, 0, 0], "degrees": degrees},
+    )
     assert page.numbers("form-rotation-vector", "rotation_vector") == back["rotation_vector"]
 
 
@@ -378,10 +396,25 @@ def test_slerp_slider_shows_the_api_answer_and_moves_the_view(page: Page) -> Non
     page.settle()
     t = float(slider.get_attribute("value") or "nan")
     assert t == pytest.approx(0.25)
-    shown = json.loads(page.driver.find_element(By.CSS_SELECTOR, "#slerp output[id^='slerp-0']").get_attribute("data-value") or "null")
-    assert shown == ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": t})["quaternion"]
+    shown = json.loads(
+        page.driver.find_element(By.CSS_SELECTOR, "#slerp output[id^='slerp-0']").get_attribute(
+            "data-value"
+        )
+        or "null"
+    )
+    assert (
+        shown == ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": t})["quaternion"]
+    )
     _, moved = page.canvas_pixels()
     assert moved != start
+
+
+def found_in(element: WebElement, selector: str) -> Callable[[], list[WebElement]]:
+    return lambda: element.find_elements(By.CSS_SELECTOR, selector)
+
+
+def texts_in(element: WebElement, selector: str) -> Callable[[], list[str]]:
+    return lambda: [e.text for e in element.find_elements(By.CSS_SELECTOR, selector) if e.text]
 
 
 def operations(spec: dict[str, Any]) -> list[tuple[str, str, str]]:
@@ -397,8 +430,11 @@ def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(page:
     page.open("/docs")
     listed = operations(page.spec)
     blocks = wait_for(
-        lambda: (found := page.driver.find_elements(By.CSS_SELECTOR, ".opblock"))
-        and len(found) == len(listed) and found,
+        lambda: (
+            (found := page.driver.find_elements(By.CSS_SELECTOR, ".opblock"))
+            and len(found) == len(listed)
+            and found
+        ),
         what="the operations",
     )
     assert {b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text for b in blocks} == {
@@ -412,18 +448,18 @@ def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(page:
         path = block.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text
         page.script("arguments[0].scrollIntoView({block: 'center'})", block)
         block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()
-        wait_for(lambda b=block: b.find_elements(By.CSS_SELECTOR, "button.execute"), what=path)[0].click()
+        wait_for(found_in(block, "button.execute"), what=path)[0].click()
         status = wait_for(
-            lambda b=block: [
-                cell.text
-                for cell in b.find_elements(By.CSS_SELECTOR, ".live-responses-table tbody .response-col_status")
-                if cell.text
-            ],
+            texts_in(block, ".live-responses-table tbody .response-col_status"),
             what=f"the answer of {path}",
         )
         assert status == ["200"], path
-        body = block.find_element(By.CSS_SELECTOR, ".live-responses-table tbody .response-col_description pre")
-        example = page.spec["paths"][path]["post"]["responses"]["200"]["content"]["application/json"]["example"]
+        body = block.find_element(
+            By.CSS_SELECTOR, ".live-responses-table tbody .response-col_description pre"
+        )
+        example = page.spec["paths"][path]["post"]["responses"]["200"]["content"][
+            "application/json"
+        ]["example"]
         assert json.loads(body.text) == example, path
         block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()  # fold it again
 
@@ -432,8 +468,11 @@ def test_redoc_lists_every_operation(page: Page) -> None:
     page.open("/redoc")
     listed = operations(page.spec)
     sections = wait_for(
-        lambda: (found := page.driver.find_elements(By.CSS_SELECTOR, "[data-section-id^='operation/']"))
-        and len(found) == len(listed) and found,
+        lambda: (
+            (found := page.driver.find_elements(By.CSS_SELECTOR, "[data-section-id^='operation/']"))
+            and len(found) == len(listed)
+            and found
+        ),
         what="the operations",
     )
     text = page.driver.find_element(By.TAG_NAME, "body").text

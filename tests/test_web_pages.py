@@ -36,7 +36,9 @@ JS_REQUESTS = (
         rf"""\s*\(\s*{_QUOTE}{_ELSEWHERE}[^"'`\s]+"""
     ),
     re.compile(rf"\bsrc\s*[:=]\s*{_QUOTE}{_ELSEWHERE}[^\"'`\s]+"),
-    re.compile(rf"<(?:link|script|img|iframe)\b[^>]*\b(?:src|href)=\\?[\"']?{_ELSEWHERE}[^\"'\s>]+"),
+    re.compile(
+        rf"<(?:link|script|img|iframe)\b[^>]*\b(?:src|href)=\\?[\"']?{_ELSEWHERE}[^\"'\s>]+"
+    ),
 )
 CSS_REQUESTS = (
     re.compile(rf"url\(\s*[\"']?{_ELSEWHERE}[^)\"'\s]+"),
@@ -100,7 +102,7 @@ def test_page_and_its_assets_load_nothing_from_another_origin(
     assert elsewhere == [], f"{path} references other origins"
     for script in links.scripts:
         assert requests_elsewhere(script, "js") == [], path
-    for tag, name, url in links.urls:
+    for tag, _, url in links.urls:
         if tag == "a":
             continue  # a link to follow (the docs pages, the spec), not an asset
         asset = client.get(urljoin(base + path, url))
@@ -207,8 +209,10 @@ def test_vendored_files_are_those_the_manifest_records() -> None:
 def test_the_built_package_carries_the_pages_and_bundles(tmp_path: Path) -> None:
     # What `pip install .` and the container get: the wheel setuptools builds.
     subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q"]
-        + ["--disable-pip-version-check", "-w", str(tmp_path), str(STATIC_DIR.parents[2])],
+        [
+            *(sys.executable, "-m", "pip", "wheel", "--no-deps", "--no-build-isolation", "-q"),
+            *("--disable-pip-version-check", "-w", str(tmp_path), str(STATIC_DIR.parents[2])),
+        ],
         check=True,
         capture_output=True,
     )

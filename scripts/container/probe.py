@@ -6,11 +6,15 @@ probe.py inflight URL --points N --hold SECONDS
     POST a rotation of N points, sending the first half of the body, printing
     "started", waiting SECONDS, then sending the rest; print one JSON line with the
     status and whether all N rotated points came back right. Exit 0 only if so.
+probe.py pages URL
+    GET the playground, /docs and /redoc and every script, style sheet and icon they load;
+    print "PAGES ASSETS BYTES". Exit 1 on a non-200 answer or a link to another host.
 """
 
 from __future__ import annotations
 
 import argparse
+import html.parser
 import http.client
 import json
 import math
@@ -121,6 +125,55 @@ def inflight(url: str, n: int, hold: float) -> int:
     return 0 if result["ok"] else 1
 
 
+PAGES = ("/", "/docs", "/redoc")
+
+
+class _Assets(html.parser.HTMLParser):
+    def __init__(self) -> None:
+        super().__init__()
+        self.links: list[tuple[str, str]] = []  # (tag, URL)
+
+    def handle_starttag(self, tag: str, attrs: list[tuple[str, str | None]]) -> None:
+        self.links.extend((tag, v) for k, v in attrs if k in ("src", "href") and v)
+
+
+def get(url: str, path: str) -> bytes:
+    conn = connect(url, timeout=10)
+    try:
+        conn.request("GET", path)
+        response = conn.getresponse()
+        data = response.read()
+    finally:
+        conn.close()
+    if response.status != 200 or not data:
+        raise OSError(f"GET {path}: {response.status}, {len(data)} bytes")
+    return data
+
+
+def pages(url: str) -> int:
+    assets: set[str] = set()
+    total = 0
+    try:
+        for page in PAGES:
+            data = get(url, page)
+            total += len(data)
+            parser = _Assets()
+            parser.feed(data.decode())
+            for tag, link in parser.links:
+                target = urllib.parse.urljoin(url + page, link)
+                if urllib.parse.urlsplit(target).netloc != urllib.parse.urlsplit(url).netloc:
+                    raise OSError(f"{page} links another host: {link}")
+                if tag != "a":
+                    assets.add(urllib.parse.urlsplit(target).path)
+        for path in sorted(assets):
+            total += len(get(url, path))
+    except (OSError, http.client.HTTPException, UnicodeDecodeError) as exc:
+        print(exc, file=sys.stderr)
+        return 1
+    print(len(PAGES), len(assets), total)
+    return 0
+
+
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
@@ -134,11 +187,15 @@ def main(argv: list[str] | None = None) -> int:
     p_inflight.add_argument("url")
     p_inflight.add_argument("--points", type=int, default=200_000)
     p_inflight.add_argument("--hold", type=float, default=2.0)
+    p_pages = sub.add_parser("pages")
+    p_pages.add_argument("url")
     args = parser.parse_args(argv)
     if args.command == "post":
         return post(args.url, args.size)
     if args.command == "health":
         return health(args.url, args.count)
+    if args.command == "pages":
+        return pages(args.url)
     return inflight(args.url, args.points, args.hold)
 
 
