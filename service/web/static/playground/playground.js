@@ -288,7 +288,10 @@
 
   function writeGroup(g, value) {
     const flat = g.spec.single ? [value] : g.spec.rows ? value.flat() : value;
-    flat.forEach((n, i) => (g.inputs[i].value = show(n)));
+    flat.forEach((n, i) => {
+      g.inputs[i].value = show(n);
+      g.inputs[i].title = show(n); // the whole number, where the field is too narrow for it
+    });
   }
 
   const forms = {};
