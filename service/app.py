@@ -12,7 +12,7 @@ from service import __version__
 from service.api.docs import build_openapi
 from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.api.problems import install_problem_handlers
-from service.api.routes import operations, quaternions, rotations
+from service.api.routes import operations, quaternions, representations, rotations
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
@@ -26,7 +26,7 @@ angles are radians. Fields take one item or a list of items. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
-ROUTERS = (quaternions.router, rotations.router, operations.router)
+ROUTERS = (quaternions.router, rotations.router, operations.router, representations.router)
 
 
 @asynccontextmanager
@@ -53,6 +53,10 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         openapi_tags=[
             {"name": "quaternions", "description": "The algebra of quaternions, unit or not."},
             {"name": "rotations", "description": "Unit quaternions as 3D rotations."},
+            {
+                "name": "representations",
+                "description": "Euler and Davenport angles, rotation vectors and MRPs.",
+            },
             {"name": "operations", "description": "Probes and metrics."},
         ],
         lifespan=_lifespan,

@@ -160,3 +160,39 @@ def rotation_matrices(batch: Batch, *, orthonormalize: bool, tolerance: float) -
             int(bad.sum()),
         )
     return matrices
+
+
+#: How far from orthogonal (|cos| of the angle between the unit axes) the middle Davenport
+#: axis may be to the first and to the third: SciPy's bound.
+ORTHOGONALITY_TOLERANCE = 1e-7
+
+
+def davenport_axes(axes: list[list[float]]) -> FloatArray:
+    """Three Davenport axes as unit (3, 3) rows: each non-zero, the middle one orthogonal to
+    the first and to the third to ORTHOGONALITY_TOLERANCE. 422s point at /axes/i."""
+    values = np.asarray(axes, dtype=np.float64)
+    as_quaternions = np.concatenate([np.zeros((3, 1)), values], axis=1)
+    zero = ~values.any(axis=1)
+    if zero.any():
+        raise _reject(
+            "A rotation axis must be a non-zero vector.",
+            (ErrorItem(pointer=f"/axes/{i}", message="axis is zero") for i in _flagged(zero)),
+            int(zero.sum()),
+        )
+    unit = quaternion.normalize(as_quaternions)[:, 1:]
+    cosines = np.abs(unit[[0, 2]] @ unit[1])
+    if (cosines > ORTHOGONALITY_TOLERANCE).any():
+        raise _reject(
+            "The middle axis must be orthogonal to the first and to the third "
+            f"(|cos| at most {ORTHOGONALITY_TOLERANCE!r}).",
+            (
+                ErrorItem(
+                    pointer="/axes/1",
+                    message=f"axis is not orthogonal to /axes/{2 * k}: "
+                    f"|cos| is {float(cosines[k])!r}",
+                )
+                for k in _flagged(cosines > ORTHOGONALITY_TOLERANCE)
+            ),
+            int((cosines > ORTHOGONALITY_TOLERANCE).sum()),
+        )
+    return unit

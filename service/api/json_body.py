@@ -252,6 +252,8 @@ def _is_many(value: "simdjson.Array", spec: OneOrMany) -> bool:
 
 
 def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany) -> Batch | None:
+    if -1 in spec.item_shape:
+        return None  # items whose length the request chooses are checked one by one
     try:
         flat = np.frombuffer(value.as_buffer(of_type="d"), dtype=np.float64)
     except (TypeError, ValueError):  # an item that is not a number

@@ -163,6 +163,10 @@ class Query:
         if self.has(name):
             self.error(name, message)
 
+    def text(self, name: str) -> str | None:
+        """The value of parameter ``name`` as it was sent, or None when absent."""
+        return self._get(name)
+
     def order(self) -> Order:
         value = self._get("order")
         if value in (None, "wxyz"):

@@ -27,11 +27,17 @@ class Reply:
 
     media_type: str
 
-    def __call__(self, single: bool, **fields: FloatArray) -> Response:
+    def __call__(self, single: bool, **fields: FloatArray | npt.NDArray[np.bool_]) -> Response:
         """The response holding ``fields``: each its first item when ``single`` (every input
-        was one item), else the whole array. A .npy response holds the one field's array."""
+        was one item), else the whole array. A .npy response holds the one field's array, or
+        the fields side by side as the columns of one (N, k) float64 array."""
         if self.media_type == NPY:
-            (array,) = fields.values()
+            if len(fields) == 1:
+                (only,) = fields.values()
+                array = np.asarray(only, np.float64)
+            else:
+                columns = [np.asarray(f, np.float64).reshape(len(f), -1) for f in fields.values()]
+                array = np.concatenate(columns, axis=1)
             return Response(content=npy.encode(array), media_type=NPY)
         arrays = {name: np.ascontiguousarray(values) for name, values in fields.items()}
         document = {name: values[0] if single else values for name, values in arrays.items()}

@@ -6,12 +6,20 @@ JSON held a single item, so responses can answer in kind.
 """
 
 from dataclasses import dataclass
+from itertools import pairwise
 from typing import Annotated, Any, Literal
 
 import numpy as np
 import numpy.typing as npt
-from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler
-from pydantic_core import core_schema
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    GetCoreSchemaHandler,
+    ValidationInfo,
+)
+from pydantic_core import PydanticCustomError, core_schema
 
 from service.api.problems import ErrorItem
 from service.core.quaternion import Order
@@ -90,6 +98,8 @@ class OneOrMany:
 
     ``depth`` is how deeply one item nests arrays (a number 0, a vector 1, a matrix 2); a
     value nesting deeper is a list of items. The JSON schema is ``oneOf: [item, [item]]``.
+    A -1 in ``item_shape`` is a length the items choose (all items of a batch alike), which
+    the item's own validators check against the rest of the request.
     """
 
     item: Any
@@ -104,7 +114,13 @@ class OneOrMany:
             return Batch(array, True, info.field_name or "")
 
         def many(value: Any, info: core_schema.ValidationInfo) -> Batch:
-            array = np.asarray(value, dtype=np.float64).reshape((-1, *self.item_shape))
+            if -1 in self.item_shape and len({len(item) for item in value}) > 1:
+                raise PydanticCustomError("ragged", "items hold different numbers of values")
+            # (-1 in the item shape: as long as the items are, 0 for an empty batch)
+            shape = (
+                (len(value), *self.item_shape) if value else (0, *np.maximum(self.item_shape, 0))
+            )
+            array = np.asarray(value, dtype=np.float64).reshape(shape)
             return Batch(array, False, info.field_name or "")
 
         return core_schema.tagged_union_schema(
@@ -268,3 +284,176 @@ class HealthResponse(BaseModel):
 
 class ReadyResponse(BaseModel):
     status: Literal["ready"]
+
+
+# ---------------------------------------------------------------------------------------------
+# Rotation representations: Euler angles, rotation vectors, MRPs, Davenport axes
+
+
+def sequence_problem(sequence: str, *, three: bool) -> str | None:
+    """What is wrong with an Euler sequence (SciPy's rules), or None: 1 to 3 letters (exactly
+    3 with ``three``), all of x, y, z (extrinsic) or all of X, Y, Z (intrinsic), no letter
+    repeated consecutively."""
+    if three and len(sequence) != 3:
+        return f"expected 3 axes, got {len(sequence)}"
+    if not 1 <= len(sequence) <= 3:
+        return f"expected 1 to 3 axes, got {len(sequence)}"
+    if not (set(sequence) <= set("xyz") or set(sequence) <= set("XYZ")):
+        return (
+            "expected axes all from x, y, z (extrinsic) or all from X, Y, Z (intrinsic), "
+            f"got {sequence!r}"
+        )
+    if any(a == b for a, b in pairwise(sequence)):
+        return f"expected consecutive axes to differ, got {sequence!r}"
+    return None
+
+
+def _sequence_validator(three: bool) -> AfterValidator:
+    def check(sequence: str) -> str:
+        problem = sequence_problem(sequence, three=three)
+        if problem is not None:
+            raise PydanticCustomError("sequence", problem)
+        return sequence
+
+    return AfterValidator(check)
+
+
+_SEQUENCE_DOC = (
+    "Axes of the rotations in the order they are applied: lowercase (xyz) is extrinsic, about "
+    "the fixed frame's axes; uppercase (XYZ) is intrinsic, about the moving body's axes. No "
+    "letter may repeat consecutively."
+)
+EulerSequence = Annotated[
+    str,
+    Field(
+        title="Sequence",
+        description=f"1 to 3 letters. {_SEQUENCE_DOC}",
+        json_schema_extra={"pattern": "^([xyz]{1,3}|[XYZ]{1,3})$"},
+        examples=["xyz"],
+    ),
+    _sequence_validator(three=False),
+]
+EulerSequence3 = Annotated[
+    str,
+    Field(
+        title="Sequence",
+        description=f"3 letters. {_SEQUENCE_DOC}",
+        json_schema_extra={"pattern": "^([xyz]{3}|[XYZ]{3})$"},
+        examples=["ZYX"],
+    ),
+    _sequence_validator(three=True),
+]
+
+
+def _one_angle_per_axis(angles: list[float], info: ValidationInfo) -> list[float]:
+    # ``sequence`` is declared before ``angles``: it is in info.data when it was valid.
+    sequence = info.data.get("sequence")
+    if sequence is not None and len(angles) != len(sequence):
+        raise PydanticCustomError(
+            "angle_count",
+            "expected {expected} angles for the sequence {sequence}, got {count}",
+            {"expected": len(sequence), "sequence": repr(sequence), "count": len(angles)},
+        )
+    return angles
+
+
+AnglesOfSequence = Annotated[
+    list[Number],
+    Field(
+        min_length=1,
+        max_length=3,
+        title="Euler angles",
+        description="One angle per letter of the sequence, in its order.",
+    ),
+    AfterValidator(_one_angle_per_axis),
+]
+AngleTriple = Annotated[
+    list[Number],
+    Field(min_length=3, max_length=3, title="Angles", description="Three angles, in order."),
+]
+EulerAngles = Annotated[Batch, OneOrMany(AnglesOfSequence, depth=1, item_shape=(-1,))]
+AngleTriples = Annotated[Batch, OneOrMany(AngleTriple, depth=1, item_shape=(3,))]
+DegreesField = Annotated[
+    bool,
+    Field(description="Every angle of the request and of the answer is in degrees, not radians."),
+]
+KindField = Annotated[
+    Literal["extrinsic", "intrinsic"],
+    Field(
+        description="extrinsic: about the fixed axes, applied in order; intrinsic: about the "
+        "axes of the moving body."
+    ),
+]
+DavenportAxes = Annotated[
+    list[Vector],
+    Field(
+        min_length=3,
+        max_length=3,
+        description="Three non-zero axes (normalized by the service), the middle one "
+        "orthogonal to the first and to the third.",
+        examples=[[[0, 0, 1], [0, 1, 0], [1, 0, 0]]],
+    ),
+]
+
+
+class FromEulerRequest(RequestModel):
+    sequence: EulerSequence
+    angles: EulerAngles
+    degrees: DegreesField = False
+    order: OrderField = "wxyz"
+
+
+class ToEulerRequest(RequestModel):
+    quaternion: Quaternions
+    sequence: EulerSequence3
+    degrees: DegreesField = False
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class FromRotationVectorRequest(RequestModel):
+    rotation_vector: Points
+    degrees: DegreesField = False
+    order: OrderField = "wxyz"
+
+
+class ToRotationVectorRequest(RequestModel):
+    quaternion: Quaternions
+    degrees: DegreesField = False
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class FromMrpRequest(RequestModel):
+    mrp: Points
+    order: OrderField = "wxyz"
+
+
+class FromDavenportRequest(RequestModel):
+    axes: DavenportAxes
+    kind: KindField
+    angles: AngleTriples
+    degrees: DegreesField = False
+    order: OrderField = "wxyz"
+
+
+class ToDavenportRequest(RequestModel):
+    quaternion: Quaternions
+    axes: DavenportAxes
+    kind: KindField
+    degrees: DegreesField = False
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class AnglesResponse(BaseModel):
+    angles: AngleTriple | list[AngleTriple]
+    gimbal_lock: bool | list[bool]
+
+
+class RotationVectorResponse(BaseModel):
+    rotation_vector: Vector | list[Vector]
+
+
+class MrpResponse(BaseModel):
+    mrp: Vector | list[Vector]
