@@ -26,8 +26,30 @@ RESULT_FIELD = {
     "/v1/rotations/rotate": "points",
     "/v1/rotations/to-matrix": "matrix",
     "/v1/rotations/from-matrix": "quaternion",
+    "/v1/rotations/from-euler": "quaternion",
+    "/v1/rotations/from-rotation-vector": "quaternion",
+    "/v1/rotations/to-rotation-vector": "rotation_vector",
 }
-ITEM_SHAPE = {"a": (4,), "b": (4,), "quaternion": (4,), "points": (3,), "matrix": (3, 3)}
+ITEM_SHAPE = {
+    "a": (4,),
+    "b": (4,),
+    "quaternion": (4,),
+    "points": (3,),
+    "matrix": (3, 3),
+    "angles": (-1,),  # one angle per letter of the sequence
+    "rotation_vector": (3,),
+}
+# The routes of one field in the body, which the .npy body holds.
+BODY_FIELD = {
+    "/v1/rotations/to-matrix": "quaternion",
+    "/v1/rotations/from-matrix": "matrix",
+    "/v1/rotations/from-euler": "angles",
+    "/v1/rotations/to-euler": "quaternion",
+    "/v1/rotations/from-rotation-vector": "rotation_vector",
+    "/v1/rotations/to-rotation-vector": "quaternion",
+}
+# The small fields, which travel as query parameters.
+QUERY_FIELDS = ("order", "normalize", "orthonormalize", "sequence", "degrees")
 
 
 def npy_bytes(array: Any, dtype: str = "<f8", fortran: bool = False) -> bytes:
@@ -47,8 +69,9 @@ def is_single(value: Any, field: str) -> bool:
     return value != [] and np.asarray(value).ndim == len(ITEM_SHAPE[field])
 
 
-def _batch(value: Any, field: str) -> FloatArray:
-    return np.asarray(value, dtype=np.float64).reshape(-1, *ITEM_SHAPE[field])
+def _batch(value: Any, field: str, columns: int = 0) -> FloatArray:
+    shape = [columns if n == -1 else n for n in ITEM_SHAPE[field]]
+    return np.asarray(value, dtype=np.float64).reshape(-1, *shape)
 
 
 def _paired(first: FloatArray, second: FloatArray) -> tuple[FloatArray, FloatArray]:
@@ -66,7 +89,9 @@ def _text(value: Any) -> str:
 def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, str]]:
     """The .npy body and query parameters equivalent to a JSON request body."""
     params = {
-        k: str(v).lower() for k, v in body.items() if k in ("order", "normalize", "orthonormalize")
+        k: str(v).lower() if isinstance(v, bool) else str(v)
+        for k, v in body.items()
+        if k in QUERY_FIELDS
     }
     if path == "/v1/quaternions/multiply":
         if is_single(body["a"], "a") and not is_single(body["b"], "b"):
@@ -81,8 +106,8 @@ def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, st
             return npy_bytes(points), {**params, "quaternion": _text(body["quaternion"])}
         q, p = _paired(_batch(body["quaternion"], "quaternion"), _batch(body["points"], "points"))
         return npy_bytes(np.concatenate([q, p], axis=1).reshape(-1, 7)), params
-    field = "quaternion" if path == "/v1/rotations/to-matrix" else "matrix"
-    return npy_bytes(_batch(body[field], field)), params
+    field = BODY_FIELD[path]
+    return npy_bytes(_batch(body[field], field, len(body.get("sequence", "")))), params
 
 
 def post(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> httpx.Response:
@@ -107,6 +132,11 @@ def result(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> A
     array = read_npy(response.content)
     assert array.dtype == np.float64
     singles = [is_single(v, k) for k, v in body.items() if k in ITEM_SHAPE]
+    if path == "/v1/rotations/to-euler":  # (N, 4): the angles, then 1.0 at gimbal lock
+        angles, locked = array[:, :3], array[:, 3] == 1.0
+        if all(singles):
+            return {"angles": angles[0].tolist(), "gimbal_lock": bool(locked[0])}
+        return {"angles": angles.tolist(), "gimbal_lock": locked.tolist()}
     return {RESULT_FIELD[path]: (array[0] if all(singles) else array).tolist()}
 
 

@@ -78,7 +78,13 @@ def loops_by_function(tree: ast.Module) -> dict[str, Counter[str]]:
 
 def test_the_core_has_modules_to_check() -> None:
     names = {path.name for path in MODULES}
-    assert {"__init__.py", "quaternion.py", "rotation.py"} <= names
+    assert {
+        "__init__.py",
+        "quaternion.py",
+        "rotation.py",
+        "euler.py",
+        "representations.py",
+    } <= names
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: p.name)
