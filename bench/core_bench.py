@@ -28,7 +28,7 @@ import numpy.typing as npt
 from scipy.spatial.transform import Rotation
 
 from bench.servers import BenchError
-from service.core import quaternion, rotation
+from service.core import euler, quaternion, representations, rotation
 
 FloatArray = npt.NDArray[np.float64]
 Thunk = Callable[[], object]
@@ -223,6 +223,126 @@ def operations(rng: np.random.Generator, n: int) -> list[Operation]:
     ]
 
 
+def conversions(rng: np.random.Generator, n: int) -> list[Operation]:
+    """The conversions to and from Euler angles, rotation vectors and MRPs, each as the
+    service runs it (quaternions in are normalized, like SciPy's from_quat) against SciPy's
+    public path. The kernel columns leave out the normalizing on both sides."""
+    q = unit_quaternions(rng, n)
+    qx = xyzw(q)
+    angles = rng.uniform(-np.pi, np.pi, size=(n, 3))
+    vectors = rng.normal(size=(n, 3))
+    mrps = rng.uniform(-1.0, 1.0, size=(n, 3))
+    sequence = "ZYX"
+
+    def raw(quat: FloatArray) -> Any:
+        return Rotation(quat, normalize=False, copy=False)
+
+    def to_euler() -> FloatArray:
+        return euler.to_euler(quaternion.normalize(q), sequence)[0]
+
+    def to_euler_scipy() -> FloatArray:
+        return as_array(Rotation.from_quat(qx).as_euler(sequence))
+
+    def from_euler() -> FloatArray:
+        return euler.from_euler(sequence, angles)
+
+    def from_euler_scipy() -> FloatArray:
+        return as_array(Rotation.from_euler(sequence, angles).as_quat())
+
+    def to_rotvec() -> FloatArray:
+        return representations.to_rotation_vector(quaternion.normalize(q))
+
+    def to_rotvec_scipy() -> FloatArray:
+        return as_array(Rotation.from_quat(qx).as_rotvec())
+
+    def from_rotvec() -> FloatArray:
+        return representations.from_rotation_vector(vectors)
+
+    def from_rotvec_scipy() -> FloatArray:
+        return as_array(Rotation.from_rotvec(vectors).as_quat())
+
+    def to_mrp() -> FloatArray:
+        return representations.to_mrp(quaternion.normalize(q))
+
+    def to_mrp_scipy() -> FloatArray:
+        return as_array(Rotation.from_quat(qx).as_mrp())
+
+    def from_mrp() -> FloatArray:
+        return representations.from_mrp(mrps)
+
+    def from_mrp_scipy() -> FloatArray:
+        return as_array(Rotation.from_mrp(mrps).as_quat())
+
+    def check_to_euler() -> None:
+        difference = (to_euler() - to_euler_scipy() + np.pi) % (2 * np.pi) - np.pi
+        check_close("quaternion → Euler", difference, np.zeros_like(difference))
+
+    def check_quaternions(what: str, ours: FloatArray, theirs: FloatArray) -> None:
+        theirs = theirs * np.where(np.sum(xyzw(ours) * theirs, axis=1) < 0, -1.0, 1.0)[:, None]
+        check_close(what, xyzw(ours), theirs)
+
+    def check_from_euler() -> None:
+        check_quaternions("Euler → quaternion", from_euler(), from_euler_scipy())
+
+    def check_to_rotvec() -> None:
+        check_close("quaternion → rotation vector", to_rotvec(), to_rotvec_scipy())
+
+    def check_from_rotvec() -> None:
+        check_quaternions("rotation vector → quaternion", from_rotvec(), from_rotvec_scipy())
+
+    def check_to_mrp() -> None:
+        check_close("quaternion → MRP", to_mrp(), to_mrp_scipy())
+
+    def check_from_mrp() -> None:
+        check_quaternions("MRP → quaternion", from_mrp(), from_mrp_scipy())
+
+    return [
+        Operation(
+            "quaternion → Euler ZYX",
+            to_euler,
+            to_euler_scipy,
+            lambda: euler.to_euler(q, sequence),
+            lambda: raw(qx).as_euler(sequence),
+            check_to_euler,
+        ),
+        Operation(
+            "Euler ZYX → quaternion",
+            from_euler,
+            from_euler_scipy,
+            from_euler,
+            from_euler_scipy,
+            check_from_euler,
+        ),
+        Operation(
+            "quaternion → rotation vector",
+            to_rotvec,
+            to_rotvec_scipy,
+            lambda: representations.to_rotation_vector(q),
+            lambda: raw(qx).as_rotvec(),
+            check_to_rotvec,
+        ),
+        Operation(
+            "rotation vector → quaternion",
+            from_rotvec,
+            from_rotvec_scipy,
+            from_rotvec,
+            from_rotvec_scipy,
+            check_from_rotvec,
+        ),
+        Operation(
+            "quaternion → MRP",
+            to_mrp,
+            to_mrp_scipy,
+            lambda: representations.to_mrp(q),
+            lambda: raw(qx).as_mrp(),
+            check_to_mrp,
+        ),
+        Operation(
+            "MRP → quaternion", from_mrp, from_mrp_scipy, from_mrp, from_mrp_scipy, check_from_mrp
+        ),
+    ]
+
+
 def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> list[dict[str, Any]]:
     """One row per (operation, N): items per second of both contenders and their ratios."""
     rng = np.random.default_rng(seed)
@@ -234,7 +354,7 @@ def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> lis
         def copy(source: FloatArray = source, out: FloatArray = copy_out) -> None:
             np.copyto(out, source)
 
-        for op in operations(rng, n):
+        for op in [*operations(rng, n), *conversions(rng, n)]:
             op.check()
             contenders = {
                 "versor": op.versor,
@@ -242,8 +362,10 @@ def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> lis
                 "versor_kernel": op.versor_kernel,
                 "scipy_kernel": op.scipy_kernel,
             }
-            if op.versor_kernel is op.versor:  # multiply: versor has no separate kernel
+            if op.versor_kernel is op.versor:  # no separate kernel (multiply, from-*)
                 del contenders["versor_kernel"]
+            if op.scipy_kernel is op.scipy:
+                del contenders["scipy_kernel"]
             if op.name.startswith("rotate"):
                 contenders["copy"] = copy
             seconds = compare(contenders, repeats=repeats, min_sample=min_sample)
@@ -257,8 +379,8 @@ def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> lis
                 "scipy_per_s": n / seconds["scipy"],
                 "ratio": seconds["scipy"] / seconds["versor"],
                 "versor_kernel_seconds": versor_kernel,
-                "scipy_kernel_seconds": seconds["scipy_kernel"],
-                "kernel_ratio": seconds["scipy_kernel"] / versor_kernel,
+                "scipy_kernel_seconds": seconds.get("scipy_kernel", seconds["scipy"]),
+                "kernel_ratio": seconds.get("scipy_kernel", seconds["scipy"]) / versor_kernel,
             }
             if "copy" in seconds:
                 row["copy_seconds"] = seconds["copy"]

@@ -202,7 +202,23 @@ def core_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
             at_least("core", f"{text}, N={fmt_n(n)}", threshold, by.get((operation, n)))
             for n in config.core_ns
         )
+    # The conversions to and from other representations: at least SciPy's speed on batches.
+    for operation in CONVERSIONS:
+        goals.extend(
+            at_least("core", f"{operation} vs SciPy, N={fmt_n(n)}", 1.0, by.get((operation, n)))
+            for n in config.core_1_to_n_goal_ns
+        )
     return goals
+
+
+CONVERSIONS = (
+    "quaternion → Euler ZYX",
+    "Euler ZYX → quaternion",
+    "quaternion → rotation vector",
+    "rotation vector → quaternion",
+    "quaternion → MRP",
+    "MRP → quaternion",
+)
 
 
 def small_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:

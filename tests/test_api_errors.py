@@ -329,6 +329,70 @@ CATALOGUE = [
         [("/matrix", "matrix is singular: it has no nearest rotation")],
     ),
     Bad(
+        "Euler sequence mixing kinds",
+        "/v1/rotations/from-euler",
+        doc({"sequence": "xYz", "angles": [1, 2, 3]}),
+        422,
+        [
+            (
+                "/sequence",
+                "expected axes all from x, y, z (extrinsic) or all from X, Y, Z (intrinsic), "
+                "got 'xYz'",
+            )
+        ],
+    ),
+    Bad(
+        "Euler sequence repeating an axis",
+        "/v1/rotations/to-euler",
+        doc({"quaternion": IDENTITY, "sequence": "ZZY"}),
+        422,
+        [("/sequence", "expected consecutive axes to differ, got 'ZZY'")],
+    ),
+    Bad(
+        "Euler sequence of 2 for to-euler",
+        "/v1/rotations/to-euler",
+        doc({"quaternion": IDENTITY, "sequence": "xy"}),
+        422,
+        [("/sequence", "expected 3 axes, got 2")],
+    ),
+    Bad(
+        "wrong number of Euler angles",
+        "/v1/rotations/from-euler",
+        doc({"sequence": "ZYX", "angles": [[1, 2, 3], [1, 2]]}),
+        422,
+        [("/angles/1", "expected 3 angles for the sequence 'ZYX', got 2")],
+    ),
+    Bad(
+        "zero Davenport axis",
+        "/v1/rotations/from-davenport",
+        doc({"axes": [[1, 0, 0], [0, 1, 0], [0, 0, 0]], "kind": "extrinsic", "angles": [1, 2, 3]}),
+        422,
+        [("/axes/2", "axis is zero")],
+    ),
+    Bad(
+        "Davenport axes not orthogonal",
+        "/v1/rotations/to-davenport",
+        doc(
+            {"quaternion": IDENTITY, "axes": [[1, 0, 0], [1, 1, 0], [0, 0, 1]], "kind": "intrinsic"}
+        ),
+        422,
+        [("/axes/1", "axis is not orthogonal to /axes/0: |cos| is 0.7071067811865475")],
+    ),
+    Bad(
+        "rotation vector beyond float64",
+        "/v1/rotations/from-rotation-vector",
+        doc({"rotation_vector": [[0, 0, 1], [1.5e308, 1.5e308, 1.5e308]]}),
+        422,
+        [("/rotation_vector/1", "rotation is out of the float64 range")],
+    ),
+    Bad(
+        "non-unit quaternion for Euler angles",
+        "/v1/rotations/to-euler",
+        doc({"quaternion": [[1, 0, 0, 0], [0, 0, 0, 2]], "sequence": "xyz"}),
+        422,
+        [("/quaternion/1", "norm 2.0 is not within 1e-06 of 1")],
+    ),
+    Bad(
         "overflowing product",
         MULTIPLY,
         doc({"a": [1e200, 0, 0, 0], "b": [1e200, 0, 0, 0]}),

@@ -47,6 +47,14 @@ def test_spec_is_openapi_3_1_with_every_endpoint_of_the_contract(served_spec: An
             "rotate",
             "from-axis-angle",
             "to-axis-angle",
+            "from-euler",
+            "to-euler",
+            "from-davenport",
+            "to-davenport",
+            "from-rotation-vector",
+            "to-rotation-vector",
+            "from-mrp",
+            "to-mrp",
         )
     }
     assert set(served_spec["paths"]) == expected | {"/health", "/ready", "/metrics"}
