@@ -27,9 +27,15 @@ def _vector_norms(x: FloatArray, y: FloatArray, z: FloatArray) -> FloatArray:
     """‖(x, y, z)‖ per item, correct at every finite magnitude (inf past the float64 max)."""
     with np.errstate(over="ignore"):
         squares = x * x + y * y + z * z
-    safe = (squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])
-    # A zero vector is safe too; squares that underflow to 0 from non-zero ones are not.
-    if np.all(safe) or np.all(safe | ((x == 0) & (y == 0) & (z == 0))):
+    # The common case is decided by two reductions. A zero vector is safe too; squares that
+    # underflow to 0 from non-zero ones are not.
+    in_range = not len(squares) or (
+        squares.min() > _SAFE_SQUARES[0] and squares.max() < _SAFE_SQUARES[1]
+    )
+    if in_range or np.all(
+        ((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1]))
+        | ((x == 0) & (y == 0) & (z == 0))
+    ):
         plain: FloatArray = np.sqrt(squares)
         return plain
     # The scaled norm of the core, on (0, x, y, z): rare, so the copy does not matter.
@@ -46,15 +52,16 @@ def from_rotation_vector(vectors: FloatArray) -> FloatArray:
 
 def _from_rotation_vector(vectors: FloatArray) -> FloatArray:
     x, y, z = components(vectors)
-    with np.errstate(over="ignore", invalid="ignore"):
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         angle = _vector_norms(x, y, z)
+        half = angle * 0.5
+        scale = np.sin(half) / angle
         small = angle <= SERIES_BELOW
-        squared = angle * angle
-        series = 0.5 - squared / 48 + squared * squared / 3840
-        # Divide by 1 where the series is used, so that nothing divides by 0.
-        scale = np.where(small, series, np.sin(angle / 2) / np.where(small, 1.0, angle))
+        if small.any():  # rare: the series there, where the quotient loses or is 0/0
+            squared = angle[small] ** 2
+            scale[small] = 0.5 - squared / 48 + squared * squared / 3840
         out = np.empty((4, len(x)))
-        out[0] = np.cos(angle / 2)
+        out[0] = np.cos(half)
         out[1], out[2], out[3] = x * scale, y * scale, z * scale
     return items(out)
 
@@ -110,7 +117,16 @@ def _from_mrp(mrp: FloatArray) -> FloatArray:
 def to_mrp(q: FloatArray) -> FloatArray:
     """MRPs v / (1 + w) (N, 3) of unit quaternions (N, 4) read with their canonical sign
     (w ≥ 0), so ‖p‖ ≤ 1 (SciPy's choice; 1 for half turns)."""
-    unit = canonical(q)
-    scale = 1 / (1 + unit[:, 0:1])
-    mrp: FloatArray = unit[:, 1:] * scale
-    return mrp
+    return blockwise(_to_mrp, q)
+
+
+def _to_mrp(q: FloatArray) -> FloatArray:
+    w, x, y, z = components(q)
+    # sign(w) / (1 + |w|): the canonical sign without a copy of q; at w = 0 (a half turn,
+    # rare) the sign is that of the first non-zero of x, y, z instead.
+    scale = np.copysign(1 / (1 + np.abs(w)), w)
+    half_turns = np.flatnonzero(w == 0)
+    if half_turns.size:
+        rows = q[half_turns]
+        scale[half_turns] = np.sign(np.sum(canonical(rows) * rows, axis=1))  # ±1: the flip
+    return items(np.stack([x * scale, y * scale, z * scale]))
