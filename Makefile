@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
-	container-test fuzz bench bench-smoke load load-smoke
+	container-test fuzz bench bench-smoke load load-smoke scale-test
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -60,6 +60,9 @@ lock: $(STAMP)  ## Re-resolve requirements/*.lock from pyproject.toml
 
 container-test: $(STAMP)  ## Build the image with podman and test it (as root; installs podman if missing)
 	bash scripts/container/test.sh
+
+scale-test: $(STAMP)  ## deploy/compose.yaml: 3 replicas behind HAProxy, replicas killed under load (as root; ~3 min)
+	bash scripts/container/scale-test.sh
 
 K8S_VERSIONS ?= 1.29.0 1.33.0 1.37.0
 k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kubernetes schemas, offline

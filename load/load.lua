@@ -134,7 +134,7 @@ end
 
 local function note(status, body)
   if first_problem == "" then
-    first_problem = tostring(status) .. " " .. string.sub(body, 1, 300)
+    first_problem = tostring(status) .. " (" .. #body .. " bytes) " .. string.sub(body, 1, 300)
   end
 end
 

@@ -4,7 +4,11 @@ The schemas are checked by kubernetes-validate (``make k8s-validate`` runs both)
 what a schema cannot say: the pods run as the image's user with a read-only root filesystem,
 on the port the image serves, probed on /health; the Service, HorizontalPodAutoscaler and
 PodDisruptionBudget select or name the Deployment; the image tag is the project's version;
-the shutdown timeout fits in the termination grace period.
+the shutdown timeout fits in the termination grace period. And the promises that
+deploy/compose.yaml keeps behind HAProxy (``make scale-test``): a rolling update never takes a
+serving pod away before its replacement is ready (maxUnavailable 0, maxSurge at least 1); a
+stopping pod first waits in preStop while the Service drops it from its endpoints, then
+drains for VERSOR_SHUTDOWN_TIMEOUT, all within the grace period.
 
 Usage: python scripts/check_kubernetes.py [DIR]    (default: deploy/kubernetes)
 """
@@ -108,6 +112,25 @@ def check(directory: Path) -> list[str]:
         pre_stop_seconds + shutdown < grace,
         f"preStop {pre_stop_seconds:g} s + VERSOR_SHUTDOWN_TIMEOUT {shutdown:g} s "
         f"do not fit in terminationGracePeriodSeconds {grace}",
+    )
+
+    strategy = deployment["spec"].get("strategy", {})
+    rolling = strategy.get("rollingUpdate", {})
+    expect(
+        strategy.get("type") == "RollingUpdate", "the Deployment's strategy is not RollingUpdate"
+    )
+    expect(
+        str(rolling.get("maxUnavailable", "25%")) in ("0", "0%"),
+        "rollingUpdate.maxUnavailable is not 0: an update may take pods away before "
+        "their replacements are ready",
+    )
+    expect(
+        str(rolling.get("maxSurge", "25%")) not in ("0", "0%"),
+        "rollingUpdate.maxSurge is 0: with maxUnavailable 0 an update cannot start",
+    )
+    expect(
+        pre_stop_seconds > 0,
+        "no preStop sleep: a pod gets SIGTERM while the Service may still send it requests",
     )
 
     service = resources["Service"]["spec"]

@@ -24,14 +24,8 @@ PYTHON=$BIN/python
 PROBE=scripts/container/probe.py
 STOP_TIMEOUT=15
 started=()
-t0=$SECONDS
-
-step() { printf '\n==> [%3ss] %s\n' "$((SECONDS - t0))" "$*"; }
-ok() { printf '    ok: %s\n' "$*"; }
-fail() {
-    printf '    FAIL: %s\n' "$*" >&2
-    exit 1
-}
+# step, ok, fail, podman, setup_podman, build_image
+source scripts/container/lib.sh
 
 cleanup() {
     local rc=$?
@@ -73,11 +67,8 @@ work=$(mktemp -d)
 trap cleanup EXIT
 trap 'exit 130' INT TERM
 
-# Without systemd, podman cannot time health checks (and says so on every run and rm):
-# wait_healthy runs the image's own HEALTHCHECK command with `podman healthcheck run`.
-podman() {
-    command podman "$@" 2> >(grep -v 'unable to get systemd connection' >&2)
-}
+# Without systemd, podman cannot time health checks: wait_healthy runs the image's own
+# HEALTHCHECK command with `podman healthcheck run`.
 
 # run NAME [podman run options...]: start the image detached, with the restrictions of
 # deploy/kubernetes (read-only root filesystem, no capabilities, no privilege escalation).
@@ -149,9 +140,7 @@ stop_during_request() {
 
 # 1. ------------------------------------------------------------------------------
 step "podman and a local debian:bookworm-slim"
-CONTAINERS_CONF=$(scripts/container/setup-podman.sh)
-export CONTAINERS_CONF
-podman --version
+setup_podman
 
 # 2. ------------------------------------------------------------------------------
 step "hadolint --failure-threshold warning Dockerfile"
@@ -159,11 +148,8 @@ step "hadolint --failure-threshold warning Dockerfile"
 ok "hadolint"
 
 step "podman build --pull=never"
-# --format docker keeps HEALTHCHECK (OCI image config has no field for it).
 t_build=$SECONDS
-timeout 900 podman build --pull=never --network=host --format docker --jobs 2 \
-    --file Dockerfile --tag "$IMAGE" . >"$work/build.log" 2>&1 \
-    || { tail -n 60 "$work/build.log" >&2; fail "podman build"; }
+build_image "$IMAGE" "$work/build.log" --file Dockerfile .
 # Tag the build stage too (all cached), so that its layers stay as the next run's cache.
 podman build --pull=never --network=host --format docker --target build --quiet \
     --file Dockerfile --tag "$BUILD_IMAGE" . >/dev/null

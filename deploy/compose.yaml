@@ -1,0 +1,67 @@
+# versor scaled out on one host: VERSOR_REPLICAS replicas (default 3) of the image built from
+# the Dockerfile, behind HAProxy (deploy/haproxy/). Only the balancer is published, on
+# 127.0.0.1:VERSOR_BALANCER_PORT (default 8080); its per-replica statistics are on
+# 127.0.0.1:VERSOR_STATS_PORT/stats (default 8404).
+#
+#   docker compose -f deploy/compose.yaml up --build -d
+#   podman-compose -f deploy/compose.yaml up --build -d      (or: podman compose ...)
+#   VERSOR_REPLICAS=5 docker compose -f deploy/compose.yaml up -d
+#   docker compose -f deploy/compose.yaml down
+#
+# The time limits nest (see deploy/haproxy/haproxy.cfg): VERSOR_SHUTDOWN_TIMEOUT 8 s <
+# the replicas' stop_grace_period 15 s; HAProxy's timeout server 30 s; its hard-stop-after
+# 25 s < its stop_grace_period 30 s.
+name: versor
+
+services:
+  versor:
+    image: ${VERSOR_IMAGE:-localhost/versor:compose}
+    build:
+      context: ..
+      dockerfile: Dockerfile
+    deploy:
+      mode: replicated
+      replicas: ${VERSOR_REPLICAS:-3}
+    environment:
+      VERSOR_WORKERS: "1"
+      VERSOR_SHUTDOWN_TIMEOUT: "8"
+      VERSOR_LOG_LEVEL: warning
+    # Reached only through the balancer, on the Compose network.
+    expose:
+      - "8000"
+    stop_grace_period: 15s
+    sysctls:
+      # A new connection's send buffer starts at 1 MiB (Linux: 16 KiB), so a 10 000-point
+      # JSON answer (about 600 kB) goes to the kernel in one write: a replica killed just
+      # after answering still delivers the whole answer, and the balancer has nothing to
+      # retry. Without it, the answer's tail waits in the process and dies with it.
+      net.ipv4.tcp_wmem: "4096 1048576 4194304"
+    read_only: true
+    cap_drop:
+      - ALL
+    security_opt:
+      - no-new-privileges:true
+    restart: "no"
+
+  balancer:
+    image: ${VERSOR_BALANCER_IMAGE:-localhost/versor-haproxy:compose}
+    build:
+      context: haproxy
+      dockerfile: Dockerfile
+    depends_on:
+      - versor
+    ports:
+      - "127.0.0.1:${VERSOR_BALANCER_PORT:-8080}:8080"
+      - "127.0.0.1:${VERSOR_STATS_PORT:-8404}:8404"
+    stop_grace_period: 30s
+    read_only: true
+    cap_drop:
+      - ALL
+    security_opt:
+      - no-new-privileges:true
+
+# podman-compose: one container per replica on the project's network (no pod), named
+# versor-versor-1, ... as Docker names them. Docker Compose ignores this.
+x-podman:
+  in_pod: false
+  name_separator_compat: true

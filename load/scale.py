@@ -1,0 +1,627 @@
+"""The load part of ``make scale-test``: versor replicas behind the HAProxy of
+deploy/compose.yaml, under load while replicas die and come back, then throughput against the
+number of replicas.
+
+    python -m load.scale --url URL --stats URL --project NAME [--seconds S] [--window S]
+
+scripts/container/scale-test.sh brings the Compose project up (its balancer published on
+loopback), runs this, and tears the project down. This needs the podman CLI to reach the
+project's containers (found by their Compose labels) and ``wrk``.
+
+1. Faults under load: one ``wrk`` process per request kind of ``make load`` (small and
+   10 000-point requests, valid and invalid, 64 connections in all) for ``--seconds`` (30)
+   against the balancer. Meanwhile one replica is killed with SIGKILL, another stopped with
+   SIGTERM (``podman stop``), and both are started again; every replica must be serving again
+   before the load ends. Every answer is compared byte for byte with the answer checked against
+   the core first: zero 5xx, zero wrong answers, zero dropped connections, or the run fails.
+2. Scaling: 10 000-point JSON rotations, 8 connections, in windows of ``--window`` seconds
+   (5) with 3, 2, 1, 1, 2 and 3 replicas serving (the others stopped), so that a drift of the
+   machine's speed over the run weighs on every count alike; requests per second and the CPU
+   that the replicas, the balancer and wrk used, per count, and the ratios to 1 replica.
+
+Prints both, writes them to load/results/scale-<time>.json; exits 1 when a goal of part 1 is
+not met, 2 when the run could not be carried out. The ratios are reported, not asserted: they
+depend on what else the machine runs.
+"""
+
+import argparse
+import csv
+import datetime
+import io
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import threading
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import httpx
+
+from load.procs import LOAD_DIR, LoadError
+from load.traffic import BATCH_POINTS, WrkRun, build_kinds, find_wrk, precompute
+
+RESULTS_DIR = LOAD_DIR / "results"
+SERVICE = "versor"
+SCALE_CONNECTIONS = 8
+SCALE_ORDER = (3, 2, 1, 1, 2, 3)
+CLOCK_TICKS = os.sysconf("SC_CLK_TCK")
+CPUS = os.cpu_count() or 1
+# Part 1's schedule, in seconds from the start of the load.
+# A replica started under this load takes several seconds to import and warm up on 2 busy
+# cores: the restarts come early enough for both to be serving again well before the end.
+KILL_AT, TERM_AT, RESTART_KILLED_AT, RESTART_TERMINATED_AT = 4.0, 8.0, 11.0, 13.0
+STOP_TIMEOUT = 15
+# Reported with the ratios (not asserted): 2 replicas on 2 cores, beside wrk and HAProxy.
+TWO_REPLICAS_GOAL = 1.3
+
+
+def say(text: str) -> None:
+    print(text, flush=True)
+
+
+# -- the containers -------------------------------------------------------------------------
+
+
+def podman(*args: str, timeout: float = 60) -> str:
+    done = subprocess.run(
+        ["podman", *args], capture_output=True, text=True, timeout=timeout, check=False
+    )
+    if done.returncode != 0:
+        raise LoadError(f"podman {' '.join(args)}: {done.stderr.strip()[-500:]}")
+    return done.stdout.strip()
+
+
+@dataclass
+class Replica:
+    """One replica's container."""
+
+    name: str
+
+    def inspect(self, template: str) -> str:
+        return podman("inspect", "--format", template, self.name)
+
+    def address(self) -> str:
+        """Its address on the project's network, with the port, as HAProxy lists it."""
+        ips = self.inspect("{{range .NetworkSettings.Networks}}{{.IPAddress}} {{end}}").split()
+        return f"{ips[0]}:8000" if ips else ""
+
+    def pid(self) -> int:
+        return int(self.inspect("{{.State.Pid}}"))
+
+    def state(self) -> str:
+        return self.inspect("{{.State.Status}}")
+
+    def exit_code(self) -> int:
+        return int(self.inspect("{{.State.ExitCode}}"))
+
+    def kill(self) -> None:
+        podman("kill", "--signal", "KILL", self.name)
+
+    def stop(self) -> None:
+        podman("stop", "--time", str(STOP_TIMEOUT), self.name, timeout=STOP_TIMEOUT + 30)
+
+    def start(self) -> None:
+        podman("start", self.name)
+
+
+def replicas_of(project: str) -> list[Replica]:
+    names = podman(
+        "ps",
+        "--all",
+        "--filter",
+        f"label=com.docker.compose.project={project}",
+        "--filter",
+        f"label=com.docker.compose.service={SERVICE}",
+        "--format",
+        "{{.Names}}",
+    ).split()
+    return [Replica(name) for name in sorted(names)]
+
+
+def balancer_pid(project: str) -> int:
+    name = podman(
+        "ps",
+        "--filter",
+        f"label=com.docker.compose.project={project}",
+        "--filter",
+        "label=com.docker.compose.service=balancer",
+        "--format",
+        "{{.Names}}",
+    ).split()
+    if len(name) != 1:
+        raise LoadError(f"expected one running balancer container, found {name}")
+    return int(podman("inspect", "--format", "{{.State.Pid}}", name[0]))
+
+
+# -- HAProxy's statistics -------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Stats:
+    """One reading of HAProxy's CSV statistics for the versor backend."""
+
+    servers: dict[str, dict[str, str]]  # by address ("10.89.0.5:8000"), resolved slots only
+    backend: dict[str, str]
+
+    def up(self) -> set[str]:
+        return {addr for addr, row in self.servers.items() if row["status"] == "UP"}
+
+    def sessions(self, addr: str) -> int:
+        row = self.servers.get(addr)
+        return int(row["stot"] or 0) if row else 0
+
+    def counter(self, name: str) -> int:
+        return int(self.backend.get(name) or 0)
+
+
+def read_stats(client: httpx.Client, url: str) -> Stats:
+    text = client.get(url + ";csv").raise_for_status().text
+    rows = list(csv.DictReader(io.StringIO(text.removeprefix("# "))))
+    servers: dict[str, dict[str, str]] = {}
+    backend: dict[str, str] = {}
+    for row in rows:
+        if row["pxname"] != SERVICE or row["svname"] == "FRONTEND":
+            continue
+        if row["svname"] == "BACKEND":
+            backend = row
+        elif row.get("addr"):
+            servers[row["addr"]] = row
+    if not backend:
+        raise LoadError(f"no {SERVICE} backend in HAProxy's statistics at {url}")
+    return Stats(servers, backend)
+
+
+def wait_for(what: str, condition: Callable[[], bool], timeout: float) -> float:
+    """Poll ``condition`` every 0.1 s; the seconds it took, or a LoadError after ``timeout``."""
+    started = time.monotonic()
+    while not condition():
+        if time.monotonic() - started > timeout:
+            raise LoadError(f"{what}: not after {timeout:g} s")
+        time.sleep(0.1)
+    return time.monotonic() - started
+
+
+# -- CPU time -------------------------------------------------------------------------------
+
+
+def cpu_seconds(pid: int) -> float:
+    """User + system CPU seconds of ``pid`` (all its threads), 0 once it has exited."""
+    try:
+        fields = Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()
+    except OSError:
+        return 0.0
+    return (int(fields[11]) + int(fields[12])) / CLOCK_TICKS
+
+
+def machine_busy_seconds() -> float:
+    """CPU seconds spent by the whole machine outside idle and iowait, all CPUs."""
+    values = [int(v) for v in Path("/proc/stat").read_text().splitlines()[0].split()[1:]]
+    idle = values[3] + values[4]
+    return (sum(values[:8]) - idle) / CLOCK_TICKS
+
+
+# -- 1. faults under load -------------------------------------------------------------------
+
+
+@dataclass
+class Timeline:
+    started: float = field(default_factory=time.monotonic)
+    events: list[tuple[float, str]] = field(default_factory=list)
+
+    def note(self, text: str) -> None:
+        at = time.monotonic() - self.started
+        self.events.append((round(at, 2), text))
+        say(f"  [{at:5.1f} s] {text}")
+
+    def sleep_until(self, at: float) -> None:
+        time.sleep(max(0.0, self.started + at - time.monotonic()))
+
+
+def faults(
+    wrk: str, url: str, stats_url: str, replicas: list[Replica], seconds: int, workdir: Path
+) -> dict[str, Any]:
+    kinds, checks = build_kinds()
+    precompute(url, kinds, checks)
+    for kind in kinds:
+        kind.write_files(workdir)
+    killed, terminated = replicas[0], replicas[1]
+    with httpx.Client(timeout=5.0, trust_env=False) as client:
+
+        def stats() -> Stats:
+            return read_stats(client, stats_url)
+
+        everyone = {r.address() for r in replicas}
+        wait_for("every replica UP in HAProxy", lambda: stats().up() >= everyone, 30)
+        before = stats()
+        say(
+            f"Faults under load: {len(kinds)} wrk processes, "
+            f"{sum(k.connections for k in kinds)} connections, {seconds} s, through the "
+            f"balancer to {len(replicas)} replicas"
+        )
+        runs = [
+            WrkRun(wrk, url, kind, connections=kind.connections, threads=1, seconds=seconds)
+            for kind in kinds
+        ]
+        timeline = Timeline()
+        report: dict[str, Any] = {}
+        try:
+            for run in runs:
+                run.start()
+            timeline.note("load started")
+
+            timeline.sleep_until(KILL_AT)
+            killed_addr = killed.address()
+            killed.kill()
+            timeline.note(f"SIGKILL {killed.name} ({killed_addr})")
+            wait_for(f"{killed.name} exited", lambda: killed.state() != "running", 10)
+            report["killed_exit_code"] = killed.exit_code()
+            took = wait_for(
+                f"HAProxy takes {killed.name} out", lambda: killed_addr not in stats().up(), 15
+            )
+            timeline.note(f"HAProxy has taken it out ({took:.1f} s after it exited)")
+
+            timeline.sleep_until(TERM_AT)
+            terminated_addr = terminated.address()
+            timeline.note(f"SIGTERM {terminated.name} ({terminated_addr}): podman stop")
+            stop_started = time.monotonic()
+            stopper = threading.Thread(target=terminated.stop, daemon=True)
+            stopper.start()
+            took = wait_for(
+                f"HAProxy takes {terminated.name} out",
+                lambda: terminated_addr not in stats().up(),
+                15,
+            )
+            timeline.note(f"HAProxy has taken it out ({took:.1f} s after SIGTERM)")
+            stopper.join(STOP_TIMEOUT + 30)
+            report["terminated_stop_seconds"] = round(time.monotonic() - stop_started, 2)
+            report["terminated_exit_code"] = terminated.exit_code()
+            timeline.note(
+                f"{terminated.name} exited {report['terminated_exit_code']} after "
+                f"{report['terminated_stop_seconds']:.1f} s"
+            )
+
+            timeline.sleep_until(RESTART_KILLED_AT)
+            killed.start()
+            timeline.note(f"started {killed.name} again")
+            timeline.sleep_until(RESTART_TERMINATED_AT)
+            terminated.start()
+            timeline.note(f"started {terminated.name} again")
+            addresses = {r.name: r.address() for r in replicas}
+            deadline = seconds - (time.monotonic() - timeline.started) - 1
+            wait_for(
+                "every replica UP again before the load ends",
+                lambda: stats().up() >= set(addresses.values()),
+                max(1.0, deadline),
+            )
+            back = stats()
+            timeline.note("every replica is UP again in HAProxy")
+            results = {run.kind.name: run.result() for run in runs}
+            timeline.note("load ended")
+        finally:
+            for run in runs:
+                run.stop()
+        after = stats()
+    served_after = {
+        name: after.sessions(addr) - back.sessions(addr) for name, addr in addresses.items()
+    }
+    counters = ("wretr", "wredis", "econ", "eresp", "hrsp_5xx")
+    report.update(
+        {
+            "seconds": seconds,
+            "events": timeline.events,
+            "kinds": [
+                {
+                    "name": kind.name,
+                    "description": kind.description,
+                    "connections": kind.connections,
+                    "valid": kind.valid,
+                    "wrk": results[kind.name],
+                }
+                for kind in kinds
+            ],
+            "killed": killed.name,
+            "terminated": terminated.name,
+            "served_after_restart": served_after,
+            "balancer": {name: after.counter(name) - before.counter(name) for name in counters},
+        }
+    )
+    return report
+
+
+def fault_goals(report: dict[str, Any]) -> list[tuple[str, bool, str]]:
+    results = [kind["wrk"] for kind in report["kinds"]]
+
+    def total(key: str) -> int:
+        return sum(r["counters"][key] if key in r["counters"] else r[key] for r in results)
+
+    requests = total("requests")
+    five = total("class_5xx")
+    wrong = total("mismatched") + total("unexpected")
+    dropped = total("dropped")
+    served = report["served_after_restart"]
+    balancer = report["balancer"]
+    return [
+        ("zero 5xx seen by the clients", five == 0, f"{five} of {requests} answers"),
+        (
+            "every answer right",
+            wrong == 0,
+            f"{wrong} of {requests} answers not byte-identical to the checked one"
+            + "".join(
+                f"; {k['name']}: {k['wrk']['first_problem'][:160]}"
+                for k in report["kinds"]
+                if k["wrk"]["first_problem"]
+            ),
+        ),
+        (
+            "zero dropped connections",
+            dropped == 0,
+            f"{dropped} (wrk connect + read + write + timeout errors + stalled connections)",
+        ),
+        (
+            "the SIGKILLed replica died at once",
+            report["killed_exit_code"] == 137,
+            f"{report['killed']} exited {report['killed_exit_code']} (137 = SIGKILL)",
+        ),
+        (
+            "the SIGTERMed replica shut down cleanly",
+            report["terminated_exit_code"] == 0
+            and report["terminated_stop_seconds"] < STOP_TIMEOUT - 1,
+            f"{report['terminated']} exited {report['terminated_exit_code']} in "
+            f"{report['terminated_stop_seconds']:.1f} s (podman stop kills at {STOP_TIMEOUT} s)",
+        ),
+        (
+            "every replica serves again after the restarts",
+            all(n > 0 for n in served.values()),
+            ", ".join(f"{name}: {n} connections" for name, n in served.items()),
+        ),
+        (
+            "the faults hit requests, which the balancer sent again",
+            balancer["wretr"] + balancer["wredis"] > 0,
+            f"{balancer['wretr']} retries, {balancer['wredis']} redispatches to another "
+            f"replica; {balancer['econ']} connection errors, {balancer['eresp']} response "
+            f"errors, {balancer['hrsp_5xx']} 5xx from the replicas (none reached a client)",
+        ),
+    ]
+
+
+# -- 2. throughput against replicas ---------------------------------------------------------
+
+
+def scaling(
+    wrk: str,
+    url: str,
+    stats_url: str,
+    project: str,
+    replicas: list[Replica],
+    window: int,
+    workdir: Path,
+) -> dict[str, Any]:
+    kinds, checks = build_kinds()
+    batch = next(kind for kind in kinds if kind.name == "batch-json")
+    precompute(url, [batch], {"batch-json": checks["batch-json"]})
+    batch.write_files(workdir)
+    haproxy = balancer_pid(project)
+    windows: list[dict[str, Any]] = []
+    say(
+        f"\nScaling: {BATCH_POINTS}-point JSON rotations, {SCALE_CONNECTIONS} connections, "
+        f"{window} s per window, replicas in the order {', '.join(map(str, SCALE_ORDER))}"
+    )
+    with httpx.Client(timeout=5.0, trust_env=False) as client:
+        for count in SCALE_ORDER:
+            serving, idle = replicas[:count], replicas[count:]
+            for replica in idle:
+                if replica.state() == "running":
+                    replica.stop()
+            for replica in serving:
+                if replica.state() != "running":
+                    replica.start()
+            wanted = {r.address() for r in serving}
+
+            def exactly(wanted: set[str] = wanted) -> bool:
+                return read_stats(client, stats_url).up() == wanted
+
+            wait_for(f"exactly {count} replicas UP in HAProxy", exactly, 30)
+            pids = [r.pid() for r in serving]
+            run = WrkRun(wrk, url, batch, connections=SCALE_CONNECTIONS, threads=2, seconds=window)
+            busy0 = machine_busy_seconds()
+            replica0 = sum(cpu_seconds(p) for p in pids)
+            haproxy0 = cpu_seconds(haproxy)
+            t0 = time.monotonic()
+            run.start()
+            wrk_pid = run.pid
+            wrk_cpu = 0.0
+            # wrk's CPU time, read just before it exits (then /proc forgets it).
+            while time.monotonic() - t0 < window - 0.3:
+                time.sleep(0.1)
+                wrk_cpu = cpu_seconds(wrk_pid) if wrk_pid else 0.0
+            try:
+                result = run.result()
+            finally:
+                run.stop()
+            elapsed = time.monotonic() - t0
+            counters = result["counters"]
+            bad = counters["mismatched"] + counters["unexpected"] + result["dropped"]
+            if bad or counters["class_5xx"]:
+                raise LoadError(
+                    f"scaling window with {count} replicas: {bad} wrong or dropped, "
+                    f"{counters['class_5xx']} 5xx: {result['first_problem']}"
+                )
+            entry = {
+                "replicas": count,
+                "requests": result["requests"],
+                "requests_per_s": result["requests_per_s"],
+                "p50_ms": result["p50_us"] / 1000,
+                "p99_ms": result["p99_us"] / 1000,
+                "cpu_percent": {
+                    "replicas": 100 * (sum(cpu_seconds(p) for p in pids) - replica0) / elapsed,
+                    "balancer": 100 * (cpu_seconds(haproxy) - haproxy0) / elapsed,
+                    "wrk": 100 * wrk_cpu / elapsed,
+                    "machine": 100 * (machine_busy_seconds() - busy0) / elapsed,
+                },
+            }
+            windows.append(entry)
+            cpu = entry["cpu_percent"]
+            say(
+                f"  {count} replica{'s' if count > 1 else ' '}: {entry['requests_per_s']:6.1f} "
+                f"req/s; CPU % replicas {cpu['replicas']:3.0f}, balancer {cpu['balancer']:3.0f}, "
+                f"wrk {cpu['wrk']:3.0f}, machine {cpu['machine']:3.0f} of {100 * CPUS}"
+            )
+        for replica in replicas:  # leave every replica running, as the project was
+            if replica.state() != "running":
+                replica.start()
+    return {"window_seconds": window, "connections": SCALE_CONNECTIONS, "windows": windows}
+
+
+def scaling_table(result: dict[str, Any]) -> list[dict[str, Any]]:
+    """Per count of replicas: the windows' mean rates and CPU, and the ratio to 1 replica."""
+    rows = []
+    for count in sorted(set(SCALE_ORDER)):
+        mine = [w for w in result["windows"] if w["replicas"] == count]
+        rate = sum(w["requests_per_s"] for w in mine) / len(mine)
+        cpu = {
+            key: sum(w["cpu_percent"][key] for w in mine) / len(mine)
+            for key in mine[0]["cpu_percent"]
+        }
+        rows.append(
+            {
+                "replicas": count,
+                "requests_per_s": rate,
+                "points_per_s": rate * BATCH_POINTS,
+                "p99_ms": max(w["p99_ms"] for w in mine),
+                "cpu_percent": cpu,
+            }
+        )
+    one = rows[0]["requests_per_s"]
+    for row in rows:
+        row["ratio"] = row["requests_per_s"] / one
+    return rows
+
+
+# -- report ---------------------------------------------------------------------------------
+
+
+def report_faults(report: dict[str, Any]) -> list[tuple[str, bool, str]]:
+    say("")
+    header = ["kind", "conn", "requests", "req/s", "p99 ms", "max ms", "2xx", "4xx", "5xx"]
+    header += ["wrong", "dropped"]
+    rows = [header]
+    for kind in report["kinds"]:
+        wrk = kind["wrk"]
+        c = wrk["counters"]
+        rows.append(
+            [
+                kind["name"],
+                str(kind["connections"]),
+                str(wrk["requests"]),
+                f"{wrk['requests_per_s']:.1f}",
+                f"{wrk['p99_us'] / 1000:.0f}",
+                f"{wrk['max_us'] / 1000:.0f}",
+                str(c["class_2xx"]),
+                str(c["class_4xx"]),
+                str(c["class_5xx"]),
+                str(c["mismatched"] + c["unexpected"]),
+                str(wrk["dropped"]),
+            ]
+        )
+    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
+    for n, row in enumerate(rows):
+        say(
+            "  "
+            + "  ".join(
+                [row[0].ljust(widths[0])]
+                + [c.rjust(w) for c, w in zip(row[1:], widths[1:], strict=True)]
+            )
+        )
+        if n == 0:
+            say("  " + "  ".join("-" * w for w in widths))
+    goals = fault_goals(report)
+    say("\nGoals (faults under load):")
+    for name, met, detail in goals:
+        say(f"  [{'met' if met else 'NOT MET'}] {name}: {detail}")
+    return goals
+
+
+def report_scaling(rows: list[dict[str, Any]]) -> None:
+    say("\nThroughput of 10 000-point JSON rotations through the balancer (mean of 2 windows):")
+    say("  replicas   req/s   points/s   ratio   p99 ms   CPU %: replicas  balancer  wrk  machine")
+    for row in rows:
+        cpu = row["cpu_percent"]
+        say(
+            f"  {row['replicas']:8d}  {row['requests_per_s']:6.1f}"
+            f"  {row['points_per_s'] / 1e6:7.2f}M"
+            f"  {row['ratio']:5.2f}×  {row['p99_ms']:7.0f}  {cpu['replicas']:16.0f}"
+            f"  {cpu['balancer']:8.0f}  {cpu['wrk']:3.0f}  {cpu['machine']:7.0f}"
+        )
+    two = next(row["ratio"] for row in rows if row["replicas"] == 2)
+    verdict = "met" if two >= TWO_REPLICAS_GOAL else "NOT MET"
+    say(
+        f"  [{verdict}, reported] 2 replicas vs 1: {two:.2f}× (goal ≥ {TWO_REPLICAS_GOAL}×); "
+        f"CPU % is of one CPU, {100 * (CPUS or 1)} for the machine"
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(
+        prog="python -m load.scale", description=__doc__.split("\n\n")[0]
+    )
+    parser.add_argument("--url", required=True, help="the balancer, http://127.0.0.1:PORT")
+    parser.add_argument("--stats", required=True, help="HAProxy's statistics page URL")
+    parser.add_argument("--project", required=True, help="the Compose project name")
+    parser.add_argument("--seconds", type=int, default=30, help="part 1's load (%(default)s)")
+    parser.add_argument("--window", type=int, default=5, help="part 2's windows (%(default)s)")
+    parser.add_argument("--wrk", help="the wrk executable (default: on PATH, else apt-get)")
+    args = parser.parse_args(argv)
+    if args.seconds < RESTART_TERMINATED_AT + 8 or args.window < 2:
+        parser.error(f"--seconds must be at least {RESTART_TERMINATED_AT + 8:g}, --window 2")
+    for url in (args.url, args.stats):
+        host = httpx.URL(url).host
+        if host not in ("127.0.0.1", "localhost", "::1"):
+            parser.error(f"{url}: loopback addresses only")
+    started = time.monotonic()
+    try:
+        wrk = find_wrk(args.wrk)
+        replicas = replicas_of(args.project)
+        if len(replicas) < 3:
+            raise LoadError(f"project {args.project}: {len(replicas)} replicas, 3 needed")
+        with tempfile.TemporaryDirectory(prefix="versor-scale-") as directory:
+            fault_report = faults(
+                wrk, args.url, args.stats, replicas, args.seconds, Path(directory)
+            )
+            goals = report_faults(fault_report)
+            scale_result = scaling(
+                wrk, args.url, args.stats, args.project, replicas[:3], args.window, Path(directory)
+            )
+    except LoadError as exc:
+        say(f"\nInfrastructure failure: the scale run could not be carried out:\n{exc}")
+        return 2
+    rows = scaling_table(scale_result)
+    report_scaling(rows)
+    failed = [name for name, met, _ in goals if not met]
+    RESULTS_DIR.mkdir(exist_ok=True)
+    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
+    path = RESULTS_DIR / f"scale-{stamp}.json"
+    document = {
+        "wall_seconds": round(time.monotonic() - started, 1),
+        "cpus": CPUS,
+        "faults": fault_report,
+        "goals": [{"name": n, "met": m, "detail": d} for n, m, d in goals],
+        "scaling": scale_result,
+        "scaling_table": rows,
+        "passed": not failed,
+    }
+    path.write_text(json.dumps(document, indent=1) + "\n")
+    say(f"\nResults: {path.relative_to(LOAD_DIR.parent)} ({document['wall_seconds']:.0f} s)")
+    if failed:
+        say(f"FAILED: {', '.join(failed)}")
+        return 1
+    say("PASSED")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
