@@ -4,7 +4,7 @@
 # 127.0.0.1:VERSOR_STATS_PORT/stats (default 8404).
 #
 #   docker compose -f deploy/compose.yaml up --build -d
-#   podman-compose -f deploy/compose.yaml up --build -d      (or: podman compose ...)
+#   podman-compose -f deploy/compose.yaml up --build -d      (podman 4.7+: podman compose)
 #   VERSOR_REPLICAS=5 docker compose -f deploy/compose.yaml up -d
 #   docker compose -f deploy/compose.yaml down
 #
@@ -31,10 +31,10 @@ services:
       - "8000"
     stop_grace_period: 15s
     sysctls:
-      # A new connection's send buffer starts at 1 MiB (Linux: 16 KiB), so a 10 000-point
-      # JSON answer (about 600 kB) goes to the kernel in one write: a replica killed just
-      # after answering still delivers the whole answer, and the balancer has nothing to
-      # retry. Without it, the answer's tail waits in the process and dies with it.
+      # A connection's send buffer starts at 1 MiB (Linux: 16 KiB and growing), so that a
+      # 10 000-point JSON answer (about 600 kB) leaves the process in one write; with the
+      # balancer's receive buffer below, it is in HAProxy's kernel at once. A replica killed
+      # after writing an answer has then delivered all of it, not a truncated part.
       net.ipv4.tcp_wmem: "4096 1048576 4194304"
     read_only: true
     cap_drop:
@@ -54,6 +54,9 @@ services:
       - "127.0.0.1:${VERSOR_BALANCER_PORT:-8080}:8080"
       - "127.0.0.1:${VERSOR_STATS_PORT:-8404}:8404"
     stop_grace_period: 30s
+    sysctls:
+      # Receive buffers start at 1 MiB (Linux: 128 KiB and growing): see the replicas'.
+      net.ipv4.tcp_rmem: "4096 1048576 6291456"
     read_only: true
     cap_drop:
       - ALL

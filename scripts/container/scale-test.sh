@@ -43,8 +43,10 @@ cleanup() {
     if [ "$rc" -ne 0 ] && [ -n "${CONTAINERS_CONF:-}" ]; then
         for name in $(command podman ps --all --format '{{.Names}}' \
             --filter "label=com.docker.compose.project=$PROJECT" 2>/dev/null); do
-            printf '\n---- logs of %s ----\n' "$name" >&2
-            command podman logs --tail 30 "$name" >&2 2>&1
+            printf '\n---- logs of %s (HAProxy: requests that went wrong) ----\n' "$name" >&2
+            # HAProxy logs each retried or failed request; ---- and CD-- (the client closed,
+            # as wrk does at its end) are normal endings.
+            command podman logs "$name" 2>&1 | grep -vE '^[0-9.:]+ \[.* (----|CD--) ' | tail -n 60 >&2
         done
     fi
     if [ "$rc" -ne 0 ] && [ "${VERSOR_CONTAINER_KEEP:-}" = 1 ]; then
