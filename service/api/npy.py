@@ -1,10 +1,11 @@
 """NumPy ``.npy`` request and response bodies.
 
 A .npy body is one float32 or float64 array, either byte order, C or Fortran order, of shape
-(N, *item shape). It is read without pickle and without trusting its header: the header's
-shape must account for exactly the bytes that follow it, so a header claiming a huge array
-costs nothing. The small fields of the request travel as query parameters (``Query``); each
-route's ``Layout`` says which columns of the array hold which fields.
+(N, *item shape). It is read without pickle and without trusting its header (npy_header.py
+parses it): the header's shape must account for exactly the bytes that follow it, so a
+header claiming a huge array costs nothing. The small fields of the request travel as query
+parameters (``Query``); each route's ``Layout`` says which columns of the array hold which
+fields.
 """
 
 import io
@@ -18,6 +19,7 @@ import numpy.typing as npt
 from pydantic import BaseModel
 from starlette.datastructures import QueryParams
 
+from service.api.npy_header import HeaderError, read_header
 from service.api.problems import INVALID, INVALID_NPY, TOO_LARGE, ErrorItem, ProblemError
 from service.api.schemas import Batch
 from service.core.quaternion import Order
@@ -25,8 +27,8 @@ from service.core.quaternion import Order
 FloatArray = npt.NDArray[np.float64]
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
-_ACCEPTED_DTYPES = {np.dtype(code) for code in ("<f4", ">f4", "<f8", ">f8")}
-_MAX_HEADER_BYTES = 10_000
+# The descr strings np.save writes for float32 and float64, in either byte order.
+_ACCEPTED_DESCRS = frozenset(("<f4", ">f4", "<f8", ">f8"))
 
 
 def _invalid(reason: str) -> ProblemError:
@@ -45,28 +47,17 @@ def decode(
     400 for a body that is not a .npy file, 422 for a dtype, shape or value the route does not
     take (non-finite numbers are named by index), 413 for more than ``max_items`` rows.
     """
-    # Only the header goes through a stream (a stream of the whole body would copy it).
-    stream = io.BytesIO(body[: _MAX_HEADER_BYTES + 16])
     try:
-        version = np.lib.format.read_magic(stream)
-        if version == (1, 0):
-            shape, fortran_order, dtype = np.lib.format.read_array_header_1_0(
-                stream, max_header_size=_MAX_HEADER_BYTES
-            )
-        elif version in ((2, 0), (3, 0)):
-            shape, fortran_order, dtype = np.lib.format.read_array_header_2_0(
-                stream, max_header_size=_MAX_HEADER_BYTES
-            )
-        else:
-            raise _invalid(f"format version {version[0]}.{version[1]} is not supported")
-    except ValueError as exc:
-        raise _invalid(str(exc).rstrip(".")) from None
-    if dtype not in _ACCEPTED_DTYPES:
+        header = read_header(body)
+    except HeaderError as exc:
+        raise _invalid(str(exc)) from None
+    if header.descr not in _ACCEPTED_DESCRS:
         raise ProblemError(
             INVALID,
-            f"The array's dtype {dtype.str!r} is not taken; send float32 or float64.",
-            [ErrorItem(pointer="", message=f"dtype {dtype.str!r} is not float32 or float64")],
+            f"The array's dtype {header.descr!r} is not taken; send float32 or float64.",
+            [ErrorItem(pointer="", message=f"dtype {header.descr!r} is not float32 or float64")],
         )
+    dtype, shape, fortran_order = np.dtype(header.descr), header.shape, header.fortran_order
     if tuple(shape[1:]) not in item_shapes or len(shape) < 1:
         raise ProblemError(
             INVALID,
@@ -77,8 +68,7 @@ def decode(
                 )
             ],
         )
-    count = int(np.prod(shape))
-    offset = stream.tell()
+    count, offset = header.count, header.data_offset
     if len(body) - offset != count * dtype.itemsize:
         raise _invalid(
             f"the header's shape {tuple(shape)} needs {count * dtype.itemsize} bytes of data, "
