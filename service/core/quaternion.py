@@ -76,6 +76,23 @@ def multiply(a: FloatArray, b: FloatArray) -> FloatArray:
 
 
 def _multiply(a: FloatArray, b: FloatArray) -> FloatArray:
+    product = _hamilton(a, b)
+    # A product term or partial sum can overflow where the result is still finite (the
+    # terms add up to ‖a‖‖b‖, up to twice the largest component): redo such items scaled.
+    # One sum tells whether there is any (an overflowing sum only costs the check below).
+    with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
+        overflowed = not np.isfinite(np.sum(product))
+    if overflowed:
+        bad = np.flatnonzero(~np.isfinite(product).all(axis=1))
+        if bad.size:
+            ra, ea = _scaled(a if len(a) == 1 else a[bad])
+            rb, eb = _scaled(b if len(b) == 1 else b[bad])
+            with np.errstate(over="ignore"):
+                product[bad] = np.ldexp(_hamilton(ra, rb), (ea + eb)[:, np.newaxis])
+    return product
+
+
+def _hamilton(a: FloatArray, b: FloatArray) -> FloatArray:
     w1, x1, y1, z1 = components(a)
     w2, x2, y2, z2 = components(b)
     n = 0 if 0 in (len(a), len(b)) else max(len(a), len(b))
@@ -149,14 +166,27 @@ def _normalize(q: FloatArray) -> FloatArray:
 
 
 def inverse(q: FloatArray) -> FloatArray:
-    """q̄ / ‖q‖² for non-zero (N, 4) quaternions.
+    """q̄ / ‖q‖² for non-zero (N, 4) quaternions, correct to a few ulps at every magnitude.
 
-    Computed as (q̄ / ‖q‖) / ‖q‖ so that no intermediate overflows where the result is finite.
-    A result beyond the float64 range is ``inf``; a zero row gives NaN.
+    Where ‖q‖² is out of the safe range, q is split into r · 2**e first (see ``_scaled``)
+    and q⁻¹ = (r̄ / ‖r‖²) · 2**−e: no intermediate overflows or underflows, so the inverse
+    of a quaternion near the float64 maximum is its (subnormal) true value, not zero. A
+    result beyond the float64 range (the inverse of a subnormal quaternion) is ``inf``; a
+    zero row gives NaN.
     """
-    n = norm(q)[:, np.newaxis]
+    return blockwise(_inverse, q)
+
+
+def _inverse(q: FloatArray) -> FloatArray:
+    squares = np.einsum("ij,ij->i", q, q)
+    if np.all((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])):
+        plain: FloatArray = conjugate(q) / squares[:, np.newaxis]
+        return plain
+    r, exponent = _scaled(q)
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
-        return conjugate(normalize(q)) / n
+        scaled = conjugate(r) / np.einsum("ij,ij->i", r, r)[:, np.newaxis]
+        result: FloatArray = np.ldexp(scaled, -exponent[:, np.newaxis])
+    return result
 
 
 def add(a: FloatArray, b: FloatArray) -> FloatArray:

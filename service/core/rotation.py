@@ -5,6 +5,8 @@ q·(0, p)·q̄. Every function here that takes quaternions expects *unit* (N, 4)
 arrays; q and −q are the same rotation.
 """
 
+from collections.abc import Callable
+
 import numpy as np
 import numpy.typing as npt
 
@@ -92,18 +94,64 @@ def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
     """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis.
 
     One quaternion and many points goes through its matrix (one product for all points);
-    pairs use p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded.
+    pairs use p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded. Either is
+    correct to a few ulps (of the point's largest component) at every magnitude: an item
+    whose intermediate overflows while its result is in range is redone with its point
+    scaled by a power of two. A result beyond the float64 range is ``inf``.
     """
     if len(q) == 1:
-        # Points near the float64 maximum may rotate out of range: that result is inf,
-        # which callers check for, rather than a warning.
-        with np.errstate(over="ignore", invalid="ignore"):
-            rotated: FloatArray = np.einsum("nj,ij->ni", points, to_matrix(q)[0], optimize=True)
-        return rotated
+        matrix = to_matrix(q)[0]
+        return _redo_overflowed(
+            _rotate_by_matrix(matrix, points),
+            lambda bad, scaled: _rotate_by_matrix(matrix, scaled),
+            points,
+        )
     return blockwise(_rotate_pairs, q, points)
 
 
+def _rotate_by_matrix(matrix: FloatArray, points: FloatArray) -> FloatArray:
+    # Points near the float64 maximum may rotate out of range: that result is inf,
+    # which callers check for, rather than a warning.
+    with np.errstate(over="ignore", invalid="ignore"):
+        rotated: FloatArray = np.einsum("nj,ij->ni", points, matrix, optimize=True)
+    return rotated
+
+
 def _rotate_pairs(q: FloatArray, points: FloatArray) -> FloatArray:
+    return _redo_overflowed(
+        _pair_formula(q, points),
+        lambda bad, scaled: _pair_formula(q if len(q) == 1 else q[bad], scaled),
+        points,
+    )
+
+
+def _redo_overflowed(
+    rotated: FloatArray,
+    kernel: Callable[[npt.NDArray[np.intp], FloatArray], FloatArray],
+    points: FloatArray,
+) -> FloatArray:
+    """``rotated`` with each non-finite item recomputed as ``kernel(items, scaled points)``
+    on its point scaled to a largest component in [0.5, 1), then scaled back (exact, being
+    powers of two).
+
+    A partial sum can overflow where the rotated point is in range (partial sums reach
+    ‖p‖, up to √3 times the largest component). One sum of the result tells whether any
+    item needs redoing; an overflowing sum only costs the exact check.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
+        if np.isfinite(np.sum(rotated)):
+            return rotated
+    bad = np.flatnonzero(~np.isfinite(rotated).all(axis=1))
+    if bad.size:
+        p = np.broadcast_to(points, (len(rotated), 3))[bad]
+        _, exponent = np.frexp(np.max(np.abs(p), axis=1))
+        with np.errstate(over="ignore"):
+            redone = kernel(bad, np.ldexp(p, -exponent[:, np.newaxis]))
+            rotated[bad] = np.ldexp(redone, exponent[:, np.newaxis])
+    return rotated
+
+
+def _pair_formula(q: FloatArray, points: FloatArray) -> FloatArray:
     w, vx, vy, vz = components(q)
     px, py, pz = components(points)
     out = np.empty((3, 0 if 0 in (len(q), len(points)) else max(len(q), len(points))))
