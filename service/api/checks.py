@@ -104,22 +104,29 @@ def unit_quaternions(
 
 def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
     """``result`` if every item is finite; else a 422 pointing at the inputs of each bad item,
-    each input item once (a single item paired with many is named for the first bad one)."""
+    each input item once (one item paired with many is named once, not for every pair)."""
     bad = ~np.isfinite(result).all(axis=tuple(range(1, result.ndim)))
     if bad.any():
-        flagged = np.flatnonzero(bad)
-        first = int(flagged[0])
         raise _reject(
             f"The {what} is beyond the float64 range for some items.",
-            (
+            _once(
                 batch.error(f"{what} is out of the float64 range", min(i, len(batch) - 1))
                 for i in _flagged(bad)
                 for batch in inputs
-                if len(batch) > 1 or i == first
             ),
             int(bad.sum()),
         )
     return result
+
+
+def _once(errors: Iterator[ErrorItem]) -> Iterator[ErrorItem]:
+    # Lazily: only the listed errors are ever built (the problem builder stops early).
+    seen: set[tuple[str | None, str | None]] = set()
+    for error in errors:
+        where = (error.pointer, error.parameter)
+        if where not in seen:
+            seen.add(where)
+            yield error
 
 
 def rotation_matrices(batch: Batch, *, orthonormalize: bool, tolerance: float) -> FloatArray:

@@ -10,7 +10,15 @@ from collections.abc import Callable
 import numpy as np
 import numpy.typing as npt
 
-from service.core.quaternion import FloatArray, blockwise, components, items, norm, normalize
+from service.core.quaternion import (
+    FloatArray,
+    _scaled,
+    blockwise,
+    components,
+    items,
+    norm,
+    normalize,
+)
 
 # A matrix whose smallest singular value is below this fraction of its largest has no
 # well-defined nearest rotation in float64: it is treated as singular.
@@ -176,24 +184,32 @@ def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatAr
 
 
 def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:
-    """Unit axes (N, 3) and angles (N,) in [0, π] of unit quaternions.
+    """Unit axes (N, 3) and angles (N,) in [0, π] of non-zero (N, 4) quaternions.
 
-    The angle is 2·atan2(‖v‖, |w|), exact for tiny angles where acos(w) is not. q is taken
-    with its canonical sign (see ``canonical``), so q and −q, the same rotation, get the same
-    axis, half turns included; the identity (and a rotation too small to resolve) gets the
-    x axis.
+    Neither depends on the norm, so q need not be unit: give the quaternion as it came, and
+    a tiny vector part (a rotation by 1e-300 rad, or a quaternion whose components span 600
+    orders of magnitude) keeps every digit of its direction, which normalizing q first
+    would flush to zero. The angle is 2·atan2(‖v‖, |w|), exact for tiny angles where
+    acos(w) is not, computed on q scaled by a power of two so that ‖v‖ cannot overflow; the
+    axis is v scaled by its own largest component, then normalized. q is taken with its
+    canonical sign (see ``canonical``), so q and −q, the same rotation, get the same axis,
+    half turns included; the identity gets the x axis.
     """
-    v = canonical(q)[:, 1:]
-    v_as_quaternion = np.concatenate([np.zeros((len(v), 1)), v], axis=1)
-    # The scaled norm: a plain sum of squares underflows to 0 for |v| below ~1e-154, which
-    # would turn a tiny rotation (e.g. by 1e-200 rad) into the identity.
-    v_norm = norm(v_as_quaternion)
-    angle = 2 * np.arctan2(v_norm, np.abs(q[:, 0]))
+    q = canonical(q)
+    r, _ = _scaled(q)
+    # norm() is the scaled, overflow- and underflow-safe norm.
+    angle = 2 * np.arctan2(norm(_as_quaternions(r[:, 1:])), np.abs(r[:, 0]))
+    v = q[:, 1:]
     axis = np.zeros_like(v)
     axis[:, 0] = 1.0
-    resolved = v_norm > 0
-    axis[resolved] = normalize(v_as_quaternion[resolved])[:, 1:]
+    resolved = v.any(axis=1)
+    axis[resolved] = normalize(_as_quaternions(v[resolved]))[:, 1:]
     return axis, angle
+
+
+def _as_quaternions(v: FloatArray) -> FloatArray:
+    """(N, 3) vectors as the pure quaternions (0, v), for the (N, 4) kernels."""
+    return np.concatenate([np.zeros((len(v), 1)), v], axis=1)
 
 
 def orthonormality_error(m: FloatArray) -> npt.NDArray[np.float64]:

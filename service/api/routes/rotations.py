@@ -37,7 +37,7 @@ from service.api.schemas import (
     UnitQuaternionInput,
 )
 from service.core import quaternion, rotation
-from service.core.quaternion import FloatArray, to_order
+from service.core.quaternion import FloatArray, from_order, to_order
 
 router = APIRouter(prefix="/v1/rotations", tags=["rotations"])
 
@@ -253,8 +253,10 @@ def to_axis_angle(
     body: Annotated[UnitQuaternionInput, Depends(request_body(UnitQuaternionInput))],
     settings: SettingsDep,
 ) -> Response:
-    q = unit_quaternions(
+    unit_quaternions(
         body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
-    axis, angle = rotation.to_axis_angle(q)
+    # The axis and angle do not depend on the norm: reading them from q as given keeps the
+    # direction of a vector part that normalizing would flush to zero.
+    axis, angle = rotation.to_axis_angle(from_order(body.quaternion.values, body.order))
     return reply(body.quaternion.single, axis=axis, angle=angle)
