@@ -34,7 +34,7 @@ MAX = mpf(np.finfo(np.float64).max)
 # Exact answers within this factor of the float64 maximum may round either way.
 EDGE = mpf(2) ** -40
 TINY_ULP = mpf(2) ** -1074
-BANDS = {"huge": (1000, 1024), "subnormal": (-1074, -1022), "mixed": (-1074, 1024)}
+BANDS = {"huge": (1010, 1025), "subnormal": (-1074, -1022), "mixed": (-1074, 1025)}
 
 
 def extreme(rng: np.random.Generator, shape: tuple[int, ...], band: str) -> FloatArray:
@@ -205,7 +205,7 @@ def _pairs(rng: np.random.Generator, n: int, band: str) -> dict[str, FloatArray]
 
 def _matrices(rng: np.random.Generator, n: int, band: str) -> dict[str, FloatArray]:
     base = rotation.to_matrix(unit(rng, n)) + 0.2 * rng.uniform(-1, 1, size=(n, 3, 3))
-    low, high = {"huge": (1000, 1022), "subnormal": (-1060, -1025), "mixed": (-1060, 1022)}[band]
+    low, high = {"huge": (1000, 1023), "subnormal": (-1060, -1025), "mixed": (-1060, 1023)}[band]
     scale = np.ldexp(1.0, rng.integers(low, high, size=n))
     return {"matrix": base * scale[:, np.newaxis, np.newaxis]}
 
@@ -483,3 +483,97 @@ def test_api_composes_extreme_quaternions_right_to_a_few_ulps(
                 exact = hamilton(normalized(_item({"q": q}, "q", k)), exact)
             got = response.json()["quaternion"]
             assert verdict(got, normalized(exact), 8) == "ok", (band, q.tolist())
+
+
+C = 0.7071067811865476
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("fmt", ["json", "json-fast"])
+def test_inverse_near_the_float64_maximum_is_its_true_subnormal_value(
+    client: httpx.Client, fmt: str
+) -> None:
+    response = post(client, "/v1/quaternions/inverse", {"quaternion": [1e308] * 4}, fmt)
+    assert response.status_code == 200, response.text
+    exact = [mpf(1e308) / (4 * mpf(1e308) ** 2) * s for s in (1, -1, -1, -1)]
+    assert verdict(response.json()["inverse"], exact, 2) == "ok", response.text
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("fmt", ["json", "json-fast", "npy"])
+def test_rotate_pairs_give_the_finite_result_one_quaternion_gives(
+    client: httpx.Client, fmt: str
+) -> None:
+    points = [[1.5e308, 5e307, 0.0]]
+    single = post(
+        client, "/v1/rotations/rotate", {"quaternion": [C, 0, 0, C], "points": points}, fmt
+    )
+    pairs = post(
+        client, "/v1/rotations/rotate", {"quaternion": [[C, 0, 0, C]] * 2, "points": points}, fmt
+    )
+    assert single.status_code == pairs.status_code == 200, pairs.text
+    exact = [mpf(-5e307), mpf(1.5e308), mpf(0)]
+    for response in (single, pairs):
+        for point in _read(response, _kernel("rotate pairs")).reshape(-1, 3).tolist():
+            assert verdict(point, exact, 4) == "ok", response.text
+
+
+@pytest.mark.contract
+def test_a_rotation_out_of_range_names_each_input_item_once(client: httpx.Client) -> None:
+    # Both pairs rotate the one point out of range: /points/0 is named once, counted once.
+    body = {"quaternion": [[0.9238795325112867, 0, 0, 0.3826834323650898]] * 2}
+    response = client.post("/v1/rotations/rotate", json={**body, "points": [[1.7e308] * 2 + [0]]})
+    assert response.status_code == 422
+    assert response.json()["errors"] == [
+        {"pointer": "/points/0", "message": "rotated point is out of the float64 range"}
+    ]
+
+
+def _kernel(name: str) -> Kernel:
+    return next(k for k in KERNELS if k.name == name)
+
+
+def just_below_the_maximum(kernel: Kernel, n: int) -> dict[str, FloatArray]:
+    """Inputs whose exact results have a largest component of 0.9 to 0.999 times the float64
+    maximum: where a term or a partial sum of the plain formulas overflows (their sum can
+    reach ‖a‖‖b‖ or ‖p‖, above the largest component of the result)."""
+    rng = seeded("top", kernel.name)
+    top = rng.uniform(0.9, 0.999, size=n)  # of the float64 maximum
+    highest = np.finfo(np.float64).max
+    if kernel.name == "multiply":
+        a, b = unit(rng, n), unit(rng, n)
+        largest = np.abs(quaternion.multiply(a, b)).max(axis=1)
+        factor = (np.sqrt(top / largest) * np.sqrt(highest))[:, np.newaxis]
+        return {"a": a * factor, "b": b * factor}
+    inputs = kernel.inputs(rng, n, "huge")
+    directions = rng.normal(size=(n, 3))
+    directions /= np.linalg.norm(directions, axis=1, keepdims=True)
+    largest = np.abs(rotation.rotate(inputs["quaternion"], directions)).max(axis=1)
+    with np.errstate(over="ignore"):
+        points = directions * (top / largest)[:, np.newaxis] * highest
+    keep = np.isfinite(points).all(axis=1)
+    q = inputs["quaternion"]
+    return {"quaternion": q if len(q) == 1 else q[keep], "points": points[keep]}
+
+
+TOP = ["multiply", "rotate one quaternion, many points", "rotate pairs"]
+
+
+@pytest.mark.parametrize("name", TOP)
+def test_core_is_right_just_below_the_float64_maximum(name: str) -> None:
+    kernel = _kernel(name)
+    inputs = just_below_the_maximum(kernel, 300)
+    assert failures(kernel, inputs, kernel.core(inputs))[:5] == []
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("fmt", ["json", "json-fast", "npy"])
+@pytest.mark.parametrize("name", TOP)
+def test_api_is_right_just_below_the_float64_maximum(
+    client: httpx.Client, name: str, fmt: str
+) -> None:
+    kernel = _kernel(name)
+    inputs = just_below_the_maximum(kernel, 30)
+    response = _request(client, kernel, inputs, fmt)
+    assert response.status_code == 200, response.text
+    assert failures(kernel, inputs, _read(response, kernel))[:5] == []
