@@ -10,7 +10,9 @@ The fast path only ever *accepts*: whenever it cannot prove the document valid e
 strict path would judge it, it steps aside and the strict path decides, errors and all.
 """
 
+import itertools
 import json
+import math
 from collections import Counter
 from typing import Any, TypeVar
 
@@ -19,15 +21,17 @@ import simdjson
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
+from service.api import json_locate
 from service.api.problems import (
     INVALID,
     INVALID_JSON,
+    MAX_LISTED_ERRORS,
     TOO_LARGE,
     ErrorItem,
     ProblemError,
     pointer,
 )
-from service.api.schemas import BATCH_TAGS, Batch, OneOrMany, batch_fields
+from service.api.schemas import BATCH_TAGS, MANY, Batch, OneOrMany, batch_fields, item_fields
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
@@ -56,22 +60,33 @@ _decoder = json.JSONDecoder(
 
 
 def parse_json(body: bytes | bytearray) -> Any:
-    """Decode a UTF-8 JSON document strictly, or raise a 400 problem saying where it is wrong."""
+    """Decode a UTF-8 JSON document strictly, or raise a 400 problem saying where it is wrong:
+    the line and column, and where it can be known the JSON pointer of the value there."""
     try:
         text = body.decode("utf-8")
     except UnicodeDecodeError as exc:
         raise ProblemError(
             INVALID_JSON, f"The request body is not valid UTF-8 (at byte offset {exc.start})."
         ) from None
+    position: int | None
     try:
         return _decoder.decode(text)
     except json.JSONDecodeError as exc:
-        message = f"{exc.msg} at line {exc.lineno}, column {exc.colno}"
+        message, position = exc.msg, exc.pos
     except RecursionError:
-        message = "arrays or objects are nested too deeply"
-    except ValueError as exc:  # from the hooks above
+        message, position = "arrays or objects are nested too deeply", None
+    except ValueError as exc:  # from the hooks above, which are not told where they are
         message = str(exc)
-    raise ProblemError(INVALID_JSON, f"The request body is not valid JSON: {message}.")
+        position = json_locate.constant_position(text) if "JSON number" in message else None
+    errors = []
+    if position is not None:
+        line, column = json_locate.line_and_column(text, position)
+        message = f"{message} at line {line}, column {column}"
+        where = json_locate.pointer_at(text, body, position)
+        if where is not None:
+            message = f"{message} ({where or 'the document'})"
+            errors.append(ErrorItem(pointer=where, message=message))
+    raise ProblemError(INVALID_JSON, f"The request body is not valid JSON: {message}.", errors)
 
 
 def _json_type(value: Any) -> str:
@@ -125,7 +140,14 @@ def _pointer(loc: tuple[int | str, ...]) -> str:
 
 
 def validate(model: type[ModelT], document: Any) -> ModelT:
-    """Validate a decoded JSON document against a request model, or raise a 422 problem."""
+    """Validate a decoded JSON document against a request model, or raise a 422 problem.
+
+    Only the listed errors are built: a batch field with more than MAX_LISTED_ERRORS errors
+    is cut after the item that reaches that many, and the errors of the items cut off are
+    counted by ``_error_count`` (which counts exactly as pydantic would) instead of being
+    built by pydantic one object each: 100 000 bad items cost a scan, not 400 000 errors.
+    """
+    document, uncounted = _cap_errors(model, document)
     try:
         return model.model_validate(document, strict=True)
     except ValidationError as exc:
@@ -134,7 +156,53 @@ def validate(model: type[ModelT], document: Any) -> ModelT:
             INVALID,
             f"The request body does not match the {model.__name__} schema.",
             (ErrorItem(pointer=_pointer(e["loc"]), message=_message(e)) for e in errors),
+            error_count=len(errors) + uncounted,
         ) from None
+
+
+def _error_count(value: Any, shape: tuple[int, ...]) -> int:
+    """How many errors pydantic's strict validation reports for one item of ``shape``.
+
+    A number: one if it is not an int or float (a bool is not) or not finite. An array: one
+    if it is not an array or too long (pydantic then looks no further); else its elements'
+    errors, or one if it is too short and its elements are all valid.
+    """
+    if not shape:
+        if type(value) is float:
+            return 0 if math.isfinite(value) else 1
+        return 0 if type(value) is int else 1
+    if type(value) is not list or len(value) > shape[0]:
+        return 1
+    inner = sum(_error_count(element, shape[1:]) for element in value)
+    return 1 if inner == 0 and len(value) < shape[0] else inner
+
+
+def _cap_errors(model: type[BaseModel], document: Any) -> tuple[Any, int]:
+    """``document`` with each list field cut after the item where its errors reach
+    MAX_LISTED_ERRORS, and the number of errors in the items cut off."""
+    if not isinstance(document, dict):
+        return document, 0
+    capped, uncounted = document, 0
+    for name, (shape, spec) in item_fields(model).items():
+        value = document.get(name)
+        if not isinstance(value, list) or len(value) <= MAX_LISTED_ERRORS:
+            continue
+        if spec is not None and spec._tag(value) != MANY:
+            continue  # one item: pydantic stops at its length
+        seen, cut = 0, None
+        for index, item in enumerate(value):
+            seen += _error_count(item, shape)
+            if seen >= MAX_LISTED_ERRORS:
+                cut = index + 1
+                break
+        if cut is None:
+            continue
+        rest = sum(_error_count(item, shape) for item in itertools.islice(value, cut, None))
+        if rest:
+            capped = dict(capped) if capped is document else capped
+            capped[name] = value[:cut]
+            uncounted += rest
+    return capped, uncounted
 
 
 def check_item_limit(document: Any, limit: int) -> None:
@@ -156,6 +224,7 @@ def _too_many_items(key: str, count: int, limit: int) -> ProblemError:
 
 def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> ModelT:
     """The body as an instance of ``model``, or a 400, 413 or 422 problem."""
+    check_number_limit(model, body, max_items)
     if len(body) >= FAST_PATH_MIN_BYTES:
         decoded = _decode_fast(model, body, max_items)
         if decoded is not None:
@@ -163,6 +232,36 @@ def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> Mode
     document = parse_json(body)
     check_item_limit(document, max_items)
     return validate(model, document)
+
+
+def number_limit(model: type[BaseModel], max_items: int) -> int:
+    """The most values a body of ``model`` may hold: ``max_items`` items of every field
+    that holds items (its numbers per item each), and one value for each other field."""
+    fields = item_fields(model)
+    numbers = sum(math.prod(shape) for shape, _ in fields.values())
+    return max_items * numbers + len(model.model_fields) - len(fields)
+
+
+def check_number_limit(model: type[BaseModel], body: bytes | bytearray, max_items: int) -> None:
+    """A 413, before any parsing, for a body holding more values than ``number_limit``.
+
+    Items are counted per field after parsing; this bounds what parsing itself may build
+    (a Python float or a simdjson tape entry per number): one item of 8 000 000 numbers
+    passes the item count but not this. The values of a JSON document number one more than
+    its commas (outside strings, which a valid body of this API holds only as short names),
+    so one ``count`` of the bytes does it; a body too short to hold that many skips even it.
+    """
+    limit = number_limit(model, max_items)
+    if len(body) // 2 + 1 <= limit:  # a value takes at least a digit and a comma
+        return
+    values = body.count(b",") + 1
+    if values > limit:
+        raise ProblemError(
+            TOO_LARGE,
+            f"The request holds more numbers than the limit of {limit}: {max_items} items "
+            "per field, at most, of the numbers of one item each.",
+            [ErrorItem(pointer="", message=f"{values} values, limit {limit}")],
+        )
 
 
 # Bytes that are not brackets or commas in a minified document of numbers: deleting them
@@ -206,10 +305,10 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
     for key in keys:
         value = document[key]
         spec = fields.get(key)
+        if isinstance(value, simdjson.Array) and len(value) > max_items:
+            raise _too_many_items(key, len(value), max_items)  # as the strict path would
         if spec is not None and isinstance(value, simdjson.Array) and _is_many(value, spec):
-            if len(value) > max_items:
-                raise _too_many_items(key, len(value), max_items)
-            batch = _copy_batch(value, key, spec)
+            batch = _copy_batch(value, key, spec, max_items)
             if batch is None:
                 return None
             arrays[key] = batch
@@ -224,15 +323,22 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
     expected = (b"{" + b",".join(skeleton_parts) + b"}").translate(None, _NUMBER_AND_SPACE)
     if body.translate(None, _NUMBER_AND_SPACE) != expected:
         return None
-    if any((batch.values == 0).any() for batch in arrays.values()) and _has_integer_minus_zero(
-        body
-    ):
+    zeros = any((batch.values == 0).any() for batch in arrays.values())
+    if (zeros or _holds_integer_zero(list(small.values()))) and _has_integer_minus_zero(body):
         return None  # simdjson reads the integer -0 as 0; the strict path keeps its sign
     try:
         instance = validate(model, small)
     except ProblemError:
         return None
     return instance.model_copy(update=arrays)
+
+
+def _holds_integer_zero(value: Any) -> bool:
+    """Whether a small field's value (as simdjson gives it) holds the integer 0, which may
+    have been written -0 (simdjson's integers have no sign of zero; json's floats do)."""
+    if isinstance(value, list):
+        return any(_holds_integer_zero(item) for item in value)
+    return type(value) is int and value == 0
 
 
 def _has_integer_minus_zero(body: bytes | bytearray) -> bool:
@@ -251,12 +357,25 @@ def _is_many(value: "simdjson.Array", spec: OneOrMany) -> bool:
     return len(value) == 0 or depth > spec.depth
 
 
-def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany) -> Batch | None:
+def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany, max_items: int) -> Batch | None:
     try:
         flat = np.frombuffer(value.as_buffer(of_type="d"), dtype=np.float64)
     except (TypeError, ValueError):  # an item that is not a number
         return None
-    size = int(np.prod(spec.item_shape))
+    size = math.prod(spec.item_shape)
+    if flat.size > max_items * size:
+        # More numbers than max_items whole items, in fewer items (an item of 8 000 000
+        # numbers, say): refused here rather than rebuilt as Python floats by the strict path.
+        raise ProblemError(
+            TOO_LARGE,
+            f"The request holds more numbers than the limit of {max_items * size} in "
+            f"{pointer(key)}.",
+            [
+                ErrorItem(
+                    pointer=pointer(key), message=f"{flat.size} numbers, limit {max_items * size}"
+                )
+            ],
+        )
     if flat.size != len(value) * size:
         return None
     return Batch(flat.reshape((len(value), *spec.item_shape)), False, key)

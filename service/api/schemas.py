@@ -140,6 +140,27 @@ def batch_fields(model: type[BaseModel]) -> dict[str, OneOrMany]:
     }
 
 
+@dataclass(frozen=True, slots=True)
+class ListOf:
+    """Annotated metadata of a plain list field of items (not a one-or-many ``Batch``): the
+    shape of one item, for the limits on items and numbers and the cheap error count."""
+
+    item_shape: tuple[int, ...]
+
+
+def item_fields(model: type[BaseModel]) -> dict[str, tuple[tuple[int, ...], OneOrMany | None]]:
+    """The fields of a request model that hold items: the shape of one item, and the
+    one-or-many spec where the field may also hold one item rather than a list."""
+    fields: dict[str, tuple[tuple[int, ...], OneOrMany | None]] = {}
+    for name, info in model.model_fields.items():
+        for spec in info.metadata:
+            if isinstance(spec, OneOrMany):
+                fields[name] = (spec.item_shape, spec)
+            elif isinstance(spec, ListOf):
+                fields[name] = (spec.item_shape, None)
+    return fields
+
+
 Quaternions = Annotated[Batch, OneOrMany(Quaternion, depth=1, item_shape=(4,))]
 Matrices = Annotated[Batch, OneOrMany(Matrix, depth=2, item_shape=(3, 3))]
 Points = Annotated[Batch, OneOrMany(Vector, depth=1, item_shape=(3,))]
@@ -185,6 +206,7 @@ class ComposeRequest(RequestModel):
     rotations: Annotated[
         list[Quaternion],
         Field(min_length=1, description="Rotations in the order they are applied."),
+        ListOf(item_shape=(4,)),
     ]
     order: OrderField = "wxyz"
     normalize: NormalizeField = False

@@ -1,0 +1,117 @@
+"""Limits on what a JSON body may make the server build: items per field on every path and
+level, numbers counted before parsing, and errors past the listed 50 counted, not built."""
+
+import json
+from typing import Any
+
+import httpx
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from pydantic import ValidationError
+
+from service.api import json_body
+from service.api.problems import MAX_LISTED_ERRORS, ProblemError
+from service.api.schemas import ComposeRequest, FromMatrixRequest, QuaternionInput, QuaternionPair
+from tests.conftest import ServerFactory
+from tests.support import problem
+
+pytestmark = pytest.mark.contract
+
+IDENTITY = [1, 0, 0, 0]
+PAD = b" " * json_body.FAST_PATH_MIN_BYTES
+
+
+def doc(value: Any) -> bytes:
+    return json.dumps(value).encode()
+
+
+@pytest.mark.parametrize("padding", [b"", PAD], ids=["strict", "fast"])
+def test_compose_respects_the_item_limit_on_both_paths(
+    client_with: ServerFactory, padding: bytes
+) -> None:
+    limited = client_with(max_items=10)
+    compose = "/v1/rotations/compose"
+    ok = limited.post(
+        compose,
+        content=doc({"rotations": [IDENTITY] * 10}) + padding,
+        headers={"content-type": "application/json"},
+    )
+    assert ok.status_code == 200, ok.text
+    # Eleven rotations are refused: by their numbers before parsing,
+    problem(limited, compose, 413, content=doc({"rotations": [IDENTITY] * 11}) + padding)
+    # and, with few enough numbers to pass that, by their count.
+    document = problem(
+        limited, compose, 413, content=doc({"rotations": [[1, 0, 0]] * 11}) + padding
+    )
+    assert document["errors"] == [{"pointer": "/rotations", "message": "11 items, limit 10"}]
+
+
+def test_an_item_of_8_000_000_numbers_is_refused_before_parsing(client: httpx.Client) -> None:
+    body = b'{"quaternion": [[' + b"0, " * 7_999_999 + b"0]]}"
+    document = problem(client, "/v1/rotations/to-matrix", 413, content=body)
+    assert document["errors"] == [{"pointer": "", "message": "8000000 values, limit 4000002"}]
+
+
+def test_numbers_over_the_limit_in_one_item_are_a_413_naming_the_field(
+    client_with: ServerFactory,
+) -> None:
+    limited = client_with(max_items=1000)
+    # Within the body's count for two fields, over the limit for one.
+    body = doc({"quaternion": IDENTITY, "points": [list(range(5000))]}) + PAD
+    document = problem(limited, "/v1/rotations/rotate", 413, content=body)
+    assert document["errors"] == [{"pointer": "/points", "message": "5000 numbers, limit 3000"}]
+
+
+def test_number_limit_counts_each_field_of_the_model() -> None:
+    assert json_body.number_limit(QuaternionPair, 10) == 10 * 8 + 1  # a, b and order
+    assert json_body.number_limit(ComposeRequest, 10) == 10 * 4 + 2
+    assert json_body.number_limit(FromMatrixRequest, 10) == 10 * 9 + 2
+
+
+def test_100000_bad_items_are_counted_and_the_first_50_listed(client: httpx.Client) -> None:
+    body = {"a": [[True, True, True, True]] * 100_000, "b": IDENTITY}
+    document = problem(client, "/v1/quaternions/multiply", 422, json=body)
+    assert document["error_count"] == 400_000
+    assert [e["pointer"] for e in document["errors"]] == [
+        f"/a/{i // 4}/{i % 4}" for i in range(MAX_LISTED_ERRORS)
+    ]
+
+
+SCALAR: st.SearchStrategy[Any] = st.one_of(
+    st.floats(allow_nan=False),
+    st.integers(-5, 5),
+    st.sampled_from([True, None, "1", [], {}]),
+)
+ITEM = st.one_of(SCALAR, st.lists(st.one_of(SCALAR, st.lists(SCALAR, max_size=4)), max_size=6))
+
+
+def full_errors(model: Any, document: Any) -> tuple[list[tuple[str, str]], int]:
+    try:
+        model.model_validate(document, strict=True)
+    except ValidationError as exc:
+        errors = exc.errors(include_url=False)
+        listed = [(json_body._pointer(e["loc"]), json_body._message(e)) for e in errors]
+        return listed[:MAX_LISTED_ERRORS], len(errors)
+    return [], 0
+
+
+@settings(max_examples=150, deadline=None)
+@given(
+    items=st.lists(ITEM, min_size=51, max_size=120),
+    model=st.sampled_from([QuaternionInput, ComposeRequest, FromMatrixRequest]),
+    repeat=st.integers(1, 3),
+)
+def test_capped_errors_are_exactly_the_full_errors(items: Any, model: Any, repeat: int) -> None:
+    field = next(iter(model.model_fields))
+    document = json.loads(
+        json.dumps({field: items * repeat}).replace("Infinity", "1e400"), parse_int=float
+    )
+    expected = full_errors(model, document)
+    try:
+        json_body.validate(model, document)
+    except ProblemError as error:
+        got = ([(e.pointer, e.message) for e in error.errors], error.error_count)
+        assert got == expected
+    else:
+        assert expected == ([], 0)
