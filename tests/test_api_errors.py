@@ -15,6 +15,7 @@ from fastapi import FastAPI
 from service.app import create_app
 from service.settings import Settings
 from tests.conftest import ServerFactory, serve
+from tests.formats import npy_bytes
 from tests.support import ok, pointers, problem
 
 pytestmark = pytest.mark.contract
@@ -47,6 +48,15 @@ def doc(value: Any) -> bytes:
 
 IDENTITY = [1, 0, 0, 0]
 PAIR = {"a": IDENTITY, "b": IDENTITY}
+NPY_GOOD = npy_bytes([IDENTITY])
+
+
+def npy_header(shape: str) -> bytes:
+    """A .npy preamble and header of float64 with ``shape`` written as given."""
+    text = f"{{'descr': '<f8', 'fortran_order': False, 'shape': {shape}, }}".encode()
+    text += b" " * (64 - (10 + len(text) + 1) % 64) + b"\n"
+    return b"\x93NUMPY\x01\x00" + len(text).to_bytes(2, "little") + text
+
 
 CATALOGUE = [
     # 415: the content type
@@ -88,21 +98,28 @@ CATALOGUE = [
         MULTIPLY,
         b'{"a": [NaN, 0, 0, 0], "b": [1, 0, 0, 0]}',
         400,
-        detail="NaN is not a JSON number",
+        [("/a/0", "NaN is not a JSON number at line 1, column 8 (/a/0)")],
     ),
     Bad(
         "Infinity token",
         MULTIPLY,
-        b'{"a": [Infinity, 0, 0, 0], "b": [1, 0, 0, 0]}',
+        b'{"a": [1, 0, 0, 0],\n "b": [[1, 0, 0, 0], [1, Infinity, 0, 0]]}',
         400,
-        detail="Infinity",
+        [("/b/1/1", "Infinity is not a JSON number at line 2, column 26 (/b/1/1)")],
     ),
     Bad(
         "-Infinity token",
         MULTIPLY,
         b'{"a": [-Infinity, 0, 0, 0], "b": [1, 0, 0, 0]}',
         400,
-        detail="-Infinity",
+        [("/a/0", "-Infinity is not a JSON number at line 1, column 8 (/a/0)")],
+    ),
+    Bad(
+        "a missing comma, located",
+        ROTATE,
+        b'{"quaternion": [1, 0, 0, 0], "points": [[1, 2, 3], [4, 5 6]]}',
+        400,
+        [("/points/1/1", "Expecting ',' delimiter at line 1, column 58 (/points/1/1)")],
     ),
     Bad(
         "deeply nested arrays",
@@ -327,6 +344,64 @@ CATALOGUE = [
         doc({"matrix": [[1, 0, 0], [0, 1, 0], [0, 0, 0]], "orthonormalize": True}),
         422,
         [("/matrix", "matrix is singular: it has no nearest rotation")],
+    ),
+    Bad(
+        "rotation out of range",
+        ROTATE,
+        doc(
+            {
+                "quaternion": [[0.9238795325112867, 0, 0, 0.3826834323650898]] * 2,
+                "points": [[1.7e308, 1.7e308, 0]],
+            }
+        ),
+        422,
+        [("/points/0", "rotated point is out of the float64 range")],
+    ),
+    Bad(
+        "inverse out of range",
+        "/v1/quaternions/inverse",
+        doc({"quaternion": [5e-324, 0, 0, 0]}),
+        422,
+        [("/quaternion", "inverse is out of the float64 range")],
+    ),
+    Bad(
+        "an item of too many numbers",
+        TO_MATRIX,
+        b'{"quaternion": [[' + b"0, " * 4_000_002 + b"0]]}",
+        413,
+        [("", "4000003 values, limit 4000002")],
+    ),
+    Bad(
+        ".npy: forged header length",
+        TO_MATRIX,
+        NPY_GOOD[:8] + b"\x0a\x00" + NPY_GOOD[10:],
+        400,
+        detail="expected a value, found the end of the header",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a boolean dimension",
+        TO_MATRIX,
+        npy_header("(True, 4)") + b"\0" * 32,
+        400,
+        detail="'shape' holds True, not a non-negative integer",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a negative dimension",
+        TO_MATRIX,
+        npy_header("(-4611686018427387903, 4)") + b"\0" * 32,
+        400,
+        detail="negative dimension -4611686018427387903",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a 3000-deep literal",
+        TO_MATRIX,
+        npy_header("(" + "-" * 3000 + "1, 4)"),
+        400,
+        detail="unexpected '-'",
+        content_type="application/x-npy",
     ),
     Bad(
         "overflowing product",

@@ -115,3 +115,19 @@ def test_capped_errors_are_exactly_the_full_errors(items: Any, model: Any, repea
         assert got == expected
     else:
         assert expected == ([], 0)
+
+
+def test_nan_deep_in_a_large_body_is_located_by_line_column_and_pointer(
+    client: httpx.Client,
+) -> None:
+    points = [[1.5, 2.5, 3.5]] * 100_000
+    text = json.dumps({"quaternion": IDENTITY, "points": points}, indent=1)
+    lines = text.split("\n")
+    # indent=1 puts each number on its own line: point i's z is line 12 + 5 i (1-based).
+    line = 12 + 5 * 81234
+    assert lines[line - 1].strip() == "3.5"
+    lines[line - 1] = lines[line - 1].replace("3.5", "NaN")
+    document = problem(client, "/v1/rotations/rotate", 400, content="\n".join(lines).encode())
+    message = f"NaN is not a JSON number at line {line}, column 4 (/points/81234/2)"
+    assert document["errors"] == [{"pointer": "/points/81234/2", "message": message}]
+    assert message in document["detail"]

@@ -114,9 +114,16 @@ def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
                 for i in _flagged(bad)
                 for batch in inputs
             ),
-            int(bad.sum()),
+            _distinct_count(int(bad.sum()), inputs),
         )
     return result
+
+
+def _distinct_count(bad: int, inputs: tuple[Batch, ...]) -> int:
+    # What _once lets through: each many-item field names every bad item, a one-item field
+    # names its item once, and two columns of one .npy body (field "") share their rows.
+    groups = {(batch.field, batch.in_query, len(batch) > 1) for batch in inputs}
+    return sum(bad if many else 1 for _, _, many in groups)
 
 
 def _once(errors: Iterator[ErrorItem]) -> Iterator[ErrorItem]:
