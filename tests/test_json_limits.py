@@ -131,3 +131,21 @@ def test_nan_deep_in_a_large_body_is_located_by_line_column_and_pointer(
     message = f"NaN is not a JSON number at line {line}, column 4 (/points/81234/2)"
     assert document["errors"] == [{"pointer": "/points/81234/2", "message": message}]
     assert message in document["detail"]
+
+
+def test_pydantic_builds_only_the_listed_errors(monkeypatch: pytest.MonkeyPatch) -> None:
+    # The cost of 100 000 bad items is not timed here (benchmarks do that): what is checked
+    # is that pydantic, which builds one object per error, sees only the items it must list.
+    seen: list[int] = []
+    validate = QuaternionPair.model_validate
+
+    def spy(document: Any, **kwargs: Any) -> Any:
+        seen.append(len(document["a"]))
+        return validate(document, **kwargs)
+
+    monkeypatch.setattr(QuaternionPair, "model_validate", spy)
+    document = {"a": [[True, True, True, True]] * 100_000, "b": [1.0, 0.0, 0.0, 0.0]}
+    with pytest.raises(ProblemError) as error:
+        json_body.validate(QuaternionPair, document)
+    assert seen == [13]  # 13 items of 4 errors reach the 50 listed
+    assert error.value.error_count == 400_000
