@@ -5,6 +5,7 @@ field validates into a ``Batch``: a float64 array of shape (N, *item shape) plus
 JSON held a single item, so responses can answer in kind.
 """
 
+import math
 from dataclasses import dataclass
 from itertools import pairwise
 from typing import Annotated, Any, Literal
@@ -99,12 +100,19 @@ class OneOrMany:
     ``depth`` is how deeply one item nests arrays (a number 0, a vector 1, a matrix 2); a
     value nesting deeper is a list of items. The JSON schema is ``oneOf: [item, [item]]``.
     A -1 in ``item_shape`` is a length the items choose (all items of a batch alike), which
-    the item's own validators check against the rest of the request.
+    the item's own validators check against the rest of the request; ``largest`` is then how
+    many numbers the longest valid item holds (for the limit on numbers).
     """
 
     item: Any
     depth: int
     item_shape: tuple[int, ...]
+    largest: int | None = None
+
+    @property
+    def numbers_per_item(self) -> int:
+        """The most numbers one valid item holds."""
+        return self.largest if self.largest is not None else math.prod(self.item_shape)
 
     def __get_pydantic_core_schema__(
         self, source: type[Any], handler: GetCoreSchemaHandler
@@ -156,6 +164,27 @@ def batch_fields(model: type[BaseModel]) -> dict[str, OneOrMany]:
     }
 
 
+@dataclass(frozen=True, slots=True)
+class ListOf:
+    """Annotated metadata of a plain list field of items (not a one-or-many ``Batch``): the
+    shape of one item, for the limits on items and numbers and the cheap error count."""
+
+    item_shape: tuple[int, ...]
+
+
+def item_fields(model: type[BaseModel]) -> dict[str, tuple[tuple[int, ...], OneOrMany | None]]:
+    """The fields of a request model that hold items: the shape of one item, and the
+    one-or-many spec where the field may also hold one item rather than a list."""
+    fields: dict[str, tuple[tuple[int, ...], OneOrMany | None]] = {}
+    for name, info in model.model_fields.items():
+        for spec in info.metadata:
+            if isinstance(spec, OneOrMany):
+                fields[name] = (spec.item_shape, spec)
+            elif isinstance(spec, ListOf):
+                fields[name] = (spec.item_shape, None)
+    return fields
+
+
 Quaternions = Annotated[Batch, OneOrMany(Quaternion, depth=1, item_shape=(4,))]
 Matrices = Annotated[Batch, OneOrMany(Matrix, depth=2, item_shape=(3, 3))]
 Points = Annotated[Batch, OneOrMany(Vector, depth=1, item_shape=(3,))]
@@ -201,6 +230,7 @@ class ComposeRequest(RequestModel):
     rotations: Annotated[
         list[Quaternion],
         Field(min_length=1, description="Rotations in the order they are applied."),
+        ListOf(item_shape=(4,)),
     ]
     order: OrderField = "wxyz"
     normalize: NormalizeField = False
@@ -371,7 +401,9 @@ AngleTriple = Annotated[
     list[Number],
     Field(min_length=3, max_length=3, title="Angles", description="Three angles, in order."),
 ]
-EulerAngles = Annotated[Batch, OneOrMany(AnglesOfSequence, depth=1, item_shape=(-1,))]
+EulerAngles = Annotated[
+    Batch, OneOrMany(AnglesOfSequence, depth=1, item_shape=(-1,), largest=3)
+]
 AngleTriples = Annotated[Batch, OneOrMany(AngleTriple, depth=1, item_shape=(3,))]
 DegreesField = Annotated[
     bool,
