@@ -12,7 +12,13 @@ from pydantic import ValidationError
 
 from service.api import json_body
 from service.api.problems import MAX_LISTED_ERRORS, ProblemError
-from service.api.schemas import ComposeRequest, FromMatrixRequest, QuaternionInput, QuaternionPair
+from service.api.schemas import (
+    ComposeRequest,
+    FromEulerRequest,
+    FromMatrixRequest,
+    QuaternionInput,
+    QuaternionPair,
+)
 from tests.conftest import ServerFactory
 from tests.support import problem
 
@@ -169,6 +175,5 @@ def test_euler_angles_of_the_requests_own_length_are_neither_capped_nor_refused(
 
 
 def test_number_limit_counts_the_longest_item_of_a_variable_length_field() -> None:
-    from service.api.schemas import FromEulerRequest
-
-    assert json_body.number_limit(FromEulerRequest, 10) == 10 * 3 + 3  # and one value for each of the 3 other fields
+    # 10 items of up to 3 angles, and one value for each of the 3 other fields
+    assert json_body.number_limit(FromEulerRequest, 10) == 10 * 3 + 3

@@ -401,9 +401,7 @@ AngleTriple = Annotated[
     list[Number],
     Field(min_length=3, max_length=3, title="Angles", description="Three angles, in order."),
 ]
-EulerAngles = Annotated[
-    Batch, OneOrMany(AnglesOfSequence, depth=1, item_shape=(-1,), largest=3)
-]
+EulerAngles = Annotated[Batch, OneOrMany(AnglesOfSequence, depth=1, item_shape=(-1,), largest=3)]
 AngleTriples = Annotated[Batch, OneOrMany(AngleTriple, depth=1, item_shape=(3,))]
 DegreesField = Annotated[
     bool,
