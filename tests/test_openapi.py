@@ -11,6 +11,7 @@ from service.api.docs import documented_examples
 from service.app import ROUTERS, create_app
 from service.metrics import CONTENT_TYPE as METRICS_TYPE
 from service.settings import Settings
+from tests.conftest import ServerFactory
 from tests.support import ok
 
 JSON_ROUTES = documented_examples(ROUTERS)
@@ -88,12 +89,22 @@ def test_documented_example_gets_the_documented_response(
 
 
 @pytest.mark.contract
-def test_health_reports_ok_and_the_package_version(client: httpx.Client) -> None:
+def test_health_reports_ok_the_package_version_and_the_limits(client: httpx.Client) -> None:
     from service import __version__
 
     response = client.get("/health")
     assert response.status_code == 200
-    assert response.json() == {"status": "ok", "version": __version__}
+    defaults = Settings()
+    assert response.json() == {
+        "status": "ok",
+        "version": __version__,
+        "limits": {"max_items": defaults.max_items, "max_body_bytes": defaults.max_body_bytes},
+    }
+
+
+def test_health_reports_the_limits_the_server_runs_with(client_with: ServerFactory) -> None:
+    http = client_with(max_items=7, max_body_bytes=12345)
+    assert http.get("/health").json()["limits"] == {"max_items": 7, "max_body_bytes": 12345}
 
 
 @pytest.mark.contract

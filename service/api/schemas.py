@@ -261,9 +261,17 @@ class AxisAngleResponse(BaseModel):
     angle: Angle | list[Angle]
 
 
+class Limits(BaseModel):
+    """The request limits of this server, so that a client can split larger batches."""
+
+    max_items: int = Field(description="Most items one field of one request may hold.")
+    max_body_bytes: int = Field(description="Largest accepted request body, in bytes.")
+
+
 class HealthResponse(BaseModel):
     status: Literal["ok"]
     version: str
+    limits: Limits
 
 
 class ReadyResponse(BaseModel):

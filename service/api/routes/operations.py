@@ -5,26 +5,31 @@ from starlette.responses import Response
 
 from service import __version__
 from service.api.problems import NOT_READY, ProblemError, problem_responses
-from service.api.schemas import HealthResponse, ReadyResponse
+from service.api.dependencies import SettingsDep
+from service.api.schemas import HealthResponse, Limits, ReadyResponse
 from service.metrics import CONTENT_TYPE
 
 router = APIRouter(tags=["operations"])
 PROBE_PATHS = frozenset(("/health", "/ready", "/metrics"))
+HEALTH_EXAMPLE = {
+    "status": "ok",
+    "version": __version__,
+    "limits": {"max_items": 1_000_000, "max_body_bytes": 67_108_864},
+}
 
 
 @router.get(
     "/health",
     summary="Liveness",
-    description="200 while the process serves requests, with the service version. For a "
-    "liveness probe: it checks nothing else, so a busy server is not restarted.",
-    responses={
-        200: {
-            "content": {"application/json": {"example": {"status": "ok", "version": __version__}}}
-        }
-    },
+    description="200 while the process serves requests, with the service version and its "
+    "request limits (VERSOR_MAX_ITEMS, VERSOR_MAX_BODY_BYTES), which clients read to split "
+    "larger batches. For a liveness probe: it checks nothing else, so a busy server is not "
+    "restarted.",
+    responses={200: {"content": {"application/json": {"example": HEALTH_EXAMPLE}}}},
 )
-async def health() -> HealthResponse:
-    return HealthResponse(status="ok", version=__version__)
+async def health(settings: SettingsDep) -> HealthResponse:
+    limits = Limits(max_items=settings.max_items, max_body_bytes=settings.max_body_bytes)
+    return HealthResponse(status="ok", version=__version__, limits=limits)
 
 
 @router.get(
