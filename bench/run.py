@@ -6,7 +6,9 @@ Measures, side by side in one run on this machine, and prints as a table with ev
 2. small requests over HTTP (``wrk`` against ``multiply`` and ``/health``);
 3. batch rotation over HTTP: the JSON path, the ``.npy`` path, a naive FastAPI + pydantic
    baseline and the in-process JSON floor;
-4. peak server memory during one large JSON and one large ``.npy`` request.
+4. peak server memory during one large JSON and one large ``.npy`` request;
+5. the Python client: ``rotate`` end to end against the raw ``.npy`` request it makes and
+   against its JSON path, and its JSON/``.npy`` crossover at small N.
 
 Writes everything to ``bench/results/<UTC timestamp>.json`` and, when every section ran,
 ``bench/results/latest.json`` (``-quick`` in both names in quick mode). Exits 0 whether or
@@ -41,7 +43,7 @@ from bench.servers import (
 )
 from scripts.processes import PROJECT_DIR
 
-SECTIONS = ("core", "small", "batch", "memory")
+SECTIONS = ("core", "small", "batch", "memory", "client")
 # Limits of the servers under test: the 1 M-point JSON body is about 60 MB with full-precision
 # numbers, close to the default 64 MiB limit, so the limit is raised to keep the measurement
 # independent of how many digits the random points happen to need.
@@ -68,6 +70,9 @@ class Config:
     naive_goal_ns: list[int]
     npy_goal_n: int
     memory_n: int
+    client_ns: list[int]
+    client_repeats: dict[int, int]
+    crossover_repeats: int
 
 
 FULL = Config(
@@ -84,6 +89,9 @@ FULL = Config(
     naive_goal_ns=[10**5, 10**6],
     npy_goal_n=10**6,
     memory_n=10**6,
+    client_ns=[10**5, 10**6],
+    client_repeats={10**5: 7, 10**6: 5},
+    crossover_repeats=30,
 )
 QUICK = Config(
     mode="quick",
@@ -99,6 +107,9 @@ QUICK = Config(
     naive_goal_ns=[10**4],
     npy_goal_n=10**4,
     memory_n=10**4,
+    client_ns=[10**3, 10**4],
+    client_repeats={10**3: 2, 10**4: 2},
+    crossover_repeats=2,
 )
 
 
@@ -288,6 +299,19 @@ def memory_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
     return goals
 
 
+def client_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
+    by = {r["n"]: r for r in rows}
+    return [
+        at_most(
+            "client",
+            f"client.rotate time ÷ its raw .npy request, N={fmt_n(n)}",
+            1.2,
+            by[n]["client_over_raw"] if n in by else None,
+        )
+        for n in config.client_ns
+    ]
+
+
 # -- section tables -----------------------------------------------------------------------------
 
 
@@ -409,6 +433,41 @@ def memory_table(rows: list[dict[str, Any]]) -> str:
     )
 
 
+def client_table(rows: list[dict[str, Any]], crossover: list[dict[str, Any]]) -> str:
+    from bench.client_bench import CLIENT_DEFAULT, crossover_n
+
+    body = [
+        [
+            fmt_n(r["n"]),
+            f"{r['raw_seconds'] * 1e3:.1f}",
+            f"{r['client_seconds'] * 1e3:.1f}",
+            f"{r['json_seconds'] * 1e3:.1f}",
+            fmt_ratio(r["client_over_raw"]),
+            fmt_ratio(r["json_over_client"]),
+        ]
+        for r in rows
+    ]
+    first = table(
+        ["N", "raw .npy ms", "client ms", "client JSON ms", "client÷raw", "JSON÷client"], body
+    )
+    names = [key for key in crossover[0] if key != "n"] if crossover else []
+    second = table(
+        ["N", *names],
+        [[fmt_n(r["n"]), *(fmt_ratio(r[name]) for name in names)] for r in crossover],
+    )
+    found = crossover_n(crossover)
+    note = (
+        "client.rotate(q, points) of N points by one quaternion: arrays in and out (it sends "
+        ".npy), against the raw .npy request it makes (the same bytes posted with httpx, the "
+        "answer read, not decoded) and the client forced to JSON; best of several, one "
+        "keep-alive connection each. Below: JSON time ÷ .npy time of the client at small N "
+        "(above 1× .npy is faster); .npy is at least as fast for every endpoint from N = "
+        f"{found if found is not None else '(not within the sizes measured)'}; the client "
+        f"switches to .npy from N = {CLIENT_DEFAULT} (versor_client.NPY_MIN_ITEMS)."
+    )
+    return first + "\n\n" + second + "\n" + wrap(note)
+
+
 def goals_table(goals: list[Goal]) -> str:
     body = [
         [
@@ -525,7 +584,7 @@ def benchmark(
     config = run.config
     env = server_env(blas_threads, SERVER_SETTINGS)
     servers: dict[str, Server] = {}
-    if {"small", "batch"} & set(sections):
+    if {"small", "batch", "client"} & set(sections):
         servers["versor"] = versor_server("versor", env)
     if "batch" in sections:
         servers["naive"] = naive_server("naive baseline", env)
@@ -576,11 +635,21 @@ def benchmark(
         run.goals.extend(memory_goals(rows, config))
         return memory_table(rows)
 
+    def client() -> str:
+        from bench import client_bench
+
+        rows = client_bench.rotate(servers["versor"], config.client_ns, config.client_repeats)
+        crossover = client_bench.crossover(servers["versor"], config.crossover_repeats)
+        run.results["client"] = {"rows": rows, "crossover": crossover}
+        run.goals.extend(client_goals(rows, config))
+        return client_table(rows, crossover)
+
     bodies: dict[str, tuple[str, Callable[[], str]]] = {
         "core": ("1. Core vs SciPy, in-process", core),
         "small": ("2. Small requests over HTTP (wrk, one uvicorn server on loopback)", small),
         "batch": ("3. Batch rotate over HTTP (one quaternion, N points)", batch),
         "memory": ("4. Peak server RSS during one large request", memory),
+        "client": ("5. The Python client (versor_client) over HTTP", client),
     }
     http_sections = [s for s in sections if s != "core"]
     if "core" in sections:

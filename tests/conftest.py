@@ -14,7 +14,7 @@ from typing import Any
 import httpx
 import pytest
 import uvicorn
-from fastapi import FastAPI
+from starlette.types import ASGIApp
 
 from service.app import create_app
 from service.settings import Settings
@@ -34,8 +34,9 @@ class _ThreadServer(uvicorn.Server):
 
 
 @contextmanager
-def serve(app: FastAPI) -> Iterator[str]:
-    """Serve ``app`` with uvicorn on an ephemeral loopback port; yield its base URL."""
+def serve(app: ASGIApp) -> Iterator[str]:
+    """Serve ``app`` (any ASGI app) with uvicorn on an ephemeral loopback port; yield its
+    base URL."""
     config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", lifespan="on")
     server = _ThreadServer(config)
     thread = threading.Thread(target=server.run, name="uvicorn", daemon=True)

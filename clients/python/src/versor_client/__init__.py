@@ -1,0 +1,54 @@
+"""versor_client: call a versor server from Python, NumPy arrays in and out.
+
+    from versor_client import Client
+
+    with Client("http://127.0.0.1:8000") as versor:
+        rotated = versor.rotate([0.7071067811865476, 0, 0, 0.7071067811865476], points)
+
+See the package README for the conventions, the wire formats, limits, retries and errors.
+"""
+
+from versor_client._client import AsyncClient, Client, Retry
+from versor_client._errors import (
+    BadRequest,
+    ClientError,
+    ErrorItem,
+    InvalidInput,
+    MethodNotAllowed,
+    NotAcceptable,
+    NotFound,
+    PayloadTooLarge,
+    RequestTimeout,
+    ServerError,
+    Unavailable,
+    UnsupportedMediaType,
+    VersorError,
+)
+from versor_client._methods import AxisAngle, Order
+from versor_client._wire import NPY_MIN_ITEMS, Limits, Wire
+
+__version__ = "0.1.0"
+
+__all__ = [
+    "NPY_MIN_ITEMS",
+    "AsyncClient",
+    "AxisAngle",
+    "BadRequest",
+    "Client",
+    "ClientError",
+    "ErrorItem",
+    "InvalidInput",
+    "Limits",
+    "MethodNotAllowed",
+    "NotAcceptable",
+    "NotFound",
+    "Order",
+    "PayloadTooLarge",
+    "RequestTimeout",
+    "Retry",
+    "ServerError",
+    "Unavailable",
+    "UnsupportedMediaType",
+    "VersorError",
+    "Wire",
+]

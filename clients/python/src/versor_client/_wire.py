@@ -1,0 +1,337 @@
+"""The one request function behind every method, without I/O.
+
+``exchange`` turns a call (an endpoint of the table, its arrays and options) into the HTTP
+requests it takes and the answers into arrays. It is a generator: it yields each request
+and is sent back the response, so that the blocking and the asyncio clients drive the very
+same logic, and tests can read it as plain code. It
+
+1. reads each array argument as float64 of shape (N, *item) or one item (else ValueError or
+   TypeError, before anything is sent);
+2. asks ``GET /health`` for the server's limits, once per client, before the first call that
+   sends more than one item;
+3. picks the wire format: a ``.npy`` body where the endpoint takes one and the batch holds at
+   least ``NPY_MIN_ITEMS`` items (below that JSON is as fast: see the client's README);
+4. splits a batch over the server's item or body limit into consecutive requests, and joins
+   their results in order (or reduces them again, for compose);
+5. raises the ``VersorError`` of an error answer, its pointers naming items of the whole batch.
+"""
+
+import io
+import json
+import math
+from collections.abc import Callable, Generator, Mapping, Sequence
+from dataclasses import dataclass, field
+from typing import Any, Generic, Literal, TypeVar
+
+import httpx
+import numpy as np
+import numpy.typing as npt
+
+from versor_client._endpoints import Array, Endpoint
+from versor_client._errors import ErrorItem, error_from_response
+
+FloatArray = npt.NDArray[np.float64]
+T = TypeVar("T")
+Wire = Literal["auto", "json", "npy"]
+
+JSON = "application/json"
+NPY = "application/x-npy"
+# The crossover measured by `make bench` (section 5): from this many items on, a .npy round
+# trip is faster than JSON for every endpoint that takes both; below it they are within noise.
+NPY_MIN_ITEMS = 64
+# The longest repr of a float64 ("-2.2250738585072014e-308"): bounds the JSON size of a batch.
+_MAX_NUMBER_CHARS = 24
+
+
+@dataclass(frozen=True, slots=True)
+class Limits:
+    """The server's request limits, from ``GET /health`` (None: the server reports none)."""
+
+    max_items: int | None = None
+    max_body_bytes: int | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Request:
+    method: str
+    path: str
+    headers: Mapping[str, str]
+    content: bytes | None = None
+    params: Mapping[str, str] = field(default_factory=dict)
+
+
+HEALTH = Request("GET", "/health", {"accept": JSON})
+
+
+@dataclass(frozen=True, slots=True)
+class Call(Generic[T]):
+    """One method call: an endpoint, its array arguments and options, and how to shape the
+    result fields (each (N, *item), or one item) into what the method returns."""
+
+    endpoint: Endpoint
+    arrays: Mapping[str, Any]
+    options: Mapping[str, str | bool | int | float]
+    finish: Callable[[dict[str, FloatArray]], T]
+
+
+@dataclass
+class Session:
+    """What a client keeps between calls."""
+
+    wire: Wire = "auto"
+    limits: Limits | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class _Field:
+    spec: Array
+    values: FloatArray  # (n, *item)
+    single: bool
+
+    @property
+    def name(self) -> str:
+        return self.spec.name
+
+
+def exchange(call: Call[T], session: Session) -> Generator[Request, httpx.Response, T]:
+    """The requests of ``call`` (yielded) and, from their responses, its result."""
+    endpoint = call.endpoint
+    unknown = set(call.options) - set(endpoint.options)
+    if unknown:  # a wrapper out of step with the table: a bug of this package
+        raise AssertionError(f"{endpoint.path} takes no option {sorted(unknown)}")
+    fields = [_read(spec, call.arrays[spec.name]) for spec in endpoint.arrays]
+    results = yield from _results(endpoint, fields, call.options, session)
+    single = all(f.single for f in fields if not f.spec.many_only)
+    return call.finish({name: values[0, ...] if single else values for name, values in results.items()})
+
+
+def _read(spec: Array, value: Any) -> _Field:
+    """An argument as float64 (n, *item); one item unless the endpoint wants a list."""
+    try:
+        array = np.asarray(value)
+    except ValueError as exc:  # ragged nested lists
+        raise ValueError(f"{spec.name}: not an array of numbers: {exc}") from None
+    if array.dtype.kind not in "fiu":
+        raise TypeError(f"{spec.name}: expected real numbers, got an array of {array.dtype}")
+    shape = spec.item
+    if array.shape == shape and not spec.many_only:
+        single = True
+    elif (array.shape[1:] == shape and array.ndim == len(shape) + 1) or array.shape == (0,):
+        single = False
+    else:
+        want = ("(N, " + ", ".join(map(str, shape)) + ")") if shape else "(N,)"
+        one = "" if spec.many_only else f" or {shape} for one item"
+        raise ValueError(f"{spec.name}: expected shape {want}{one}, got {array.shape}")
+    values = np.ascontiguousarray(array, dtype=np.float64).reshape((-1, *shape))
+    return _Field(spec, values, single)
+
+
+def _results(
+    endpoint: Endpoint,
+    fields: list[_Field],
+    options: Mapping[str, str | bool | int | float],
+    session: Session,
+) -> Generator[Request, httpx.Response, dict[str, FloatArray]]:
+    lengths = {len(f.values) for f in fields}
+    n = max(lengths, default=1)
+    paired = lengths <= {1, n}  # else the server explains which lengths do not pair
+    if n > 1 and session.limits is None:
+        session.limits = _limits((yield HEALTH))
+    limits = session.limits or Limits()
+    layout = _layout(endpoint, fields, n, paired, session.wire)
+    size = _chunk_size(layout, fields, options, n, limits) if paired else n
+    if endpoint.split == "none":
+        size = n
+    chunks: list[dict[str, FloatArray]] = []
+    for start in range(0, max(n, 1), max(size, 1)):
+        stop = min(start + size, n)
+        request = layout.request(endpoint, fields, options, start, stop, n)
+        response = yield request
+        if not response.is_success:
+            raise _error(response, layout, fields, start, n)
+        chunks.append(_decode(endpoint, response))
+    if len(chunks) == 1:
+        return chunks[0]
+    if endpoint.split == "reduce":  # each chunk gave one partial result: reduce those again
+        (result,) = endpoint.results
+        (spec,) = endpoint.arrays
+        partials = np.concatenate([chunk[result.name] for chunk in chunks])
+        return (yield from _results(endpoint, [_Field(spec, partials, False)], options, session))
+    return {r.name: np.concatenate([chunk[r.name] for chunk in chunks]) for r in endpoint.results}
+
+
+def _limits(response: httpx.Response) -> Limits:
+    """The limits a /health answer reports; none from a server that reports none."""
+    try:
+        reported = response.json().get("limits", {}) if response.is_success else {}
+    except (ValueError, AttributeError):
+        reported = {}
+    items, body = reported.get("max_items"), reported.get("max_body_bytes")
+    return Limits(
+        items if isinstance(items, int) and items > 0 else None,
+        body if isinstance(body, int) and body > 0 else None,
+    )
+
+
+@dataclass(frozen=True, slots=True)
+class _Layout:
+    """How the chunks of a call travel: JSON, or .npy with some one-item fields in the query."""
+
+    npy: bool
+    query: tuple[str, ...] = ()
+    body: tuple[str, ...] = ()
+
+    def request(
+        self,
+        endpoint: Endpoint,
+        fields: list[_Field],
+        options: Mapping[str, str | bool | int | float],
+        start: int,
+        stop: int,
+        n: int,
+    ) -> Request:
+        def part(f: _Field) -> FloatArray:
+            return f.values[start:stop] if len(f.values) == n else f.values
+
+        if not self.npy:
+            document: dict[str, Any] = {
+                f.name: f.values[0].tolist() if f.single else part(f).tolist() for f in fields
+            }
+            document.update(options)
+            content = json.dumps(document, separators=(",", ":")).encode()
+            return Request("POST", endpoint.path, {"content-type": JSON, "accept": JSON}, content)
+        by_name = {f.name: f for f in fields}
+        params = {
+            name: ",".join(map(repr, by_name[name].values[0].tolist())) for name in self.query
+        }
+        params.update({name: _query_value(value) for name, value in options.items()})
+        columns = [part(by_name[name]) for name in self.body]
+        if len(columns) == 1:
+            array = columns[0]
+        else:
+            rows = stop - start
+            array = np.hstack(
+                [np.broadcast_to(c, (rows, *c.shape[1:])).reshape(rows, -1) for c in columns]
+            )
+        headers = {"content-type": NPY, "accept": NPY}
+        return Request("POST", endpoint.path, headers, npy_bytes(array), params)
+
+
+def _query_value(value: str | bool | int | float) -> str:
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    return value if isinstance(value, str) else repr(value)
+
+
+def _layout(endpoint: Endpoint, fields: list[_Field], n: int, paired: bool, wire: Wire) -> _Layout:
+    npy = endpoint.npy
+    if npy is None or not paired or wire == "json" or (wire == "auto" and n < NPY_MIN_ITEMS):
+        return _Layout(npy=False)
+    lengths = {f.name: len(f.values) for f in fields}
+    body = list(npy.columns)
+    query = []
+    for name in npy.query:  # one item travels in the query, while a field remains in the body
+        if lengths[name] == 1 and len(body) > 1:
+            body.remove(name)
+            query.append(name)
+    return _Layout(npy=True, query=tuple(query), body=tuple(body))
+
+
+def _chunk_size(
+    layout: _Layout,
+    fields: list[_Field],
+    options: Mapping[str, str | bool | int | float],
+    n: int,
+    limits: Limits,
+) -> int:
+    """The most items one request may hold within the server's item and body limits."""
+    size = n if limits.max_items is None else min(n, limits.max_items)
+    if limits.max_body_bytes is None or n <= 1:
+        return max(size, 1)
+    split = [f for f in fields if len(f.values) == n]
+    if layout.npy:
+        by_name = {f.name: f for f in fields}
+        row = sum(8 * math.prod(by_name[name].spec.item) for name in layout.body)
+        fixed = len(_npy_header((n, row // 8)))
+    else:
+        row = sum(_json_item_bytes(f.spec.item) for f in split)
+        empty = {f.name: [] if f in split else f.values.tolist() for f in fields}
+        fixed = len(json.dumps({**empty, **options}, separators=(",", ":")))
+    return max(1, min(size, (limits.max_body_bytes - fixed) // max(row, 1)))
+
+
+def _json_item_bytes(shape: tuple[int, ...]) -> int:
+    """An upper bound on the JSON bytes of one item of ``shape``, its comma included."""
+    lists = sum(math.prod(shape[:depth]) for depth in range(len(shape)))
+    return math.prod(shape) * (_MAX_NUMBER_CHARS + 1) + 3 * lists + 1
+
+
+def _npy_header(shape: tuple[int, ...]) -> bytes:
+    header = io.BytesIO()
+    np.lib.format.write_array_header_1_0(
+        header, {"descr": "<f8", "fortran_order": False, "shape": shape}
+    )
+    return header.getvalue()
+
+
+def npy_bytes(array: FloatArray) -> bytes:
+    """A .npy file of ``array`` as little-endian float64, copied once into the body."""
+    data = np.ascontiguousarray(array, dtype="<f8")
+    return b"".join((_npy_header(data.shape), data.data.cast("B")))
+
+
+def load_npy(content: bytes) -> FloatArray:
+    """The float64 array of a .npy answer, copied once (np.load would copy it in pieces).
+
+    The header is NumPy's own, read by NumPy's own reader; the data must fill the rest."""
+    stream = io.BytesIO(content[:4096])
+    version = np.lib.format.read_magic(stream)
+    read_header = (
+        np.lib.format.read_array_header_1_0
+        if version == (1, 0)
+        else np.lib.format.read_array_header_2_0
+    )
+    shape, fortran_order, dtype = read_header(stream)
+    count = math.prod(shape)
+    if dtype.hasobject or len(content) - stream.tell() != count * dtype.itemsize:
+        raise ValueError("the answer is not a .npy file of numbers")
+    raw = np.frombuffer(content, dtype=dtype, count=count, offset=stream.tell())
+    values: FloatArray = np.array(
+        raw.reshape(shape, order="F" if fortran_order else "C"), dtype=np.float64, order="C"
+    )
+    return values
+
+
+def _decode(endpoint: Endpoint, response: httpx.Response) -> dict[str, FloatArray]:
+    """The result fields of a 2xx answer, each as (n, *item)."""
+    if response.headers.get("content-type", "").startswith(NPY):
+        (result,) = endpoint.results  # a .npy answer holds the endpoint's one result
+        return {result.name: load_npy(response.content).reshape((-1, *result.item))}
+    document = json.loads(response.content)
+    return {
+        r.name: np.asarray(document[r.name], dtype=np.float64).reshape((-1, *r.item))
+        for r in endpoint.results
+    }
+
+
+def _error(
+    response: httpx.Response, layout: _Layout, fields: Sequence[_Field], start: int, n: int
+) -> Exception:
+    """The VersorError of an error answer to the chunk starting at item ``start``."""
+    error = error_from_response(response)
+    if start:
+        split = {f.name for f in fields if len(f.values) == n}
+        error.errors = tuple(_shifted(item, start, split, layout.npy) for item in error.errors)
+    return error
+
+
+def _shifted(item: ErrorItem, offset: int, split: set[str], npy: bool) -> ErrorItem:
+    """``item`` with its pointer's item index moved by ``offset``: /points/3 of the chunk
+    starting at item 1000 is /points/1003 of the batch (/3 is /1003, with .npy)."""
+    if item.pointer is None:
+        return item
+    parts = item.pointer.split("/")
+    at = 1 if npy else 2
+    if len(parts) > at and parts[at].isdigit() and (npy or parts[1] in split):
+        parts[at] = str(int(parts[at]) + offset)
+    return ErrorItem(item.message, "/".join(parts), item.parameter)

@@ -1,0 +1,506 @@
+"""versor_client.Client against a real server on a loopback socket: every method with one
+item and with a batch, in both wire formats, the errors it raises, its retries, and batches
+split past the server's limits. Results are checked against service.core."""
+
+import json
+import math
+import socket
+import threading
+import time
+from collections.abc import Iterator
+from typing import Any
+
+import httpx
+import numpy as np
+import pytest
+import versor_client as vc
+
+from scripts.processes import free_port
+from service.app import create_app
+from service.core import quaternion, rotation
+from service.settings import Settings
+from tests.client_cases import Case, Flaky, assert_close, cases, one_of
+from tests.conftest import ServerFactory, serve
+from tests.support import unit_quaternions
+
+WIRES: tuple[vc.Wire, ...] = ("json", "npy")
+BATCH = cases(150)  # over NPY_MIN_ITEMS, so that "auto" sends .npy where it can
+ONE = [one_of(case) for case in cases(1)]
+QUARTER_Z = [0.7071067811865476, 0, 0, 0.7071067811865476]
+
+
+def call(client: vc.Client, case: Case) -> Any:
+    return getattr(client, case.method)(*case.args, **case.options)
+
+
+class Recorder:
+    """An httpx event hook keeping (method, path, content type, items in the body) of each
+    request the client sends."""
+
+    def __init__(self) -> None:
+        self.requests: list[tuple[str, str, str]] = []
+
+    def __call__(self, request: httpx.Request) -> None:
+        self.requests.append(
+            (request.method, request.url.path, request.headers.get("content-type", ""))
+        )
+
+    def posts(self) -> list[tuple[str, str, str]]:
+        return [r for r in self.requests if r[0] == "POST"]
+
+
+def recording(url: str, **options: Any) -> tuple[vc.Client, Recorder]:
+    recorder = Recorder()
+    return vc.Client(url, event_hooks={"request": [recorder]}, **options), recorder
+
+
+def url_of(http: httpx.Client) -> str:
+    return str(http.base_url).rstrip("/")
+
+
+# -- every method, one and many, both formats ---------------------------------------------------
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", [*WIRES, "auto"])
+@pytest.mark.parametrize("case", BATCH, ids=[c.id for c in BATCH])
+def test_every_method_on_a_batch_gives_the_cores_result(
+    base_url: str, case: Case, wire: vc.Wire
+) -> None:
+    with vc.Client(base_url, wire=wire) as client:
+        assert_close(call(client, case), case.expected())
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", WIRES)
+@pytest.mark.parametrize("case", ONE, ids=[c.id for c in ONE])
+def test_every_method_on_one_item_gives_one_item(base_url: str, case: Case, wire: vc.Wire) -> None:
+    with vc.Client(base_url, wire=wire) as client:
+        assert_close(call(client, case), case.expected())
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("case", BATCH, ids=[c.id for c in BATCH])
+def test_json_and_npy_give_identical_results(base_url: str, case: Case) -> None:
+    with vc.Client(base_url, wire="json") as j, vc.Client(base_url, wire="npy") as n:
+        got_json, got_npy = call(j, case), call(n, case)
+    for a, b in zip(np.atleast_1d(*got_json), np.atleast_1d(*got_npy), strict=True):
+        assert np.array_equal(a, b)
+
+
+@pytest.mark.contract
+def test_auto_sends_npy_from_npy_min_items_on_and_json_below_or_where_not_taken(
+    base_url: str,
+) -> None:
+    client, recorder = recording(base_url)
+    q = unit_quaternions(vc.NPY_MIN_ITEMS, 3)
+    with client:
+        client.to_matrix(q[:-1])
+        client.to_matrix(q)
+        client.conjugate(q)  # conjugate takes JSON only
+    types = [content_type for _, _, content_type in recorder.posts()]
+    assert types == ["application/json", "application/x-npy", "application/json"]
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", WIRES)
+def test_rotate_pairs_one_to_many_many_to_one_and_many_to_many(
+    base_url: str, wire: vc.Wire
+) -> None:
+    q = unit_quaternions(100, 4)
+    points = np.random.default_rng(4).normal(size=(100, 3))
+    with vc.Client(base_url, wire=wire) as client:
+        assert_close(client.rotate(q[0], points), rotation.rotate(q[:1], points))
+        assert_close(client.rotate(q, points[0]), rotation.rotate(q, points[:1]))
+        assert_close(client.rotate(q[:1], points), rotation.rotate(q[:1], points))
+        assert_close(client.multiply(q[0], q), quaternion.multiply(q[:1], q))
+        assert_close(client.multiply(q, q[0]), quaternion.multiply(q, q[:1]))
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", WIRES)
+def test_order_xyzw_applies_to_inputs_and_outputs(base_url: str, wire: vc.Wire) -> None:
+    q = unit_quaternions(80, 5)
+    xyzw = np.roll(q, -1, axis=1)
+    with vc.Client(base_url, wire=wire) as client:
+        assert_close(client.to_matrix(xyzw, order="xyzw"), rotation.to_matrix(q))
+        matrices = rotation.to_matrix(q)
+        assert_close(
+            client.from_matrix(matrices, order="xyzw"),
+            np.roll(rotation.from_matrix(matrices), -1, axis=1),
+        )
+
+
+@pytest.mark.contract
+def test_from_matrix_orthonormalize_is_passed_in_both_formats(base_url: str) -> None:
+    q = unit_quaternions(70, 6)
+    skewed = rotation.to_matrix(q) * 1.01
+    for wire in WIRES:
+        with vc.Client(base_url, wire=wire) as client:
+            with pytest.raises(vc.InvalidInput):
+                client.from_matrix(skewed)
+            assert_close(
+                client.from_matrix(skewed, orthonormalize=True),
+                rotation.from_matrix(rotation.to_matrix(q)),
+            )
+
+
+@pytest.mark.contract
+def test_an_empty_batch_gives_an_empty_batch(base_url: str) -> None:
+    with vc.Client(base_url) as client:
+        assert client.rotate(QUARTER_Z, np.empty((0, 3))).shape == (0, 3)
+        assert client.norm([]).shape == (0,)
+
+
+# -- arguments the client refuses before sending ------------------------------------------------
+
+
+@pytest.mark.parametrize(
+    ("args", "error", "message"),
+    [
+        (([1, 0, 0],), ValueError, r"quaternion: expected shape \(N, 4\) or \(4,\)"),
+        (([[1, 0, 0, 0, 0]],), ValueError, r"got \(1, 5\)"),
+        (([[1, 0, 0, 0], [1, 0]],), ValueError, "quaternion: not an array of numbers"),
+        (([True, False, False, False],), TypeError, "quaternion: expected real numbers"),
+        ((["1", "0", "0", "0"],), TypeError, "expected real numbers"),
+    ],
+)
+def test_an_argument_of_the_wrong_shape_or_kind_raises_before_sending(
+    args: tuple[Any, ...], error: type[Exception], message: str
+) -> None:
+    client, recorder = recording(f"http://127.0.0.1:{free_port()}")  # nothing listens there
+    with client, pytest.raises(error, match=message):
+        client.to_matrix(*args)
+    assert recorder.requests == []
+
+
+# -- errors -------------------------------------------------------------------------------------
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", WIRES)
+def test_a_422_raises_invalid_input_naming_the_items(base_url: str, wire: vc.Wire) -> None:
+    q = unit_quaternions(200, 7)
+    q[[3, 50, 51, 52, 53, 54, 60]] *= 1.5
+    with vc.Client(base_url, wire=wire) as client, pytest.raises(vc.InvalidInput) as caught:
+        client.to_matrix(q)
+    error = caught.value
+    assert (error.status, error.type) == (422, "urn:versor:problem:invalid")
+    assert error.error_count == 7
+    prefix = "" if wire == "npy" else "/quaternion"
+    assert [item.pointer for item in error.errors] == [
+        f"{prefix}/{i}" for i in (3, 50, 51, 52, 53, 54, 60)
+    ]
+    text = str(error)
+    assert text.startswith("422 Request does not satisfy the contract: Rotations take unit")
+    assert f"{prefix}/3: norm 1.5" in text
+    assert f"{prefix}/53: norm 1.5" in text  # the first five, not the sixth
+    assert f"{prefix}/54" not in text
+    assert "and 2 more (7 errors in all)" in text
+    assert isinstance(error, vc.ClientError)
+
+
+@pytest.mark.contract
+def test_a_query_parameter_error_names_the_parameter(base_url: str) -> None:
+    with vc.Client(base_url, wire="npy") as client, pytest.raises(vc.InvalidInput) as caught:
+        client.rotate([2.0, 0, 0, 0], np.zeros((100, 3)))
+    assert caught.value.errors[0].parameter == "quaternion"
+    assert "?quaternion: norm 2.0" in str(caught.value)
+
+
+@pytest.mark.contract
+def test_non_finite_numbers_are_a_bad_request_in_json(base_url: str) -> None:
+    with vc.Client(base_url, wire="json") as client, pytest.raises(vc.BadRequest) as caught:
+        client.norm([math.nan, 0, 0, 0])
+    assert caught.value.type == "urn:versor:problem:invalid-json"
+    assert "NaN is not a JSON number" in str(caught.value)
+
+
+def test_a_body_over_the_limit_that_cannot_be_split_is_payload_too_large(
+    client_with: ServerFactory,
+) -> None:
+    url = url_of(client_with(max_body_bytes=40))
+    with vc.Client(url) as client, pytest.raises(vc.PayloadTooLarge) as caught:
+        client.multiply([[1, 0, 0, 0]] * 2, [0.5, 0.5, 0.5, 0.5])  # one pair is over 40 bytes
+    assert caught.value.status == 413
+
+
+@pytest.mark.contract
+def test_an_unknown_endpoint_is_not_found(base_url: str) -> None:
+    with vc.Client(base_url + "/elsewhere") as client, pytest.raises(vc.NotFound) as caught:
+        client.norm([1, 0, 0, 0])
+    assert caught.value.status == 404
+    assert caught.value.request_id
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize(
+    ("request_args", "cls"),
+    [
+        (
+            {"headers": {"accept": "text/csv"}, "json": {"quaternion": [1, 0, 0, 0]}},
+            vc.NotAcceptable,
+        ),
+        ({"content": b"x", "headers": {"content-type": "text/plain"}}, vc.UnsupportedMediaType),
+    ],
+)
+def test_406_and_415_answers_raise_their_classes(
+    client: httpx.Client, request_args: dict[str, Any], cls: type[vc.VersorError]
+) -> None:
+    # The client always sends a content type and Accept the endpoint takes: these answers
+    # come from the real server to hand-made requests, read by the client's error reader.
+    from versor_client._errors import error_from_response
+
+    response = client.post("/v1/rotations/to-matrix", **request_args)
+    error = error_from_response(response)
+    assert type(error) is cls
+    assert error.status == response.status_code
+    assert error.detail == response.json()["detail"]
+
+
+def test_405_408_and_500_answers_raise_their_classes(client_with: ServerFactory) -> None:
+    from versor_client._errors import error_from_response
+
+    from tests.test_api_errors import failing_app
+
+    http = client_with(body_timeout=0.3)
+    assert type(error_from_response(http.get("/v1/rotations/rotate"))) is vc.MethodNotAllowed
+
+    def slow() -> Iterator[bytes]:
+        yield b'{"quaternion": '
+        time.sleep(1.0)
+        yield b"[1, 0, 0, 0]}"
+
+    response = http.post(
+        "/v1/quaternions/norm", content=slow(), headers={"content-type": "application/json"}
+    )
+    assert type(error_from_response(response)) is vc.RequestTimeout
+    with serve(failing_app()) as url, httpx.Client(base_url=url) as bug:
+        error = error_from_response(bug.get("/boom"))
+    assert type(error) is vc.ServerError
+    assert error.status == 500
+
+
+def test_an_answer_that_is_not_a_problem_still_raises_by_status() -> None:
+    from versor_client._errors import error_from_response
+
+    response = httpx.Response(502, text="<html>Bad gateway</html>")
+    error = error_from_response(response)
+    assert type(error) is vc.ServerError
+    assert (error.status, error.title, error.type) == (502, "Bad Gateway", "about:blank")
+    assert "Bad gateway" in str(error)
+
+
+# -- retries ------------------------------------------------------------------------------------
+
+
+def flaky_server(failures: int, retry_after: str | None = "0") -> tuple[Flaky, Any]:
+    stub = Flaky(create_app(Settings()), failures, retry_after)
+    return stub, serve(stub)
+
+
+def test_503s_with_retry_after_are_retried_until_an_answer() -> None:
+    stub, server = flaky_server(failures=2)
+    with server as url, vc.Client(url, retries=3) as client:
+        assert_close(client.norm([0, 3, 0, 4]), np.array(5.0))
+    assert stub.calls == 3
+
+
+def test_retries_are_bounded_in_count_then_unavailable_is_raised() -> None:
+    stub, server = flaky_server(failures=10)
+    with (
+        server as url,
+        vc.Client(url, retries=2) as client,
+        pytest.raises(vc.Unavailable) as caught,
+    ):
+        client.norm([0, 3, 0, 4])
+    assert stub.calls == 3
+    assert caught.value.status == 503
+    assert isinstance(caught.value, vc.ServerError)
+
+
+def test_retries_are_bounded_in_total_time() -> None:
+    stub, server = flaky_server(failures=10, retry_after="1")
+    with server as url, vc.Client(url, retries=10, retry_time=2.5) as client:
+        started = time.monotonic()
+        with pytest.raises(vc.Unavailable):
+            client.norm([0, 3, 0, 4])
+    assert stub.calls == 3  # waited 1 s twice; a third wait would pass 2.5 s
+    assert 2 <= time.monotonic() - started < 2.5
+
+
+def test_a_503_without_retry_after_and_a_422_are_not_retried() -> None:
+    stub, server = flaky_server(failures=1, retry_after=None)
+    with server as url, vc.Client(url, retries=3) as client:
+        with pytest.raises(vc.Unavailable):
+            client.norm([0, 3, 0, 4])
+        with pytest.raises(vc.InvalidInput):
+            client.to_matrix([2, 0, 0, 0])
+    assert stub.calls == 2
+
+
+def test_a_server_over_its_concurrency_limit_is_retried_after_retry_after(
+    client_with: ServerFactory,
+) -> None:
+    http = client_with(max_concurrency=1, body_timeout=5)
+    host, port = http.base_url.host, http.base_url.port
+    assert port is not None
+    # Hold the one slot with a request whose body arrives over about a second.
+    sock = socket.create_connection((host, port))
+    body = b'{"quaternion": [1, 0, 0, 0]}'
+    sock.sendall(
+        b"POST /v1/quaternions/norm HTTP/1.1\r\nHost: x\r\nContent-Type: application/json\r\n"
+        + f"Content-Length: {len(body)}\r\n\r\n".encode()
+    )
+
+    def trickle() -> None:
+        for byte in body:
+            time.sleep(0.04)
+            sock.sendall(bytes([byte]))
+
+    holder = threading.Thread(target=trickle)
+    holder.start()
+    time.sleep(0.2)
+    try:
+        assert (
+            http.post("/v1/quaternions/norm", json={"quaternion": [1, 0, 0, 0]}).status_code == 503
+        )
+        with vc.Client(url_of(http), retries=5) as client:
+            assert float(client.norm([0, 3, 0, 4])) == 5.0
+    finally:
+        holder.join()
+        sock.close()
+
+
+class Closing:
+    """A loopback listener that accepts connections and closes them at once, counting them."""
+
+    def __init__(self) -> None:
+        self.sock = socket.create_server(("127.0.0.1", 0))
+        self.sock.settimeout(0.1)
+        self.port = self.sock.getsockname()[1]
+        self.accepted = 0
+        self.stopping = False
+        self.thread = threading.Thread(target=self.run)
+        self.thread.start()
+
+    def run(self) -> None:
+        while not self.stopping:
+            try:
+                conn, _ = self.sock.accept()
+            except TimeoutError:
+                continue
+            self.accepted += 1
+            conn.recv(65536)
+            conn.close()
+
+    def stop(self) -> None:
+        self.stopping = True
+        self.thread.join()
+        self.sock.close()
+
+
+def test_a_connection_closed_without_an_answer_is_retried_then_raised() -> None:
+    listener = Closing()
+    try:
+        with (
+            vc.Client(f"http://127.0.0.1:{listener.port}", retries=2) as client,
+            pytest.raises(httpx.RemoteProtocolError),
+        ):
+            client.norm([1, 0, 0, 0])
+    finally:
+        listener.stop()
+    assert listener.accepted == 3
+
+
+def test_a_refused_connection_is_retried_within_the_time_bound() -> None:
+    with vc.Client(f"http://127.0.0.1:{free_port()}", retries=3) as client:
+        started = time.monotonic()
+        with pytest.raises(httpx.ConnectError):
+            client.norm([1, 0, 0, 0])
+    assert 0.7 <= time.monotonic() - started < 5  # waited 0.1 + 0.2 + 0.4 s
+
+
+# -- batches past the server's limits -----------------------------------------------------------
+
+
+@pytest.mark.parametrize("wire", [*WIRES, "auto"])
+def test_a_batch_over_the_item_limit_is_split_and_joined_in_order(
+    client_with: ServerFactory, wire: vc.Wire
+) -> None:
+    url = url_of(client_with(max_items=100))
+    q = unit_quaternions(1050, 8)
+    points = np.random.default_rng(8).normal(size=(1050, 3))
+    client, recorder = recording(url, wire=wire)
+    with client:
+        assert_close(client.rotate(q, points), rotation.rotate(q, points))
+        assert_close(client.rotate(q[0], points), rotation.rotate(q[:1], points))
+        assert_close(client.to_axis_angle(q), rotation.to_axis_angle(q))
+        assert client.limits == vc.Limits(100, Settings().max_body_bytes)
+    health = [r for r in recorder.requests if r[1] == "/health"]
+    assert len(health) == 1  # the limits are read once
+    assert len(recorder.posts()) == 3 * 11
+
+
+@pytest.mark.parametrize("wire", WIRES)
+def test_a_batch_over_the_body_limit_is_split_to_fit(
+    client_with: ServerFactory, wire: vc.Wire
+) -> None:
+    url = url_of(client_with(max_body_bytes=8192))
+    q = unit_quaternions(3000, 9)
+    client, recorder = recording(url, wire=wire)
+    with client:
+        assert_close(client.to_matrix(q), rotation.to_matrix(q))
+    posts = len(recorder.posts())
+    per_item = 32 if wire == "npy" else 4 * 19  # .npy rows, and JSON numbers of ~19 chars
+    assert math.ceil(3000 * per_item / 8192) <= posts <= 2 * math.ceil(3000 * per_item / 8192)
+
+
+def test_compose_over_the_item_limit_composes_the_parts_in_order(
+    client_with: ServerFactory,
+) -> None:
+    url = url_of(client_with(max_items=10))
+    q = unit_quaternions(250, 10)
+    expected = quaternion.normalize(quaternion.compose(q)[np.newaxis])[0]
+    with vc.Client(url) as client:
+        assert_close(client.compose(q), expected)
+
+
+@pytest.mark.parametrize("wire", WIRES)
+def test_an_error_in_a_later_part_names_the_item_of_the_whole_batch(
+    client_with: ServerFactory, wire: vc.Wire
+) -> None:
+    url = url_of(client_with(max_items=100))
+    q = unit_quaternions(500, 11)
+    q[437] *= 2
+    with vc.Client(url, wire=wire) as client, pytest.raises(vc.InvalidInput) as caught:
+        client.rotate(q, np.zeros((500, 3)))
+    pointer = caught.value.errors[0].pointer
+    assert pointer == ("/437" if wire == "npy" else "/quaternion/437")
+
+
+def test_a_server_that_reports_no_limits_gets_one_request(client_with: ServerFactory) -> None:
+    async def old_health(scope: Any, receive: Any, send: Any) -> None:
+        # /health as servers answered before they reported their limits
+        body = json.dumps({"status": "ok", "version": "0.0.1"}).encode()
+        await send(
+            {
+                "type": "http.response.start",
+                "status": 200,
+                "headers": [(b"content-type", b"application/json")],
+            }
+        )
+        await send({"type": "http.response.body", "body": body})
+
+    app = create_app(Settings())
+
+    async def older(scope: Any, receive: Any, send: Any) -> None:
+        handler = old_health if scope["type"] == "http" and scope["path"] == "/health" else app
+        await handler(scope, receive, send)
+
+    with serve(older) as url:
+        client, recorder = recording(url)
+        with client:
+            assert client.rotate(QUARTER_Z, np.zeros((5000, 3))).shape == (5000, 3)
+            assert client.limits == vc.Limits(None, None)
+    assert len(recorder.posts()) == 1
