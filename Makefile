@@ -5,23 +5,35 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+RUNTIME_STAMP := $(VENV)/.installed-runtime
+PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
-	container-test fuzz bench bench-smoke load load-smoke
+	container-test fuzz bench bench-smoke load load-smoke client-check
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
 
-$(STAMP): requirements/dev.lock pyproject.toml
+# What the server needs, and nothing else: the runtime lock, then versor itself (built with
+# the setuptools pinned in the dev lock). `make run` stops here.
+$(RUNTIME_STAMP): requirements/runtime.lock requirements/dev.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes -r requirements/dev.lock
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	$(PIP) --require-hashes -r requirements/runtime.lock
+	awk '/^setuptools==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/build.lock
+	$(PIP) --require-hashes -r $(VENV)/build.lock
+	$(PIP) --no-deps --no-build-isolation -e .
 	@touch $@
 
-install: $(STAMP)  ## Create .venv from the lock file (done by every other target)
+# The development tools on top, and the Python client (clients/python) from the source tree.
+$(STAMP): $(RUNTIME_STAMP) requirements/dev.lock clients/python/pyproject.toml
+	$(PIP) --require-hashes -r requirements/dev.lock
+	$(PIP) --no-deps --no-build-isolation -e ./clients/python
+	@touch $@
 
-run: $(STAMP)  ## Start the server (VERSOR_HOST, VERSOR_PORT, ... are honoured)
+install: $(STAMP)  ## Create .venv from the lock files, dev tools included (done by other targets)
+
+run: $(RUNTIME_STAMP)  ## Start the server (VERSOR_HOST, VERSOR_PORT, ... are honoured)
 	$(BIN)/python -m service
 
 test: lint typecheck unit k8s-validate  ## Lint, type-check, the whole test suite, the manifests
@@ -50,6 +62,9 @@ load: $(STAMP)  ## Load run: 60 s, 2 workers, 64 connections of mixed requests (
 
 load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped connection
 	$(BIN)/python -m load.run --short
+
+client-check: $(STAMP)  ## pip install ./clients/python into a fresh venv; its README example vs a server
+	$(BIN)/python -m scripts.client_check
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
 	$(BIN)/python -m scripts.export_openapi

@@ -102,7 +102,8 @@ def exchange(call: Call[T], session: Session) -> Generator[Request, httpx.Respon
     fields = [_read(spec, call.arrays[spec.name]) for spec in endpoint.arrays]
     results = yield from _results(endpoint, fields, call.options, session)
     single = all(f.single for f in fields if not f.spec.many_only)
-    return call.finish({name: values[0, ...] if single else values for name, values in results.items()})
+    # One item in every argument: one item out (a 0-d array for a number, not a Python float).
+    return call.finish({name: v[0, ...] if single else v for name, v in results.items()})
 
 
 def _read(spec: Array, value: Any) -> _Field:
