@@ -19,9 +19,8 @@ help:  ## List the targets
 # the setuptools pinned in the dev lock). `make run` stops here.
 $(RUNTIME_STAMP): requirements/runtime.lock requirements/dev.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(PIP) --require-hashes -r requirements/runtime.lock
 	awk '/^setuptools==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/build.lock
-	$(PIP) --require-hashes -r $(VENV)/build.lock
+	$(PIP) --require-hashes -r requirements/runtime.lock -r $(VENV)/build.lock
 	$(PIP) --no-deps --no-build-isolation -e .
 	@touch $@
 
