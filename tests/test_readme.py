@@ -49,3 +49,14 @@ PYTHON_BLOCK = re.compile(r"```python\n(?P<code>.*?)```", re.DOTALL)
 @pytest.mark.parametrize("code", [m["code"] for m in PYTHON_BLOCK.finditer(README.read_text())])
 def test_readme_python_example_runs_against_the_server(base_url: str, code: str) -> None:
     exec(compile(code.replace("http://127.0.0.1:8000", base_url), "README.md", "exec"), {})
+
+
+CLIENT_README = README.parent / "clients" / "python" / "README.md"
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize(
+    "code", [m["code"] for m in PYTHON_BLOCK.finditer(CLIENT_README.read_text())]
+)
+def test_client_readme_python_example_runs_against_the_server(base_url: str, code: str) -> None:
+    exec(compile(code.replace("http://127.0.0.1:8000", base_url), "client README", "exec"), {})
