@@ -14,12 +14,15 @@ class Array:
     """An array field of a request or a response, with the shape of one item.
 
     A request's array fields take one item or a list, and pair up like NumPy broadcasting;
-    ``many_only`` marks a plain list that is never one item (compose's ``rotations``).
+    ``many_only`` marks a plain list that is never one item (compose's ``rotations``; in a
+    response, a list whatever the request held). ``dtype``: how a result field is read
+    (``"bool"`` for flags).
     """
 
     name: str
     item: tuple[int, ...]
     many_only: bool = False
+    dtype: str = "float64"
 
 
 @dataclass(frozen=True, slots=True)

@@ -16,7 +16,7 @@ from typing import Literal, NamedTuple
 import numpy.typing as npt
 
 from versor_client import _endpoints as e
-from versor_client._wire import Call, FloatArray
+from versor_client._wire import Call, FloatArray, Results
 
 Order = Literal["wxyz", "xyzw"]
 ArrayLike = npt.ArrayLike
@@ -29,7 +29,7 @@ class AxisAngle(NamedTuple):
     angle: FloatArray
 
 
-def _one(name: str) -> Callable[[dict[str, FloatArray]], FloatArray]:
+def _one(name: str) -> Callable[[Results], FloatArray]:
     return lambda results: results[name]
 
 

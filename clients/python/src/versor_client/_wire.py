@@ -31,8 +31,12 @@ from versor_client._endpoints import Array, Endpoint
 from versor_client._errors import ErrorItem, error_from_response
 
 FloatArray = npt.NDArray[np.float64]
+# The result fields of a call by name: float64 arrays, or bool ones for flags.
+Results = dict[str, npt.NDArray[Any]]
 T = TypeVar("T")
 Wire = Literal["auto", "json", "npy"]
+# An option's value: JSON as it is; in a query, a list is comma-joined.
+Option = str | bool | int | float | list[Any]
 
 JSON = "application/json"
 NPY = "application/x-npy"
@@ -70,8 +74,8 @@ class Call(Generic[T]):
 
     endpoint: Endpoint
     arrays: Mapping[str, Any]
-    options: Mapping[str, str | bool | int | float]
-    finish: Callable[[dict[str, FloatArray]], T]
+    options: Mapping[str, Option]
+    finish: Callable[[Results], T]
 
 
 @dataclass
@@ -99,11 +103,20 @@ def exchange(call: Call[T], session: Session) -> Generator[Request, httpx.Respon
     unknown = set(call.options) - set(endpoint.options)
     if unknown:  # a wrapper out of step with the table: a bug of this package
         raise AssertionError(f"{endpoint.path} takes no option {sorted(unknown)}")
-    fields = [_read(spec, call.arrays[spec.name]) for spec in endpoint.arrays]
+    # An optional array argument given as None is left out of the request.
+    given = [spec for spec in endpoint.arrays if call.arrays.get(spec.name) is not None]
+    fields = [_read(spec, call.arrays[spec.name]) for spec in given]
     results = yield from _results(endpoint, fields, call.options, session)
     single = all(f.single for f in fields if not f.spec.many_only)
-    # One item in every argument: one item out (a 0-d array for a number, not a Python float).
-    return call.finish({name: v[0, ...] if single else v for name, v in results.items()})
+    # One item in every argument: one item out (a 0-d array for a number, not a Python float);
+    # a result that is a list stays one. An optional result the answer lacks is left out.
+    return call.finish(
+        {
+            r.name: results[r.name][0, ...] if single and not r.many_only else results[r.name]
+            for r in endpoint.results
+            if r.name in results
+        }
+    )
 
 
 def _read(spec: Array, value: Any) -> _Field:
@@ -130,7 +143,7 @@ def _read(spec: Array, value: Any) -> _Field:
 def _results(
     endpoint: Endpoint,
     fields: list[_Field],
-    options: Mapping[str, str | bool | int | float],
+    options: Mapping[str, Option],
     session: Session,
 ) -> Generator[Request, httpx.Response, dict[str, FloatArray]]:
     lengths = {len(f.values) for f in fields}
@@ -158,7 +171,7 @@ def _results(
         (spec,) = endpoint.arrays
         partials = np.concatenate([chunk[result.name] for chunk in chunks])
         return (yield from _results(endpoint, [_Field(spec, partials, False)], options, session))
-    return {r.name: np.concatenate([chunk[r.name] for chunk in chunks]) for r in endpoint.results}
+    return {name: np.concatenate([chunk[name] for chunk in chunks]) for name in chunks[0]}
 
 
 def _limits(response: httpx.Response) -> Limits:
@@ -186,7 +199,7 @@ class _Layout:
         self,
         endpoint: Endpoint,
         fields: list[_Field],
-        options: Mapping[str, str | bool | int | float],
+        options: Mapping[str, Option],
         start: int,
         stop: int,
         n: int,
@@ -203,7 +216,7 @@ class _Layout:
             return Request("POST", endpoint.path, {"content-type": JSON, "accept": JSON}, content)
         by_name = {f.name: f for f in fields}
         params = {
-            name: ",".join(map(repr, by_name[name].values[0].tolist())) for name in self.query
+            name: _query_value(by_name[name].values[0].reshape(-1).tolist()) for name in self.query
         }
         params.update({name: _query_value(value) for name, value in options.items()})
         columns = [part(by_name[name]) for name in self.body]
@@ -218,9 +231,11 @@ class _Layout:
         return Request("POST", endpoint.path, headers, npy_bytes(array), params)
 
 
-def _query_value(value: str | bool | int | float) -> str:
+def _query_value(value: Option) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
+    if isinstance(value, list):
+        return ",".join(map(_query_value, value))
     return value if isinstance(value, str) else repr(value)
 
 
@@ -241,7 +256,7 @@ def _layout(endpoint: Endpoint, fields: list[_Field], n: int, paired: bool, wire
 def _chunk_size(
     layout: _Layout,
     fields: list[_Field],
-    options: Mapping[str, str | bool | int | float],
+    options: Mapping[str, Option],
     n: int,
     limits: Limits,
 ) -> int:
@@ -310,8 +325,9 @@ def _decode(endpoint: Endpoint, response: httpx.Response) -> dict[str, FloatArra
         return {result.name: load_npy(response.content).reshape((-1, *result.item))}
     document = json.loads(response.content)
     return {
-        r.name: np.asarray(document[r.name], dtype=np.float64).reshape((-1, *r.item))
+        r.name: np.asarray(document[r.name], dtype=r.dtype).reshape((-1, *r.item))
         for r in endpoint.results
+        if r.name in document
     }
 
 

@@ -1,0 +1,117 @@
+"""The client's one request function (versor_client._wire.exchange) read as plain code: it
+yields requests and is sent responses, so endpoint declarations the service does not have
+yet (lists in answers, optional fields, flags, a scalar in the query) can be checked here
+without a server."""
+
+import json
+from collections.abc import Generator
+from typing import Any
+
+import httpx
+import numpy as np
+import pytest
+from versor_client._endpoints import Array, Endpoint, Npy
+from versor_client._wire import Call, Limits, Request, Results, Session, exchange, load_npy
+
+UNLIMITED = Limits()
+
+
+def drive(
+    call: Call[Results], answers: list[httpx.Response], **session: Any
+) -> tuple[list[Request], Results]:
+    """Run ``call``, answering its requests in turn; return the requests and the result."""
+    steps: Generator[Request, httpx.Response, Results] = exchange(call, Session(**session))
+    sent = [next(steps)]
+    for answer in answers:
+        try:
+            sent.append(steps.send(answer))
+        except StopIteration as done:
+            return sent, done.value
+    raise AssertionError(f"{len(answers)} answers did not finish the call")
+
+
+def everything(results: Results) -> Results:
+    return results
+
+
+def test_a_list_result_stays_a_list_and_an_optional_result_may_be_absent() -> None:
+    interpolate = Endpoint(
+        "/v1/x/interpolate",
+        (Array("times", (), many_only=True), Array("at", (), many_only=True)),
+        ("method",),
+        (
+            Array("quaternion", (4,), many_only=True),
+            Array("angular_velocity", (3,), many_only=True),
+        ),
+        split="none",
+    )
+    call = Call(interpolate, {"times": [0.0, 1.0], "at": [0.5]}, {"method": "slerp"}, everything)
+    answer = httpx.Response(200, json={"quaternion": [[1.0, 0.0, 0.0, 0.0]]})
+    (request,), result = drive(call, [answer], limits=UNLIMITED)
+    assert request.content is not None
+    assert json.loads(request.content) == {"times": [0.0, 1.0], "at": [0.5], "method": "slerp"}
+    assert set(result) == {"quaternion"}
+    assert result["quaternion"].shape == (1, 4)
+
+
+def test_an_optional_argument_given_as_none_is_left_out() -> None:
+    mean = Endpoint(
+        "/v1/x/mean",
+        (Array("rotations", (4,), many_only=True), Array("weights", (), many_only=True)),
+        (),
+        (Array("quaternion", (4,)),),
+        split="none",
+    )
+    call = Call(mean, {"rotations": [[1, 0, 0, 0]] * 3, "weights": None}, {}, everything)
+    answer = httpx.Response(200, json={"quaternion": [1.0, 0.0, 0.0, 0.0]})
+    sent, result = drive(call, [answer], limits=UNLIMITED)
+    assert sent[0].content is not None
+    assert set(json.loads(sent[0].content)) == {"rotations"}
+    assert result["quaternion"].shape == (4,)
+
+
+def test_a_flag_result_is_read_as_booleans() -> None:
+    to_euler = Endpoint(
+        "/v1/x/to-euler",
+        (Array("quaternion", (4,)),),
+        ("sequence",),
+        (Array("angles", (3,)), Array("gimbal_lock", (), dtype="bool")),
+    )
+    call = Call(to_euler, {"quaternion": [[1, 0, 0, 0]] * 2}, {"sequence": "xyz"}, everything)
+    answer = httpx.Response(200, json={"angles": [[0.0] * 3] * 2, "gimbal_lock": [False, True]})
+    _, result = drive(call, [answer], limits=UNLIMITED)
+    assert result["gimbal_lock"].dtype == np.bool_
+    assert result["gimbal_lock"].tolist() == [False, True]
+
+
+def test_a_one_number_field_travels_in_the_query_and_others_side_by_side() -> None:
+    slerp = Endpoint(
+        "/v1/x/slerp",
+        (Array("start", (4,)), Array("end", (4,)), Array("t", ())),
+        ("order",),
+        (Array("quaternion", (4,)),),
+        Npy(("start", "end", "t"), query=("t",)),
+    )
+    start = np.tile([1.0, 0, 0, 0], (100, 1))
+    end = np.tile([0.0, 1, 0, 0], (100, 1))
+    call = Call(slerp, {"start": start, "end": end, "t": 0.25}, {"order": "wxyz"}, everything)
+    answer = httpx.Response(200, json={"quaternion": start.tolist()})
+    (request,), _ = drive(call, [answer], limits=UNLIMITED, wire="npy")
+    assert request.params == {"t": "0.25", "order": "wxyz"}
+    assert request.content is not None
+    body = load_npy(request.content)
+    assert body.shape == (100, 8)
+    assert np.array_equal(body, np.hstack([start, end]))
+
+
+@pytest.mark.parametrize("n", [1, 99, 100, 101, 250])
+def test_a_split_batch_is_sent_in_consecutive_slices(n: int) -> None:
+    norm = Endpoint("/v1/x/norm", (Array("quaternion", (4,)),), (), (Array("norm", ()),))
+    q = np.arange(4 * n, dtype=float).reshape(n, 4)
+    call = Call(norm, {"quaternion": q}, {}, everything)
+    parts = [q[i : i + 100] for i in range(0, n, 100)]
+    answers = [httpx.Response(200, json={"norm": p[:, 0].tolist()}) for p in parts]
+    sent, result = drive(call, answers, limits=Limits(max_items=100))
+    bodies = [json.loads(r.content) for r in sent if r.content is not None]
+    assert bodies == [{"quaternion": p.tolist()} for p in parts]
+    assert np.array_equal(result["norm"], q[:, 0])
