@@ -64,14 +64,18 @@ def _rotate_row(
         "client": lambda: client.rotate(q, points),
         "json": lambda: json_client.rotate(q, points),
     }
+    check_points(f"client JSON N={n}", np.asarray(json_client.rotate(q, points)), expected)
     check_points(f"raw .npy N={n}", load_npy(send_raw()).reshape(-1, 3), expected)
     check_points(f"client N={n}", np.asarray(client.rotate(q, points)), expected)
-    check_points(f"client JSON N={n}", np.asarray(json_client.rotate(q, points)), expected)
     seconds = dict.fromkeys(paths, float("inf"))
-    names = list(paths)
+    # raw and client alternate, each first in turn, so that both find their keep-alive
+    # connection warm (the server closes one idle for 5 s, as during a long JSON request);
+    # the slow JSON path runs on its own afterwards.
     for r in range(repeats):
-        for name in names[r % 3 :] + names[: r % 3]:  # each path takes its turn first
+        for name in ("raw", "client") if r % 2 == 0 else ("client", "raw"):
             seconds[name] = min(seconds[name], _timed(paths[name]))
+    for _ in range(max(2, repeats // 2)):
+        seconds["json"] = min(seconds["json"], _timed(paths["json"]))
     return {
         "n": n,
         **{f"{name}_seconds": value for name, value in seconds.items()},

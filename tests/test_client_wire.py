@@ -11,7 +11,7 @@ import httpx
 import numpy as np
 import pytest
 from versor_client._endpoints import Array, Endpoint, Npy
-from versor_client._wire import Call, Limits, Request, Results, Session, exchange, load_npy
+from versor_client._wire import Answer, Call, Limits, Request, Results, Session, exchange, load_npy
 
 UNLIMITED = Limits()
 
@@ -20,14 +20,22 @@ def drive(
     call: Call[Results], answers: list[httpx.Response], **session: Any
 ) -> tuple[list[Request], Results]:
     """Run ``call``, answering its requests in turn; return the requests and the result."""
-    steps: Generator[Request, httpx.Response, Results] = exchange(call, Session(**session))
+    steps: Generator[Request, Answer, Results] = exchange(call, Session(**session))
     sent = [next(steps)]
     for answer in answers:
         try:
-            sent.append(steps.send(answer))
+            sent.append(steps.send(Answer.of(answer)))
         except StopIteration as done:
             return sent, done.value
     raise AssertionError(f"{len(answers)} answers did not finish the call")
+
+
+def body(request: Request) -> bytes:
+    """The bytes a request sends (its pieces joined)."""
+    assert request.content is not None
+    if isinstance(request.content, bytes):
+        return request.content
+    return b"".join(request.content)
 
 
 def everything(results: Results) -> Results:
@@ -48,8 +56,7 @@ def test_a_list_result_stays_a_list_and_an_optional_result_may_be_absent() -> No
     call = Call(interpolate, {"times": [0.0, 1.0], "at": [0.5]}, {"method": "slerp"}, everything)
     answer = httpx.Response(200, json={"quaternion": [[1.0, 0.0, 0.0, 0.0]]})
     (request,), result = drive(call, [answer], limits=UNLIMITED)
-    assert request.content is not None
-    assert json.loads(request.content) == {"times": [0.0, 1.0], "at": [0.5], "method": "slerp"}
+    assert json.loads(body(request)) == {"times": [0.0, 1.0], "at": [0.5], "method": "slerp"}
     assert set(result) == {"quaternion"}
     assert result["quaternion"].shape == (1, 4)
 
@@ -65,8 +72,7 @@ def test_an_optional_argument_given_as_none_is_left_out() -> None:
     call = Call(mean, {"rotations": [[1, 0, 0, 0]] * 3, "weights": None}, {}, everything)
     answer = httpx.Response(200, json={"quaternion": [1.0, 0.0, 0.0, 0.0]})
     sent, result = drive(call, [answer], limits=UNLIMITED)
-    assert sent[0].content is not None
-    assert set(json.loads(sent[0].content)) == {"rotations"}
+    assert set(json.loads(body(sent[0]))) == {"rotations"}
     assert result["quaternion"].shape == (4,)
 
 
@@ -98,10 +104,10 @@ def test_a_one_number_field_travels_in_the_query_and_others_side_by_side() -> No
     answer = httpx.Response(200, json={"quaternion": start.tolist()})
     (request,), _ = drive(call, [answer], limits=UNLIMITED, wire="npy")
     assert request.params == {"t": "0.25", "order": "wxyz"}
-    assert request.content is not None
-    body = load_npy(request.content)
-    assert body.shape == (100, 8)
-    assert np.array_equal(body, np.hstack([start, end]))
+    rows = load_npy(body(request))
+    assert rows.shape == (100, 8)
+    assert np.array_equal(rows, np.hstack([start, end]))
+    assert request.headers["content-length"] == str(len(body(request)))
 
 
 @pytest.mark.parametrize("n", [1, 99, 100, 101, 250])
@@ -112,6 +118,6 @@ def test_a_split_batch_is_sent_in_consecutive_slices(n: int) -> None:
     parts = [q[i : i + 100] for i in range(0, n, 100)]
     answers = [httpx.Response(200, json={"norm": p[:, 0].tolist()}) for p in parts]
     sent, result = drive(call, answers, limits=Limits(max_items=100))
-    bodies = [json.loads(r.content) for r in sent if r.content is not None]
+    bodies = [json.loads(body(r)) for r in sent if r.content is not None]
     assert bodies == [{"quaternion": p.tolist()} for p in parts]
     assert np.array_equal(result["norm"], q[:, 0])

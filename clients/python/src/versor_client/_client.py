@@ -12,15 +12,25 @@ import asyncio
 import email.utils
 import functools
 import time
-from collections.abc import Awaitable, Callable, Generator
+from collections.abc import AsyncIterator, Awaitable, Callable, Generator, Iterable
 from dataclasses import dataclass
 from types import TracebackType
-from typing import Any, Concatenate, ParamSpec, Self, TypeVar
+from typing import Any, Concatenate, ParamSpec, Self, TypeVar, cast
 
 import httpx
 
 from versor_client import _methods as m
-from versor_client._wire import Call, Limits, Request, Session, Wire, exchange
+from versor_client._wire import (
+    Answer,
+    Call,
+    Limits,
+    Request,
+    Session,
+    Wire,
+    aread_into,
+    exchange,
+    read_into,
+)
 
 P = ParamSpec("P")
 T = TypeVar("T")
@@ -60,9 +70,30 @@ def _seconds(retry_after: str) -> float | None:
     return max(0.0, when.timestamp() - time.time())
 
 
-def _retry_after(response: httpx.Response) -> str | None:
+def _retry_after(response: Answer) -> str | None:
     """The Retry-After of a 503 that has one: the answers worth retrying."""
-    return response.headers.get("retry-after") if response.status_code == 503 else None
+    return response.headers.get("retry-after") if response.status == 503 else None
+
+
+def _content(request: Request) -> bytes | Iterable[bytes] | None:
+    # httpx and h11 write any buffer, not only bytes: the pieces of a .npy body go as they
+    # are (the array's own memory), sparing a copy of the whole body before it is sent.
+    if isinstance(request.content, tuple):
+        return cast("Iterable[bytes]", request.content)
+    return request.content
+
+
+def _async_content(request: Request) -> bytes | AsyncIterator[bytes] | None:
+    # The same for httpx.AsyncClient, which takes an async iterator (a new one per attempt).
+    if not isinstance(request.content, tuple):
+        return request.content
+    pieces = request.content
+
+    async def stream() -> AsyncIterator[bytes]:
+        for piece in pieces:
+            yield cast(bytes, piece)
+
+    return stream()
 
 
 def _sync(make: Callable[P, Call[T]]) -> Callable[Concatenate["Client", P], T]:
@@ -140,18 +171,20 @@ class Client(_Base):
             result: T = done.value
             return result
 
-    def _send(self, request: Request) -> httpx.Response:
+    def _send(self, request: Request) -> Answer:
         attempt, waited = 0, 0.0
         while True:
             attempt += 1
             try:
-                response = self.http.request(
+                with self.http.stream(
                     request.method,
                     request.path,
-                    content=request.content,
+                    content=_content(request),
                     params=request.params,
                     headers=request.headers,
-                )
+                ) as streamed:
+                    body = read_into(streamed.iter_bytes(), streamed.headers)
+                response = Answer(streamed.status_code, streamed.headers, body)
                 retry_after = _retry_after(response)
                 if retry_after is None:
                     return response
@@ -211,7 +244,7 @@ class AsyncClient(_Base):
         await self.aclose()
 
     async def _run(self, call: Call[T]) -> T:
-        steps: Generator[Request, httpx.Response, T] = exchange(call, self._session)
+        steps: Generator[Request, Answer, T] = exchange(call, self._session)
         try:
             request = next(steps)
             while True:
@@ -220,18 +253,20 @@ class AsyncClient(_Base):
             result: T = done.value
             return result
 
-    async def _send(self, request: Request) -> httpx.Response:
+    async def _send(self, request: Request) -> Answer:
         attempt, waited = 0, 0.0
         while True:
             attempt += 1
             try:
-                response = await self.http.request(
+                async with self.http.stream(
                     request.method,
                     request.path,
-                    content=request.content,
+                    content=_async_content(request),
                     params=request.params,
                     headers=request.headers,
-                )
+                ) as streamed:
+                    body = await aread_into(streamed.aiter_bytes(), streamed.headers)
+                response = Answer(streamed.status_code, streamed.headers, body)
                 retry_after = _retry_after(response)
                 if retry_after is None:
                     return response

@@ -6,6 +6,7 @@ The service answers every error with an RFC 9457 problem (``application/problem+
 total. The exception raised carries all of it; its class says the status.
 """
 
+import json
 from dataclasses import dataclass
 from http import HTTPStatus
 from typing import Any
@@ -148,18 +149,22 @@ def _item(entry: Any) -> ErrorItem | None:
 def error_from_response(response: httpx.Response) -> VersorError:
     """The exception for an error answer: from its problem document, or, for an answer that
     is not one (a proxy's error page), from its status and the start of its body."""
-    status = response.status_code
+    return error_from_answer(response.status_code, response.headers, response.content)
+
+
+def error_from_answer(status: int, headers: httpx.Headers, body: bytes | bytearray) -> VersorError:
+    """``error_from_response`` for an answer whose body was read apart from its headers."""
     phrase = HTTPStatus(status).phrase if status in HTTPStatus._value2member_map_ else "Error"
     document: Any = None
-    if response.headers.get("content-type", "").startswith("application/problem+json"):
+    if headers.get("content-type", "").startswith("application/problem+json"):
         try:
-            document = response.json()
+            document = json.loads(body)
         except ValueError:
             document = None
-    request_id = response.headers.get("x-request-id")
+    request_id = headers.get("x-request-id")
     cls = error_class(status)
     if not isinstance(document, dict):
-        text = response.content[:300].decode("utf-8", "replace").strip()
+        text = bytes(body[:300]).decode("utf-8", "replace").strip()
         return cls(status, "about:blank", phrase, text or phrase, request_id=request_id)
     raw = document.get("errors")
     items = tuple(i for i in map(_item, raw if isinstance(raw, list) else []) if i is not None)

@@ -19,7 +19,7 @@ same logic, and tests can read it as plain code. It
 import io
 import json
 import math
-from collections.abc import Callable, Generator, Mapping, Sequence
+from collections.abc import AsyncIterable, Callable, Generator, Iterable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any, Generic, Literal, TypeVar
 
@@ -28,7 +28,7 @@ import numpy as np
 import numpy.typing as npt
 
 from versor_client._endpoints import Array, Endpoint
-from versor_client._errors import ErrorItem, error_from_response
+from versor_client._errors import ErrorItem, error_from_answer
 
 FloatArray = npt.NDArray[np.float64]
 # The result fields of a call by name: float64 arrays, or bool ones for flags.
@@ -57,11 +57,67 @@ class Limits:
 
 @dataclass(frozen=True, slots=True)
 class Request:
+    """A request to send. ``content`` may be several pieces, sent one after the other (a
+    .npy header, then the array's own buffer, which is not copied); ``headers`` then give
+    their Content-Length."""
+
     method: str
     path: str
     headers: Mapping[str, str]
-    content: bytes | None = None
+    content: bytes | tuple[bytes | memoryview, ...] | None = None
     params: Mapping[str, str] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True)
+class Answer:
+    """A response with its whole body, read into a buffer of its Content-Length (so that a
+    .npy answer becomes a writable array without another copy)."""
+
+    status: int
+    headers: httpx.Headers
+    body: bytes | bytearray
+
+    @property
+    def is_success(self) -> bool:
+        return 200 <= self.status < 300
+
+    @classmethod
+    def of(cls, response: httpx.Response) -> "Answer":
+        """The Answer of a response whose body httpx has read."""
+        return cls(response.status_code, response.headers, response.content)
+
+
+def read_into(chunks: Iterable[bytes], headers: httpx.Headers) -> bytes | bytearray:
+    """The body from its chunks: into one buffer of the announced Content-Length."""
+    body = _buffer(headers)
+    if body is None:
+        return b"".join(chunks)
+    at = 0
+    with memoryview(body) as view:
+        for chunk in chunks:
+            view[at : at + len(chunk)] = chunk
+            at += len(chunk)
+    return body if at == len(body) else body[:at]
+
+
+async def aread_into(chunks: AsyncIterable[bytes], headers: httpx.Headers) -> bytes | bytearray:
+    """``read_into`` for the chunks of an asyncio response."""
+    body = _buffer(headers)
+    if body is None:
+        return b"".join([chunk async for chunk in chunks])
+    at = 0
+    with memoryview(body) as view:
+        async for chunk in chunks:
+            view[at : at + len(chunk)] = chunk
+            at += len(chunk)
+    return body if at == len(body) else body[:at]
+
+
+def _buffer(headers: httpx.Headers) -> bytearray | None:
+    declared = headers.get("content-length", "")
+    if not declared.isdigit() or "content-encoding" in headers:
+        return None
+    return bytearray(int(declared))
 
 
 HEALTH = Request("GET", "/health", {"accept": JSON})
@@ -97,7 +153,7 @@ class _Field:
         return self.spec.name
 
 
-def exchange(call: Call[T], session: Session) -> Generator[Request, httpx.Response, T]:
+def exchange(call: Call[T], session: Session) -> Generator[Request, Answer, T]:
     """The requests of ``call`` (yielded) and, from their responses, its result."""
     endpoint = call.endpoint
     unknown = set(call.options) - set(endpoint.options)
@@ -145,7 +201,7 @@ def _results(
     fields: list[_Field],
     options: Mapping[str, Option],
     session: Session,
-) -> Generator[Request, httpx.Response, dict[str, FloatArray]]:
+) -> Generator[Request, Answer, dict[str, FloatArray]]:
     lengths = {len(f.values) for f in fields}
     n = max(lengths, default=1)
     paired = lengths <= {1, n}  # else the server explains which lengths do not pair
@@ -174,10 +230,10 @@ def _results(
     return {name: np.concatenate([chunk[name] for chunk in chunks]) for name in chunks[0]}
 
 
-def _limits(response: httpx.Response) -> Limits:
+def _limits(response: Answer) -> Limits:
     """The limits a /health answer reports; none from a server that reports none."""
     try:
-        reported = response.json().get("limits", {}) if response.is_success else {}
+        reported = json.loads(response.body).get("limits", {}) if response.is_success else {}
     except (ValueError, AttributeError):
         reported = {}
     items, body = reported.get("max_items"), reported.get("max_body_bytes")
@@ -227,8 +283,10 @@ class _Layout:
             array = np.hstack(
                 [np.broadcast_to(c, (rows, *c.shape[1:])).reshape(rows, -1) for c in columns]
             )
-        headers = {"content-type": NPY, "accept": NPY}
-        return Request("POST", endpoint.path, headers, npy_bytes(array), params)
+        pieces = npy_pieces(array)
+        length = str(sum(len(piece) for piece in pieces))
+        headers = {"content-type": NPY, "accept": NPY, "content-length": length}
+        return Request("POST", endpoint.path, headers, pieces, params)
 
 
 def _query_value(value: Option) -> str:
@@ -291,13 +349,20 @@ def _npy_header(shape: tuple[int, ...]) -> bytes:
 
 
 def npy_bytes(array: FloatArray) -> bytes:
-    """A .npy file of ``array`` as little-endian float64, copied once into the body."""
+    """A .npy file of ``array`` as little-endian float64."""
+    return b"".join(npy_pieces(array))
+
+
+def npy_pieces(array: FloatArray) -> tuple[bytes, memoryview]:
+    """A .npy file of ``array`` as little-endian float64, as its header and the array's own
+    buffer (no copy of a C-ordered float64 array)."""
     data = np.ascontiguousarray(array, dtype="<f8")
-    return b"".join((_npy_header(data.shape), data.data.cast("B")))
+    return _npy_header(data.shape), data.data.cast("B")
 
 
-def load_npy(content: bytes) -> FloatArray:
-    """The float64 array of a .npy answer, copied once (np.load would copy it in pieces).
+def load_npy(content: bytes | bytearray) -> FloatArray:
+    """The float64 array of a .npy answer: a view of a bytearray body (writable, no copy),
+    else a copy (np.load would copy it in pieces).
 
     The header is NumPy's own, read by NumPy's own reader; the data must fill the rest."""
     stream = io.BytesIO(content[:4096])
@@ -312,18 +377,19 @@ def load_npy(content: bytes) -> FloatArray:
     if dtype.hasobject or len(content) - stream.tell() != count * dtype.itemsize:
         raise ValueError("the answer is not a .npy file of numbers")
     raw = np.frombuffer(content, dtype=dtype, count=count, offset=stream.tell())
-    values: FloatArray = np.array(
-        raw.reshape(shape, order="F" if fortran_order else "C"), dtype=np.float64, order="C"
-    )
+    array = raw.reshape(shape, order="F" if fortran_order else "C")
+    if isinstance(content, bytearray) and array.dtype == np.float64 and array.flags.c_contiguous:
+        return array
+    values: FloatArray = np.array(array, dtype=np.float64, order="C")
     return values
 
 
-def _decode(endpoint: Endpoint, response: httpx.Response) -> dict[str, FloatArray]:
+def _decode(endpoint: Endpoint, response: Answer) -> dict[str, FloatArray]:
     """The result fields of a 2xx answer, each as (n, *item)."""
     if response.headers.get("content-type", "").startswith(NPY):
         (result,) = endpoint.results  # a .npy answer holds the endpoint's one result
-        return {result.name: load_npy(response.content).reshape((-1, *result.item))}
-    document = json.loads(response.content)
+        return {result.name: load_npy(response.body).reshape((-1, *result.item))}
+    document = json.loads(response.body)
     return {
         r.name: np.asarray(document[r.name], dtype=r.dtype).reshape((-1, *r.item))
         for r in endpoint.results
@@ -332,10 +398,10 @@ def _decode(endpoint: Endpoint, response: httpx.Response) -> dict[str, FloatArra
 
 
 def _error(
-    response: httpx.Response, layout: _Layout, fields: Sequence[_Field], start: int, n: int
+    response: Answer, layout: _Layout, fields: Sequence[_Field], start: int, n: int
 ) -> Exception:
     """The VersorError of an error answer to the chunk starting at item ``start``."""
-    error = error_from_response(response)
+    error = error_from_answer(response.status, response.headers, response.body)
     if start:
         split = {f.name for f in fields if len(f.values) == n}
         error.errors = tuple(_shifted(item, start, split, layout.npy) for item in error.errors)
