@@ -121,3 +121,24 @@ def test_a_split_batch_is_sent_in_consecutive_slices(n: int) -> None:
     bodies = [json.loads(body(r)) for r in sent if r.content is not None]
     assert bodies == [{"quaternion": p.tolist()} for p in parts]
     assert np.array_equal(result["norm"], q[:, 0])
+
+
+def test_an_option_given_as_none_is_left_out_and_a_field_without_a_npy_place_goes_in_json() -> None:
+    mean = Endpoint(
+        "/v1/x/mean",
+        (Array("rotations", (4,), many_only=True), Array("weights", (), many_only=True)),
+        ("order",),
+        (Array("quaternion", (4,)),),
+        Npy(("rotations",)),
+        split="none",
+    )
+    q = [[1.0, 0.0, 0.0, 0.0]] * 100
+    call = Call(mean, {"rotations": q, "weights": [1.0] * 100}, {"order": None}, everything)
+    answer = httpx.Response(200, json={"quaternion": [1.0, 0.0, 0.0, 0.0]})
+    (request,), _ = drive(call, [answer], limits=UNLIMITED, wire="npy")
+    assert request.headers["content-type"] == "application/json"
+    assert set(json.loads(body(request))) == {"rotations", "weights"}
+    without = Call(mean, {"rotations": q, "weights": None}, {"order": "xyzw"}, everything)
+    (request,), _ = drive(without, [answer], limits=UNLIMITED, wire="npy")
+    assert request.headers["content-type"] == "application/x-npy"
+    assert request.params == {"order": "xyzw"}

@@ -130,7 +130,7 @@ class Call(Generic[T]):
 
     endpoint: Endpoint
     arrays: Mapping[str, Any]
-    options: Mapping[str, Option]
+    options: Mapping[str, Option | None]
     finish: Callable[[Results], T]
 
 
@@ -162,7 +162,9 @@ def exchange(call: Call[T], session: Session) -> Generator[Request, Answer, T]:
     # An optional array argument given as None is left out of the request.
     given = [spec for spec in endpoint.arrays if call.arrays.get(spec.name) is not None]
     fields = [_read(spec, call.arrays[spec.name]) for spec in given]
-    results = yield from _results(endpoint, fields, call.options, session)
+    # An option given as None is left out too: the server's default applies.
+    options = {name: value for name, value in call.options.items() if value is not None}
+    results = yield from _results(endpoint, fields, options, session)
     single = all(f.single for f in fields if not f.spec.many_only)
     # One item in every argument: one item out (a 0-d array for a number, not a Python float);
     # a result that is a list stays one. An optional result the answer lacks is left out.
@@ -301,8 +303,10 @@ def _layout(endpoint: Endpoint, fields: list[_Field], n: int, paired: bool, wire
     npy = endpoint.npy
     if npy is None or not paired or wire == "json" or (wire == "auto" and n < NPY_MIN_ITEMS):
         return _Layout(npy=False)
+    if any(f.name not in npy.columns for f in fields):
+        return _Layout(npy=False)  # a field the .npy layout has no place for: JSON says all
     lengths = {f.name: len(f.values) for f in fields}
-    body = list(npy.columns)
+    body = [name for name in npy.columns if name in lengths]
     query = []
     for name in npy.query:  # one item travels in the query, while a field remains in the body
         if lengths[name] == 1 and len(body) > 1:
