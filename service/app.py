@@ -56,6 +56,9 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {"name": "operations", "description": "Probes and metrics."},
         ],
         lifespan=_lifespan,
+        # A trailing slash is a 404 problem: Starlette's redirect would build its Location
+        # from the client's Host header.
+        redirect_slashes=False,
     )
     app.state.settings = settings
     app.state.ready = False

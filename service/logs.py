@@ -4,12 +4,53 @@
 the same format as the service's one line per request (see api/middleware.py).
 """
 
+import asyncio
 import json
 import logging
+import traceback
 from datetime import UTC, datetime
+from types import TracebackType
 from typing import Any
 
 ACCESS_LOGGER = "versor.access"
+# Set on an exception the service has logged itself (api/problems.py), so that the server's
+# second report of it, when it reaches uvicorn, is dropped: one log entry per bug.
+LOGGED_MARK = "_versor_logged"
+
+ExcInfo = tuple[type[BaseException], BaseException, TracebackType | None]
+
+
+def exception_fields(exc_info: ExcInfo) -> dict[str, str]:
+    """An exception as log fields: its type and the frames it was raised through, never its
+    message, which can quote the request (a parser error echoing the bytes it choked on)."""
+    kind, exc, tb = exc_info
+    frames = "".join(traceback.format_list(traceback.extract_tb(tb)))
+    causes: list[str] = []
+    cause = exc.__cause__ or exc.__context__
+    while cause is not None and len(causes) < 10:
+        causes.append(_type_name(type(cause)))
+        cause = cause.__cause__ or cause.__context__
+    fields = {"exception": _type_name(kind), "traceback": frames}
+    if causes:
+        fields["caused_by"] = ", ".join(causes)
+    return fields
+
+
+def _type_name(kind: type[BaseException]) -> str:
+    return (
+        kind.__qualname__
+        if kind.__module__ == "builtins"
+        else f"{kind.__module__}.{kind.__qualname__}"
+    )
+
+
+class DropReported(logging.Filter):
+    """On uvicorn's error logger: drops its report of an exception the service has already
+    logged, and of a request cancelled at the shutdown deadline (uvicorn says so once)."""
+
+    def filter(self, record: logging.LogRecord) -> bool:
+        exc = record.exc_info[1] if record.exc_info else None
+        return not (getattr(exc, LOGGED_MARK, False) or isinstance(exc, asyncio.CancelledError))
 
 
 class JsonFormatter(logging.Formatter):
@@ -23,8 +64,8 @@ class JsonFormatter(logging.Formatter):
             "message": record.getMessage(),
         }
         entry.update(getattr(record, "fields", {}))
-        if record.exc_info:
-            entry["exception"] = self.formatException(record.exc_info)
+        if record.exc_info and record.exc_info[1] is not None:
+            entry.update(exception_fields(record.exc_info))
         return json.dumps(entry, default=str)
 
 
@@ -35,9 +76,11 @@ def log_config(level: str) -> dict[str, Any]:
         "version": 1,
         "disable_existing_loggers": False,
         "formatters": {"json": {"()": JsonFormatter}},
+        "filters": {"drop_reported": {"()": DropReported}},
         "handlers": {"default": handler},
         "loggers": {
             "uvicorn": {"handlers": ["default"], "level": level.upper(), "propagate": False},
+            "uvicorn.error": {"filters": ["drop_reported"]},
             "uvicorn.access": {"handlers": [], "level": "CRITICAL", "propagate": False},
             "versor": {"handlers": ["default"], "level": level.upper(), "propagate": False},
         },

@@ -32,3 +32,14 @@ class Settings(BaseSettings):
     """uvicorn worker processes started by ``python -m service``."""
     shutdown_timeout: Annotated[int, Field(ge=1)] = 10
     """Seconds in-flight requests get to finish after SIGTERM."""
+    header_timeout: Annotated[float, Field(gt=0)] = 10.0
+    """Seconds a client may take to send a request line and headers (from when it connects,
+    or from the first byte of a later request on the connection); slower is closed."""
+    max_request_line_bytes: Annotated[int, Field(ge=64)] = 8 * 1024
+    """Longest request target (the URL of the request line); longer is a 414."""
+    max_header_line_bytes: Annotated[int, Field(ge=64)] = 8 * 1024
+    """Longest header line (name and value); longer is a 431."""
+    max_header_bytes: Annotated[int, Field(ge=64)] = 32 * 1024
+    """Most bytes of all header lines of one request together; more is a 431."""
+    max_headers: Annotated[int, Field(ge=1)] = 100
+    """Most header lines in one request; more is a 431."""

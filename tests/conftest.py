@@ -17,6 +17,7 @@ import uvicorn
 from fastapi import FastAPI
 
 from service.app import create_app
+from service.protocol import protocol_for
 from service.settings import Settings
 from tests.formats import FORMATS, BatchOk, result
 
@@ -36,7 +37,17 @@ class _ThreadServer(uvicorn.Server):
 @contextmanager
 def serve(app: FastAPI) -> Iterator[str]:
     """Serve ``app`` with uvicorn on an ephemeral loopback port; yield its base URL."""
-    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", lifespan="on")
+    # The protocol `python -m service` serves with, with the app's own limits.
+    protocol = protocol_for(app.state.settings)
+    config = uvicorn.Config(
+        app,
+        host="127.0.0.1",
+        port=0,
+        log_level="warning",
+        lifespan="on",
+        http=protocol,
+        ws="none",
+    )
     server = _ThreadServer(config)
     thread = threading.Thread(target=server.run, name="uvicorn", daemon=True)
     thread.start()

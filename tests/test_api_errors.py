@@ -411,7 +411,7 @@ def test_unknown_path_is_a_404_problem(client: httpx.Client) -> None:
 
 
 @pytest.mark.parametrize(
-    ("method", "path", "allow"), [("GET", MULTIPLY, "POST"), ("DELETE", "/health", "GET")]
+    ("method", "path", "allow"), [("GET", MULTIPLY, "POST"), ("DELETE", "/health", "GET, HEAD")]
 )
 def test_wrong_method_is_a_405_problem_with_allow(
     client: httpx.Client, method: str, path: str, allow: str

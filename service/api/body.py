@@ -45,26 +45,20 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
     """The whole body, refusing one over ``limit`` bytes without buffering it, or one that
     takes over ``timeout`` seconds to arrive (a stalled client holds nothing for longer).
 
-    With a Content-Length the body is read straight into a buffer of that size: a large body
-    is held once, not once in chunks and again joined.
+    The buffer grows as bytes arrive, never from the declared Content-Length alone: a client
+    that announces 64 MiB and sends nothing costs nothing. (A bytearray grows in place, by
+    realloc, so a large body is still held once, not once in chunks and again joined.)
     """
     declared = request.headers.get("content-length")
-    expected = int(declared) if declared is not None and declared.isdigit() else None
-    if expected is not None and expected > limit:
+    if declared is not None and declared.isdigit() and int(declared) > limit:
         raise _too_large(limit)
-    body = bytearray(expected or 0)
-    size = 0
+    body = bytearray()
     try:
         async with asyncio.timeout(timeout):
             async for chunk in request.stream():
-                end = size + len(chunk)
-                if end > limit:
+                if len(body) + len(chunk) > limit:
                     raise _too_large(limit)
-                if expected is None:  # chunked: grow as it comes
-                    body += chunk
-                else:  # uvicorn never delivers more than the Content-Length
-                    body[size:end] = chunk
-                size = end
+                body += chunk
     except TimeoutError:
         raise ProblemError(
             REQUEST_TIMEOUT, f"The request body did not arrive within {timeout:g} seconds."
@@ -72,9 +66,8 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
     except ClientDisconnect:
         # Nobody will read this answer; it makes the access log and the metrics say why.
         raise ProblemError(
-            CLIENT_DISCONNECTED, f"The client disconnected after {size} bytes of its body."
+            CLIENT_DISCONNECTED, f"The client disconnected after {len(body)} bytes of its body."
         ) from None
-    del body[size:]  # a body that ended short of its Content-Length
     return body
 
 

@@ -16,6 +16,9 @@ from fastapi.exceptions import RequestValidationError
 from pydantic import BaseModel, Field
 from starlette.exceptions import HTTPException as StarletteHTTPException
 from starlette.responses import Response
+from starlette.routing import Match
+
+from service.logs import LOGGED_MARK
 
 PROBLEM_MEDIA_TYPE = "application/problem+json"
 MAX_LISTED_ERRORS = 50
@@ -94,6 +97,14 @@ REQUEST_TIMEOUT = ProblemKind(HTTPStatus.REQUEST_TIMEOUT, "request-timeout", "Re
 CLIENT_DISCONNECTED = ProblemKind(
     HTTPStatus.BAD_REQUEST, "client-disconnected", "Client disconnected"
 )
+# Answered by the HTTP protocol itself (service/protocol.py), before the app sees a request.
+BAD_REQUEST = ProblemKind(HTTPStatus.BAD_REQUEST, "bad-request", "Malformed HTTP request")
+URI_TOO_LONG = ProblemKind(HTTPStatus.REQUEST_URI_TOO_LONG, "uri-too-long", "URI too long")
+HEADERS_TOO_LARGE = ProblemKind(
+    HTTPStatus.REQUEST_HEADER_FIELDS_TOO_LARGE, "headers-too-large", "Request headers too large"
+)
+NOT_IMPLEMENTED = ProblemKind(HTTPStatus.NOT_IMPLEMENTED, "not-implemented", "Not implemented")
+SHUTTING_DOWN = ProblemKind(HTTPStatus.SERVICE_UNAVAILABLE, "shutting-down", "Server shutting down")
 
 _KIND_BY_STATUS = {kind.status: kind for kind in (NOT_FOUND, METHOD_NOT_ALLOWED)}
 
@@ -127,8 +138,8 @@ class ProblemError(Exception):
         self.headers = dict(headers or {})
 
 
-def problem_response(error: ProblemError) -> Response:
-    """Render a ProblemError as its HTTP response."""
+def problem_document(error: ProblemError) -> bytes:
+    """The problem document of a ProblemError, as JSON bytes."""
     body = Problem(
         type=error.kind.type,
         title=error.kind.title,
@@ -137,8 +148,13 @@ def problem_response(error: ProblemError) -> Response:
         errors=error.errors,
         error_count=error.error_count,
     )
+    return body.model_dump_json(exclude_none=True).encode()
+
+
+def problem_response(error: ProblemError) -> Response:
+    """Render a ProblemError as its HTTP response."""
     return Response(
-        content=body.model_dump_json(exclude_none=True),
+        content=problem_document(error),
         status_code=error.kind.status,
         media_type=PROBLEM_MEDIA_TYPE,
         headers=error.headers,
@@ -162,7 +178,26 @@ async def _on_http_exception(request: Request, exc: Exception) -> Response:
     status = HTTPStatus(exc.status_code)
     kind = _KIND_BY_STATUS.get(status, ProblemKind(status, status.name.lower(), status.phrase))
     detail = exc.detail if exc.detail != status.phrase else _http_detail(request, status)
-    return _answer(request, ProblemError(kind, detail, headers=exc.headers))
+    headers = exc.headers
+    if status is HTTPStatus.METHOD_NOT_ALLOWED:
+        headers = {**(headers or {}), "Allow": _allowed_methods(request)}
+    return _answer(request, ProblemError(kind, detail, headers=headers))
+
+
+_METHODS = ("DELETE", "GET", "HEAD", "OPTIONS", "PATCH", "POST", "PUT")
+
+
+def _allowed_methods(request: Request) -> str:
+    # Starlette's Allow names the methods of the first route on the path only; a path served
+    # by several routes (GET and HEAD of the probes) takes the methods of all of them.
+    routes = request.app.router.routes
+    return ", ".join(
+        method
+        for method in _METHODS
+        if any(
+            route.matches({**request.scope, "method": method})[0] is Match.FULL for route in routes
+        )
+    )
 
 
 def _http_detail(request: Request, status: HTTPStatus) -> str:
@@ -184,7 +219,8 @@ async def _on_request_validation(request: Request, exc: Exception) -> Response:
 
 
 async def _on_unexpected(request: Request, exc: Exception) -> Response:
-    # A bug: log it with its traceback, answer without one.
+    # A bug: log it with its traceback (the log format leaves out its message, see logs.py),
+    # once: the mark drops uvicorn's report of the same exception. Answer without either.
     request_id = getattr(request.state, "request_id", None)
     logger.exception(
         "unhandled error in %s %s",
@@ -192,6 +228,7 @@ async def _on_unexpected(request: Request, exc: Exception) -> Response:
         request.url.path,
         extra={"fields": {"request_id": request_id}},
     )
+    setattr(exc, LOGGED_MARK, True)
     # This answer is sent outside the middleware that adds the id to every other one.
     headers = {"X-Request-ID": request_id} if request_id else None
     return _answer(

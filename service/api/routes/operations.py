@@ -1,5 +1,7 @@
 """Operations: liveness (/health), readiness (/ready) and Prometheus metrics (/metrics)."""
 
+from typing import Any
+
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -12,31 +14,38 @@ router = APIRouter(tags=["operations"])
 PROBE_PATHS = frozenset(("/health", "/ready", "/metrics"))
 
 
-@router.get(
-    "/health",
-    summary="Liveness",
-    description="200 while the process serves requests, with the service version. For a "
-    "liveness probe: it checks nothing else, so a busy server is not restarted.",
-    responses={
+HEALTH: dict[str, Any] = {
+    "summary": "Liveness",
+    "description": "200 while the process serves requests, with the service version. For a "
+    "liveness probe: it checks nothing else, so a busy server is not restarted. HEAD answers "
+    "the same status and headers without the body.",
+    "responses": {
         200: {
             "content": {"application/json": {"example": {"status": "ok", "version": __version__}}}
         }
     },
-)
+}
+READY: dict[str, Any] = {
+    "summary": "Readiness",
+    "description": "200 once the app has started and checked its numerical core, 503 while it "
+    "starts or shuts down. For a readiness probe: traffic goes elsewhere meanwhile. HEAD "
+    "answers the same status and headers without the body.",
+    "responses": {
+        200: {"content": {"application/json": {"example": {"status": "ready"}}}},
+        **problem_responses(NOT_READY),
+    },
+}
+
+
+# GET and HEAD as two routes (not one with two methods), so each gets its own operation id.
+@router.get("/health", **HEALTH)
+@router.head("/health", **HEALTH)
 async def health() -> HealthResponse:
     return HealthResponse(status="ok", version=__version__)
 
 
-@router.get(
-    "/ready",
-    summary="Readiness",
-    description="200 once the app has started and checked its numerical core, 503 while it "
-    "starts or shuts down. For a readiness probe: traffic goes elsewhere meanwhile.",
-    responses={
-        200: {"content": {"application/json": {"example": {"status": "ready"}}}},
-        **problem_responses(NOT_READY),
-    },
-)
+@router.get("/ready", **READY)
+@router.head("/ready", **READY)
 async def ready(request: Request) -> ReadyResponse:
     if not getattr(request.app.state, "ready", False):
         raise ProblemError(NOT_READY, "The service is starting or shutting down.")
