@@ -6,7 +6,7 @@ import subprocess
 import sys
 import time
 from collections.abc import Iterator
-from contextlib import contextmanager
+from contextlib import contextmanager, suppress
 
 import httpx
 import pytest
@@ -17,17 +17,20 @@ from service.settings import Settings
 
 @contextmanager
 def running(args: list[str], env: dict[str, str]) -> Iterator[subprocess.Popen[bytes]]:
+    """``python -m service`` in its own process group, which is killed whole at the end: its
+    workers too, even when the supervisor has already exited."""
     process = subprocess.Popen(
         [sys.executable, "-m", "service", *args],
         env={**os.environ, **env},
         stdout=subprocess.PIPE,
         stderr=subprocess.STDOUT,
+        start_new_session=True,
     )
     try:
         yield process
     finally:
-        if process.poll() is None:
-            process.kill()
+        with suppress(ProcessLookupError):
+            os.killpg(process.pid, signal.SIGKILL)
         process.wait(timeout=10)
         assert process.stdout is not None
         process.stdout.close()
@@ -68,6 +71,22 @@ def test_port_flag_overrides_the_environment() -> None:
         assert wait_healthy(flag_port).status_code == 200
         with pytest.raises(httpx.TransportError):
             httpx.get(f"http://127.0.0.1:{env_port}/health", timeout=1)
+
+
+def test_a_bad_setting_exits_2_with_one_line_per_bad_variable() -> None:
+    env = {**os.environ, "VERSOR_UNIT_TOLERANCE": "abc", "VERSOR_MAX_HEADERS": "0"}
+    done = subprocess.run(
+        [sys.executable, "-m", "service"], env=env, capture_output=True, text=True, timeout=60
+    )
+    assert done.returncode == 2
+    assert done.stdout == ""
+    lines = done.stderr.splitlines()
+    assert len(lines) == 2, done.stderr
+    assert lines[0].startswith("python -m service: VERSOR_UNIT_TOLERANCE='abc': ")
+    assert "valid number" in lines[0]
+    assert lines[1] == (
+        "python -m service: VERSOR_MAX_HEADERS='0': Input should be greater than or equal to 1"
+    )
 
 
 def test_invalid_setting_is_refused_at_start(monkeypatch: pytest.MonkeyPatch) -> None:
