@@ -191,15 +191,23 @@ class HttpProtocol(HttpToolsProtocol):
         self._header_lines += 1
         self._header_bytes += line
         limits = self._limits
-        if line > limits.header_line:
-            self._stop(
-                HEADERS_TOO_LARGE, f"A header line is longer than {limits.header_line} bytes."
-            )
-        if self._header_lines > limits.headers:
-            self._stop(HEADERS_TOO_LARGE, f"The request has more than {limits.headers} headers.")
-        if self._header_bytes > limits.header_bytes:
-            self._stop(HEADERS_TOO_LARGE, self._too_large_detail())
+        if (
+            line > limits.header_line
+            or self._header_lines > limits.headers
+            or self._header_bytes > limits.header_bytes
+        ):
+            self._headers_too_large(line)
         super().on_header(name, value)
+
+    def _headers_too_large(self, line: int) -> None:
+        limits = self._limits
+        if line > limits.header_line:
+            detail = f"A header line is longer than {limits.header_line} bytes."
+        elif self._header_lines > limits.headers:
+            detail = f"The request has more than {limits.headers} headers."
+        else:
+            detail = self._too_large_detail()
+        self._stop(HEADERS_TOO_LARGE, detail)
 
     def on_headers_complete(self) -> None:
         self._in_head = False
