@@ -9,6 +9,7 @@ import numpy as np
 from fastapi import FastAPI
 
 from service import __version__
+from service.api import offload
 from service.api.docs import build_openapi
 from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.api.problems import install_problem_handlers
@@ -63,6 +64,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.settings = settings
     app.state.ready = False
     app.state.metrics = Metrics()
+    offload.set_heavy_threads(settings.heavy_threads, settings.workers)
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
     # Added last is outermost: ids, logs and metrics see the 503s of the limit too.

@@ -32,6 +32,9 @@ class Settings(BaseSettings):
     """uvicorn worker processes started by ``python -m service``."""
     shutdown_timeout: Annotated[int, Field(ge=1)] = 10
     """Seconds in-flight requests get to finish after SIGTERM."""
+    heavy_threads: Annotated[int | None, Field(ge=1)] = None
+    """Threads of one worker that may run large requests at once (the rest wait their turn);
+    None: the cores the process may use, divided among the workers."""
     header_timeout: Annotated[float, Field(gt=0)] = 10.0
     """Seconds a client may take to send a request line and headers (from when it connects,
     or from the first byte of a later request on the connection); slower is closed."""

@@ -10,8 +10,8 @@ import time
 import httpx
 import pytest
 
+from scripts.raw_http import connect, exchange, parse, read_until_closed, request
 from tests.conftest import ServerFactory
-from tests.raw_http import connect, exchange, parse, read_until_closed, request
 
 HOST = ("Host", "versor.test")
 CLOSE = ("Connection", "close")

@@ -19,12 +19,12 @@ import pytest
 from fastapi import FastAPI, Request
 
 from scripts.processes import HOST, ServerProcess, free_port
+from scripts.raw_http import connect, parse, read_until_closed
 from service.api import offload
 from service.app import create_app
 from service.logs import DropReported, JsonFormatter, log_config
 from service.settings import Settings
 from tests.conftest import serve
-from tests.raw_http import connect, parse, read_until_closed
 
 MULTIPLY = "/v1/quaternions/multiply"
 MIB = 1024 * 1024
@@ -92,7 +92,7 @@ def test_a_request_cut_by_the_shutdown_deadline_gets_a_503_problem() -> None:
         process.stop()
 
 
-def test_heavy_work_runs_in_at_most_one_thread_per_core() -> None:
+def test_heavy_work_runs_in_at_most_heavy_threads_at_once() -> None:
     running = 0
     most = 0
     lock = threading.Lock()
@@ -107,10 +107,27 @@ def test_heavy_work_runs_in_at_most_one_thread_per_core() -> None:
             running -= 1
 
     async def burst() -> None:
-        await asyncio.gather(*(offload.run_heavy(work) for _ in range(4 * offload.HEAVY_THREADS)))
+        await asyncio.gather(*(offload.run_heavy(work) for _ in range(4 * threads)))
 
-    asyncio.run(burst())
-    assert most == offload.HEAVY_THREADS
+    threads = 2
+    offload.set_heavy_threads(threads, workers=1)
+    try:
+        asyncio.run(burst())
+    finally:
+        offload.set_heavy_threads(None, workers=1)
+    assert most == threads
+
+
+def test_heavy_threads_default_to_the_cores_shared_among_the_workers() -> None:
+    try:
+        offload.set_heavy_threads(None, workers=1)
+        assert offload.heavy_threads() == offload.CORES
+        offload.set_heavy_threads(None, workers=2 * offload.CORES)
+        assert offload.heavy_threads() == 1
+        offload.set_heavy_threads(3, workers=2)
+        assert offload.heavy_threads() == 3
+    finally:
+        offload.set_heavy_threads(None, workers=1)
 
 
 def _echoing_failure() -> FastAPI:

@@ -4,8 +4,9 @@ FastAPI runs a plain ``def`` route in its thread pool; for a one-pair multiply t
 thread and back costs several times the work itself. For a million points it is the other way
 round: work that long must not stall the event loop, and NumPy releases the GIL meanwhile.
 
-Heavy work runs in at most ``HEAVY_THREADS`` threads at once, one per core the process may
-use; the rest waits its turn (within the concurrency limit). More threads would not finish
+Heavy work runs in at most ``heavy_threads()`` threads at once per worker (the cores the
+process may use, shared among the workers, unless ``VERSOR_HEAVY_THREADS`` says otherwise);
+the rest waits its turn (within the concurrency limit). More threads would not finish
 sooner, only hold more memory at once and contend for the GIL with the event loop, which must
 keep answering the probes. Once the heavy work is over, the memory it freed is handed back to
 the system (glibc keeps freed memory in its arenas otherwise).
@@ -34,9 +35,23 @@ INLINE_ITEMS = 4096
 INLINE_BODY_BYTES = 256 * 1024
 
 
-HEAVY_THREADS = len(os.sched_getaffinity(0))
+CORES = len(os.sched_getaffinity(0))
 # Seconds without heavy work after which freed memory is returned to the system.
 TRIM_AFTER = 0.5
+
+
+_heavy_threads = CORES
+
+
+def set_heavy_threads(threads: int | None, workers: int) -> None:
+    """Size the limit of heavy work per worker: ``threads``, or the cores over the workers."""
+    global _heavy_threads
+    _heavy_threads = threads or max(1, CORES // workers)
+
+
+def heavy_threads() -> int:
+    """How many threads at once may run heavy work, in each worker."""
+    return _heavy_threads
 
 
 class _Heavy:
@@ -44,7 +59,7 @@ class _Heavy:
     pending trim of the heap."""
 
     def __init__(self) -> None:
-        self.limiter = CapacityLimiter(HEAVY_THREADS)
+        self.limiter = CapacityLimiter(_heavy_threads)
         self.in_flight = 0
         self.trim: asyncio.TimerHandle | None = None
 
@@ -69,7 +84,7 @@ def _trim_if_idle(loop: asyncio.AbstractEventLoop, heavy: _Heavy) -> None:
 
 
 async def run_heavy(function: Callable[..., R], *args: Any) -> R:
-    """``function(*args)`` in the thread pool, at most HEAVY_THREADS at once."""
+    """``function(*args)`` in the thread pool, at most ``heavy_threads()`` at once."""
     loop = asyncio.get_running_loop()
     heavy = _heavy.get(loop)
     if heavy is None:

@@ -1,5 +1,5 @@
 """HTTP/1.1 over a raw socket, for what an HTTP client library will not send: oversized and
-malformed heads, bad framing, bytes one at a time, silence."""
+malformed heads, bad framing, bytes one at a time, silence (tests and the attack run)."""
 
 import json
 import socket
@@ -43,10 +43,19 @@ def read_until_closed(sock: socket.socket) -> bytes:
 
 def parse(raw: bytes) -> Answer:
     """The first response in ``raw`` (skipping any 100 Continue)."""
+    answer = parse_or_none(raw)
+    assert answer is not None, "the server closed the connection without an answer"
+    return answer
+
+
+def parse_or_none(raw: bytes) -> Answer | None:
+    """The first response in ``raw`` (skipping any 100 Continue), None if there is none."""
     while raw.startswith(b"HTTP/1.1 100"):
         raw = raw.split(b"\r\n\r\n", 1)[1]
     head, _, body = raw.partition(b"\r\n\r\n")
     lines = head.decode("latin-1").split("\r\n")
+    if not lines[0].startswith("HTTP/1.") or lines[0].count(" ") < 1:
+        return None
     headers = {}
     for line in lines[1:]:
         name, _, value = line.partition(":")

@@ -1,0 +1,1 @@
+"""``make attack``: the service under adversarial traffic on loopback (see attack/run.py)."""

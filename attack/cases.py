@@ -1,0 +1,527 @@
+"""The attacks: each sends one class of hostile (or merely heavy) traffic and judges every
+answer. A case returns an ``Outcome``: what it sent, the statuses it got, and its failures
+(a 5xx, a 200 where a refusal was due or with a wrong answer, a connection the server kept
+open past its timeout, a refusal not written as a problem).
+
+Sizes come from a ``Scale`` (full or short); timeouts from the server's settings (run.py).
+"""
+
+import contextlib
+import io
+import json
+import math
+import struct
+import threading
+import time
+from collections import Counter
+from collections.abc import Callable, Iterable
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from scripts.raw_http import Answer, connect, parse_or_none, read_until_closed, request
+
+MULTIPLY = "/v1/quaternions/multiply"
+ROTATE = "/v1/rotations/rotate"
+TO_MATRIX = "/v1/rotations/to-matrix"
+INVERSE = "/v1/quaternions/inverse"
+COMPOSE = "/v1/rotations/compose"
+JSON_TYPE = "application/json"
+NPY_TYPE = "application/x-npy"
+MIB = 1024 * 1024
+# Large JSON bodies take the fast path from 32 KiB (README); padding makes a small one large.
+FAST_PATH_PADDING = 40 * 1024
+
+
+@dataclass(frozen=True)
+class Scale:
+    connections: int  # for the connection floods
+    silent: int  # silent sockets
+    burst: int  # parallel heavy requests
+    burst_points: int
+    amplification: int  # parallel error-amplification requests
+    announced_hold: float  # seconds the announced-body connections are held
+
+
+FULL = Scale(
+    connections=32,
+    silent=300,
+    burst=50,
+    burst_points=100_000,
+    amplification=4,
+    announced_hold=3.0,
+)
+SHORT = Scale(
+    connections=16,
+    silent=100,
+    burst=16,
+    burst_points=100_000,
+    amplification=2,
+    announced_hold=1.5,
+)
+
+
+@dataclass(frozen=True)
+class Target:
+    base_url: str
+    header_timeout: float
+    body_timeout: float
+    max_items: int
+    scale: Scale
+
+
+@dataclass
+class Outcome:
+    name: str
+    sent: int = 0
+    statuses: Counter[str] = field(default_factory=Counter)
+    failures: list[str] = field(default_factory=list)
+    started: float = 0.0
+    seconds: float = 0.0
+    _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
+
+    def judge(
+        self, label: str, answer: Answer | None, allowed: Iterable[int | None], problem: bool = True
+    ) -> None:
+        """Count ``answer`` (None: closed without one) and fail it unless its status is
+        ``allowed``; a refusal must be a problem document, a 5xx never happens."""
+        allowed = set(allowed)
+        status = None if answer is None else answer.status
+        with self._lock:
+            self.sent += 1
+            self.statuses["closed" if status is None else str(status)] += 1
+            if status is not None and status >= 500 and status not in allowed:
+                self.failures.append(f"{label}: {status}")
+            elif status not in allowed:
+                self.failures.append(
+                    f"{label}: got {status}, expected one of {sorted(allowed, key=str)}"
+                )
+            elif (
+                answer is not None
+                and problem
+                and status is not None
+                and status >= 400
+                and answer.headers.get("content-type") != "application/problem+json"
+            ):
+                self.failures.append(f"{label}: {status} is not a problem document")
+
+    def fail(self, message: str) -> None:
+        with self._lock:
+            self.failures.append(message)
+
+
+def _exchange(base_url: str, data: bytes, timeout: float = 30) -> Answer | None:
+    with connect(base_url, timeout) as sock:
+        with contextlib.suppress(BrokenPipeError, ConnectionResetError):
+            sock.sendall(data)  # a refusal may come before the server has read it all
+        return parse_or_none(read_until_closed(sock))
+
+
+def _post(
+    path: str, body: bytes, content_type: str = JSON_TYPE, host: str = "versor.test"
+) -> bytes:
+    headers = [
+        ("Host", host),
+        ("Connection", "close"),
+        ("Content-Type", content_type),
+        ("Content-Length", str(len(body))),
+    ]
+    return request(path, "POST", headers, body)
+
+
+def _parallel(count: int, job: Callable[[int], None]) -> None:
+    with ThreadPoolExecutor(max_workers=count) as pool:
+        for future in [pool.submit(job, i) for i in range(count)]:
+            future.result()
+
+
+# -- heads -------------------------------------------------------------------------------------
+
+
+def header_flood(target: Target, out: Outcome) -> None:
+    """One 64 MiB header value, streamed: refused (431) long before its end."""
+
+    def one(_: int) -> None:
+        with connect(target.base_url, 30) as sock:
+            sent = 0
+            try:
+                sock.sendall(b"GET /health HTTP/1.1\r\nHost: versor.test\r\nX-Flood: ")
+                while sent < 64 * MIB:
+                    sock.sendall(b"v" * 65536)
+                    sent += 65536
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+            out.judge("64 MiB header", parse_or_none(read_until_closed(sock)), {431})
+            if sent >= 8 * MIB:
+                out.fail(f"64 MiB header: {sent // MIB} MiB sent before the refusal")
+
+    _parallel(4, one)
+
+
+def header_count(target: Target, out: Outcome) -> None:
+    """200 000 header lines: a 431."""
+    lines = b"".join(b"X-%d: 1\r\n" % i for i in range(200_000))
+    raw = b"GET /health HTTP/1.1\r\nHost: versor.test\r\n" + lines + b"\r\n"
+    out.judge("200 000 headers", _exchange(target.base_url, raw), {431})
+
+
+def long_target(target: Target, out: Outcome) -> None:
+    """A 1 MiB request target: a 414."""
+    out.judge("1 MiB URL", _exchange(target.base_url, request("/health?q=" + "x" * MIB)), {414})
+
+
+def silent_sockets(target: Target, out: Outcome) -> None:
+    """Connections that never say anything: each closed by the server at the head timeout."""
+    socks = []
+    try:
+        for _ in range(target.scale.silent):
+            sock = connect(target.base_url, target.header_timeout + 5)
+            socks.append(sock)
+        for sock in socks:
+            try:
+                data = read_until_closed(sock)
+            except TimeoutError:
+                out.fail("a silent socket was still open 5 s after the head timeout")
+                continue
+            out.judge("silent socket", parse_or_none(data), {None})
+    finally:
+        for sock in socks:
+            sock.close()
+
+
+def slow_headers(target: Target, out: Outcome) -> None:
+    """Heads sent a byte every 0.2 s: a 408 at the head timeout."""
+    head = request("/health")
+
+    def one(_: int) -> None:
+        with connect(target.base_url, target.header_timeout + 5) as sock:
+            started = time.monotonic()
+            try:
+                for byte in head:
+                    sock.sendall(bytes([byte]))
+                    time.sleep(0.2)
+                    if time.monotonic() - started > target.header_timeout + 5:
+                        break
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+            answer = parse_or_none(read_until_closed(sock))
+            out.judge("slow head", answer, {408})
+            if time.monotonic() - started > target.header_timeout + 3:
+                out.fail("a slow head was held past its timeout")
+
+    _parallel(target.scale.connections, one)
+
+
+def slow_body(target: Target, out: Outcome) -> None:
+    """Bodies sent a byte every 0.3 s: a 408 at the body timeout."""
+    body = json.dumps({"a": [1, 0, 0, 0], "b": [0, 1, 0, 0]}).encode()
+
+    def one(_: int) -> None:
+        raw = _post(MULTIPLY, body)
+        head, payload = raw[: -len(body)], raw[-len(body) :]
+        with connect(target.base_url, target.body_timeout + 10) as sock:
+            try:
+                sock.sendall(head)
+                for byte in payload:
+                    sock.sendall(bytes([byte]))
+                    time.sleep(0.3)
+            except (BrokenPipeError, ConnectionResetError):
+                pass
+            out.judge("slow body", parse_or_none(read_until_closed(sock)), {408})
+
+    _parallel(min(8, target.scale.connections), one)
+
+
+def announced_bodies(target: Target, out: Outcome) -> None:
+    """Heads announcing 64 MiB bodies that never come (half with Expect: 100-continue), held
+    open: no memory is reserved for them (see the RSS goal); each ends in a 408 or is closed."""
+    n = target.scale.connections
+
+    def head(i: int) -> bytes:
+        headers = [
+            ("Host", "versor.test"),
+            ("Content-Type", JSON_TYPE),
+            ("Content-Length", str(64 * MIB)),
+        ]
+        if i % 2:
+            headers.append(("Expect", "100-continue"))
+        return request(MULTIPLY, "POST", headers)
+
+    socks = [connect(target.base_url, target.body_timeout + 10) for _ in range(n)]
+    try:
+        for i, sock in enumerate(socks):
+            sock.sendall(head(i))
+        time.sleep(target.scale.announced_hold)
+        for sock in socks:
+            sock.sendall(b'{"a": [1, ')  # a little, then close: a disconnected client
+            sock.close()
+        out.sent += n
+        out.statuses["closed by the client"] += n
+    finally:
+        for sock in socks:
+            sock.close()
+
+
+# -- framing -----------------------------------------------------------------------------------
+
+FRAMING: list[tuple[str, bytes, set[int | None]]] = [
+    ("bad request line", b"GET /health HTTP/1.1 x\r\nHost: a\r\n\r\n", {400}),
+    ("HTTP/2 preface", b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n", {400}),
+    ("TLS client hello", b"\x16\x03\x01\x00\xa5\x01\x00\x00\xa1\x03\x03" + b"\x00" * 64, {400}),
+    ("no Host", b"GET /health HTTP/1.1\r\nConnection: close\r\n\r\n", {400}),
+    ("two Hosts", b"GET /health HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n", {400}),
+    (
+        "Content-Length with chunked (smuggling)",
+        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Length: 4\r\n"
+        b"Transfer-Encoding: chunked\r\n\r\n0\r\n\r\nGET /health HTTP/1.1\r\nHost: a\r\n\r\n",
+        {400},
+    ),
+    (
+        "two Content-Lengths",
+        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Length: 4\r\n"
+        b"Content-Length: 40\r\n\r\n{}{}",
+        {400},
+    ),
+    (
+        "negative Content-Length",
+        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Length: -1\r\n\r\n",
+        {400},
+    ),
+    (
+        "gzip transfer coding",
+        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: gzip\r\n\r\n",
+        {501},
+    ),
+    (
+        "bad chunk size",
+        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Type: application/json"
+        b"\r\nTransfer-Encoding: chunked\r\n\r\nfffffffffffffffffff\r\n",
+        {400},
+    ),
+    ("NUL in a header", b"GET /health HTTP/1.1\r\nHost: a\r\nX: a\x00b\r\n\r\n", {400}),
+    ("header without a colon", b"GET /health HTTP/1.1\r\nHost: a\r\nnocolon\r\n\r\n", {400}),
+    (
+        "obsolete line folding",
+        b"GET /health HTTP/1.1\r\nHost: a\r\nX: a\r\n b\r\nConnection: close\r\n\r\n",
+        {400},
+    ),
+    (
+        "WebSocket upgrade",
+        b"GET /socket HTTP/1.1\r\nHost: a\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
+        b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n",
+        {404},
+    ),
+    (
+        "trailing slash, forged Host",
+        b"POST /v1/quaternions/multiply/ HTTP/1.1\r\nHost: evil.example\r\nConnection: close\r\n"
+        b"Content-Type: application/json\r\nContent-Length: 2\r\n\r\n{}",
+        {404},
+    ),
+    ("HEAD on a probe", b"HEAD /ready HTTP/1.1\r\nHost: a\r\nConnection: close\r\n\r\n", {200}),
+]
+
+
+def framing(target: Target, out: Outcome) -> None:
+    """Malformed and smuggling heads, upgrades, forged Host: each refused with its problem."""
+    for name, raw, allowed in FRAMING:
+        answer = _exchange(target.base_url, raw)
+        out.judge(name, answer, allowed)
+        if answer is not None and ("location" in answer.headers or answer.status == 101):
+            out.fail(f"{name}: answered {answer.status} {answer.headers.get('location', '')}")
+
+
+def pipelined(target: Target, out: Outcome) -> None:
+    """100 multiply requests in one write: 100 exact answers, in order."""
+    body = b'{"a": [0, 1, 0, 0], "b": [0, 0, 1, 0]}'
+    headers = [("Host", "a"), ("Content-Type", JSON_TYPE), ("Content-Length", str(len(body)))]
+    one = request(MULTIPLY, "POST", headers, body)
+    last = request(MULTIPLY, "POST", [*headers, ("Connection", "close")], body)
+    with connect(target.base_url, 30) as sock:
+        sock.sendall(one * 99 + last)
+        raw = read_until_closed(sock)
+    answers = raw.split(b"HTTP/1.1 ")[1:]
+    expected = b'{"product":[0.0,0.0,0.0,1.0]}'
+    for part in answers:
+        answer = parse_or_none(b"HTTP/1.1 " + part)
+        out.judge("pipelined", answer, {200})
+        if answer is not None and answer.status == 200 and answer.body != expected:
+            out.fail(f"pipelined: wrong answer {answer.body[:80]!r}")
+    if len(answers) != 100:
+        out.fail(f"pipelined: {len(answers)} answers to 100 requests")
+
+
+# -- bodies ------------------------------------------------------------------------------------
+
+
+def _npy_header(text: str) -> bytes:
+    header = text.encode("latin1")
+    header += b" " * (64 - (10 + len(header) + 1) % 64) + b"\n"
+    return b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header
+
+
+def _saved(array: np.ndarray) -> bytes:
+    buffer = io.BytesIO()
+    np.save(buffer, array)
+    return buffer.getvalue()
+
+
+def forged_npy(target: Target, out: Outcome) -> None:
+    """Forged .npy headers: each a 400, 413 or 422, never a 200 or a 500."""
+    normal = bytearray(_saved(np.array([[1.0, 0.0, 0.0, 0.0]])))
+    normal[8:10] = b"\x0a\x00"
+    forged = {
+        "header length rewritten": bytes(normal),
+        "deep shape": _npy_header(
+            "{'descr': '<f8', 'fortran_order': False, 'shape': (" + "-" * 3000 + "1, 4), }"
+        ),
+        "boolean dimension": _npy_header(
+            "{'descr': '<f8', 'fortran_order': False, 'shape': (True, 4), }"
+        )
+        + bytes(32),
+        "bytes key": _npy_header("{b'descr': '<f8', 'fortran_order': False, 'shape': (1, 4), }"),
+        "integer key": _npy_header(
+            "{1: 2, 'descr': '<f8', 'fortran_order': False, 'shape': (1, 4), }"
+        ),
+        "wrapping shape with data": _npy_header(
+            "{'descr': '<f8', 'fortran_order': False, 'shape': (-4611686018427387903, 4), }"
+        )
+        + struct.pack("<4d", 1, 0, 0, 0),
+        "wrapping shape, no data": _npy_header(
+            "{'descr': '<f8', 'fortran_order': False, 'shape': (-4611686018427387904, 4), }"
+        ),
+        "object dtype": _npy_header("{'descr': '|O', 'fortran_order': False, 'shape': (1, 4), }")
+        + bytes(32),
+        "shape larger than the data": _npy_header(
+            "{'descr': '<f8', 'fortran_order': False, 'shape': (1000000, 4), }"
+        )
+        + bytes(32),
+    }
+    for name, body in forged.items():
+        out.judge(
+            name, _exchange(target.base_url, _post(TO_MATRIX, body, NPY_TYPE)), {400, 413, 422}
+        )
+    multiply = _npy_header(
+        "{'descr': '<f8', 'fortran_order': False, 'shape': (-2305843009213693951, 8), }"
+    )
+    answer = _exchange(target.base_url, _post(MULTIPLY, multiply, NPY_TYPE))
+    out.judge("wrapping shape on multiply", answer, {400, 413, 422})
+
+
+def _json_answer(answer: Answer | None) -> object:
+    return json.loads(answer.body) if answer is not None and answer.status == 200 else None
+
+
+def wrong_answers(target: Target, out: Outcome) -> None:
+    """Inputs that once got a wrong 200: the right answer or a 422, on both JSON paths."""
+    big = {"quaternion": [1e308, 1e308, 1e308, 1e308]}
+    answer = _exchange(target.base_url, _post(INVERSE, json.dumps(big).encode()))
+    out.judge("inverse of 1e308s", answer, {200, 422})
+    inverse = _json_answer(answer)
+    if isinstance(inverse, dict):
+        got = inverse["inverse"]
+        want = [2.5e-309, -2.5e-309, -2.5e-309, -2.5e-309]
+        if not all(math.isclose(g, w, rel_tol=1e-6) for g, w in zip(got, want, strict=True)):
+            out.fail(f"inverse of 1e308s: wrong 200 {got}")
+    # -0 keeps its sign on the fast path (a padded body) as on the strict path
+    for name, document in {
+        "multiply -0": {"a": [-0.0, 0, 0, 0], "b": [1, 0, 0, 0]},
+        "axis-angle -0": {"axis": [0, 0, 1], "angle": -0.0},
+    }.items():
+        text = json.dumps(document).replace("-0.0", "-0")
+        path = MULTIPLY if "a" in document else "/v1/rotations/from-axis-angle"
+        strict = _exchange(target.base_url, _post(path, text.encode()))
+        padded = text[:-1] + " " * FAST_PATH_PADDING + "}"
+        fast = _exchange(target.base_url, _post(path, padded.encode()))
+        out.judge(f"{name}, strict path", strict, {200})
+        out.judge(f"{name}, fast path", fast, {200})
+        if strict is not None and fast is not None and strict.body != fast.body:
+            out.fail(f"{name}: the paths disagree: {strict.body!r} and {fast.body!r}")
+    c = 0.7071067811865476
+    pair = {"quaternion": [[c, 0, 0, c], [c, 0, 0, c]], "points": [[1.5e308, 5e307, 0]]}
+    answer = _exchange(target.base_url, _post(ROTATE, json.dumps(pair).encode()))
+    out.judge("rotate near the float64 maximum", answer, {200, 422})
+    rotated = _json_answer(answer)
+    if isinstance(rotated, dict):
+        for point in rotated["points"]:
+            if not (
+                math.isclose(point[0], -5e307, rel_tol=1e-9)
+                and math.isclose(point[1], 1.5e308, rel_tol=1e-9)
+            ):
+                out.fail(f"rotate near the float64 maximum: wrong 200 {point}")
+
+
+def error_amplification(target: Target, out: Outcome) -> None:
+    """100 000 bad items in a 2.2 MB body, in parallel: 422s listing 50 errors, cheaply."""
+    body = json.dumps({"a": [[True] * 4] * 100_000, "b": [1, 0, 0, 0]}).encode()
+
+    def one(_: int) -> None:
+        answer = _exchange(target.base_url, _post(MULTIPLY, body))
+        out.judge("100 000 bad items", answer, {422})
+        if answer is not None and answer.status == 422:
+            document = json.loads(answer.body)
+            if len(document["errors"]) > 50 or document["error_count"] < 50:
+                out.fail(f"100 000 bad items: {len(document['errors'])} listed")
+
+    _parallel(target.scale.amplification, one)
+
+
+def numbers_in_an_item(target: Target, out: Outcome) -> None:
+    """One item holding 8 000 000 numbers (16 MB): refused before it is built."""
+    body = b'{"quaternion": [[' + b"0, " * 7_999_999 + b"0]]}"
+    answer = _exchange(target.base_url, _post(TO_MATRIX, body))
+    out.judge("8 000 000 numbers in one item", answer, {413, 422})
+
+
+def item_limit_on_the_fast_path(target: Target, out: Outcome) -> None:
+    """compose of one rotation more than VERSOR_MAX_ITEMS, on the fast path: a 413."""
+    n = target.max_items + 1
+    body = b'{"rotations": [' + b", ".join([b"[1, 0, 0, 0]"] * n) + b"]}"
+    answer = _exchange(target.base_url, _post(COMPOSE, body))
+    out.judge(f"compose of {n} rotations", answer, {413})
+
+
+def heavy_burst(target: Target, out: Outcome) -> None:
+    """Honest heavy load: parallel JSON rotations of 100 000 points, all right."""
+    rng = np.random.default_rng(8)
+    points = rng.uniform(-1, 1, size=(target.scale.burst_points, 3))
+    document = {"quaternion": [0.5, 0.5, 0.5, 0.5], "points": points.tolist()}
+    body = _post(ROTATE, json.dumps(document).encode())
+    # the rotation by 120 degrees about (1, 1, 1) cycles the coordinates: (x, y, z) -> (z, x, y)
+    expected = points[:, [2, 0, 1]]
+    first = _exchange(target.base_url, body, timeout=120)
+    out.judge("rotate 100 000 points", first, {200})
+    if first is None or first.status != 200:
+        return
+    got = np.asarray(json.loads(first.body)["points"])
+    if got.shape != expected.shape or not np.allclose(got, expected, rtol=0, atol=1e-12):
+        out.fail("rotate 100 000 points: wrong answer")
+        return
+
+    def one(_: int) -> None:
+        answer = _exchange(target.base_url, body, timeout=120)
+        out.judge("rotate 100 000 points", answer, {200})
+        if answer is not None and answer.status == 200 and answer.body != first.body:
+            out.fail("rotate 100 000 points: an answer differs from the checked one")
+
+    _parallel(target.scale.burst, one)
+
+
+Case = Callable[[Target, Outcome], None]
+CASES: list[tuple[str, Case]] = [
+    ("framing", framing),
+    ("pipelined", pipelined),
+    ("long target", long_target),
+    ("header count", header_count),
+    ("header flood", header_flood),
+    ("announced bodies", announced_bodies),
+    ("silent sockets", silent_sockets),
+    ("slow headers", slow_headers),
+    ("slow body", slow_body),
+    ("forged .npy", forged_npy),
+    ("wrong answers", wrong_answers),
+    ("error amplification", error_amplification),
+    ("numbers in an item", numbers_in_an_item),
+    ("item limit, fast path", item_limit_on_the_fast_path),
+    ("heavy burst", heavy_burst),
+]

@@ -1,0 +1,49 @@
+"""``python -m attack.probe PORT INTERVAL``: GET /ready every INTERVAL seconds on a new
+connection, one JSON line per probe on standard output: {"t", "ms", "status"} (status 0 when
+it failed or timed out), until standard input closes.
+
+A process of its own, so that the attacking threads cannot delay it: its latencies are the
+server's, not the client's.
+"""
+
+import http.client
+import json
+import sys
+import threading
+import time
+
+TIMEOUT = 5.0
+
+
+def probe(port: int) -> tuple[float, int]:
+    started = time.perf_counter()
+    try:
+        conn = http.client.HTTPConnection("127.0.0.1", port, timeout=TIMEOUT)
+        try:
+            conn.request("GET", "/ready")
+            response = conn.getresponse()
+            response.read()
+            status = response.status
+        finally:
+            conn.close()
+    except OSError:
+        status = 0
+    return (time.perf_counter() - started) * 1000, status
+
+
+def main(port: int, interval: float) -> None:
+    done = threading.Event()
+
+    def wait_for_stdin_to_close() -> None:
+        sys.stdin.read()
+        done.set()
+
+    threading.Thread(target=wait_for_stdin_to_close, daemon=True).start()
+    while not done.is_set():
+        ms, status = probe(port)
+        print(json.dumps({"t": time.time(), "ms": round(ms, 2), "status": status}), flush=True)
+        done.wait(max(0.0, interval - ms / 1000))
+
+
+if __name__ == "__main__":
+    main(int(sys.argv[1]), float(sys.argv[2]))
