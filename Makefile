@@ -8,7 +8,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
-	container-test fuzz bench bench-smoke load load-smoke
+	container-test fuzz bench bench-smoke load load-smoke attack attack-smoke
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -33,8 +33,8 @@ lint: $(STAMP)  ## ruff check and ruff format --check
 typecheck: $(STAMP)  ## mypy --strict
 	$(BIN)/mypy
 
-unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz)
-	$(BIN)/pytest
+unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz); fails if a process it started outlives it
+	$(BIN)/python -m scripts.leftovers $(BIN)/pytest
 
 fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
 	$(BIN)/python -m scripts.fuzz --max-examples 500
@@ -50,6 +50,12 @@ load: $(STAMP)  ## Load run: 60 s, 2 workers, 64 connections of mixed requests (
 
 load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped connection
 	$(BIN)/python -m load.run --short
+
+attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, about 2 minutes (attack/run.py)
+	$(BIN)/python -m attack.run
+
+attack-smoke: $(STAMP)  ## The attack run in its short form (~30-40 s), as CI runs it
+	$(BIN)/python -m attack.run --short
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
 	$(BIN)/python -m scripts.export_openapi

@@ -10,8 +10,9 @@ of honest heavy requests. Throughout, a probe process asks ``GET /ready`` every 
 thread samples the resident memory of the server's processes every 0.05 s.
 
 Goals: no 5xx and no wrong 200 in any case (every refusal a problem document); the server's
-memory (all its processes together) never above ``RSS_LIMIT_MIB``; every probe answered 200
-within ``PROBE_LIMIT_MS``; after the heavy burst, memory back within 20 % of its idle level.
+memory (all its processes together) never above ``RSS_LIMIT_MIB`` (512 MiB short, 768 full);
+every probe answered 200 within ``PROBE_LIMIT_MS``; after the heavy burst, memory back within
+20 % of its idle level.
 Prints a table and the goals; exits 1 when a goal is not met, 2 when the run could not be
 carried out. ``--short`` (for CI) uses fewer connections and a smaller burst: about 30 s; the
 full run takes about 2 minutes.
@@ -30,7 +31,9 @@ from attack.cases import CASES, FULL, SHORT, Case, Outcome, Target
 from load.procs import LoadError, Server, descendants, rss_kib, server_env
 
 WORKERS = 2
-RSS_LIMIT_MIB = 512
+# The short run's burst (16 requests) fits in 512 MiB; the full run's 50 parallel 100 000-point
+# requests alone hold 50 x 6 MB of JSON bodies and as much of answers, so its bound is higher.
+RSS_LIMIT_MIB = {"short": 512, "full": 768}
 PROBE_LIMIT_MS = 500.0
 PROBE_INTERVAL = 0.1
 SETTLE_LIMIT = 1.2  # memory after the burst, relative to idle
@@ -162,6 +165,8 @@ def main(argv: list[str] | None = None) -> int:
     args = parser.parse_args(argv)
     cases = [(name, case) for name, case in CASES if not args.only or name in args.only]
     scale = SHORT if args.short else FULL
+    mode = "short" if args.short else "full"
+    rss_limit = RSS_LIMIT_MIB[mode]
     began = time.monotonic()
     env = server_env(WORKERS, ATTACK_SETTINGS)
     try:
@@ -230,8 +235,8 @@ def main(argv: list[str] | None = None) -> int:
             f"{sum(len(out.failures) for out in outcomes)} failures in {len(outcomes)} cases",
         ),
         Goal(
-            f"server RSS (all {WORKERS + 1} processes) never above {RSS_LIMIT_MIB} MiB",
-            peak <= RSS_LIMIT_MIB,
+            f"server RSS (all its processes) never above {rss_limit} MiB",
+            peak <= rss_limit,
             f"peak {peak:.0f} MiB, idle {idle:.0f} MiB",
         ),
         Goal(
@@ -249,7 +254,7 @@ def main(argv: list[str] | None = None) -> int:
     print()
     for goal in goals:
         print(f"{'met ' if goal.met else 'FAIL'}  {goal.name}: {goal.detail}")
-    print(f"attack: {'short' if args.short else 'full'} run in {time.monotonic() - began:.0f} s")
+    print(f"attack: {mode} run in {time.monotonic() - began:.0f} s")
     return 0 if all(goal.met for goal in goals) else 1
 
 
