@@ -36,6 +36,19 @@ ELSEWHERE = [
     ("an Accept the route cannot serve", 406, "detail: the media types it answers in"),
     ("a body slower than VERSOR_BODY_TIMEOUT", 408, "detail: the timeout"),
     ("over VERSOR_MAX_CONCURRENCY in flight", 503, "detail: the limit; `Retry-After: 1`"),
+    # Answered by the HTTP protocol itself (service/protocol.py; tests/test_connection_limits.py)
+    ("a malformed request line or header, bad framing", 400, "detail: what the parser refused"),
+    ("no Host (HTTP/1.1), or two Host headers", 400, "detail: the Host rule"),
+    ("a trailing slash (no redirect)", 404, "detail: there is no resource at the path"),
+    ("a head slower than VERSOR_HEADER_TIMEOUT", 408, "detail: the timeout; then closed"),
+    ("a target over VERSOR_MAX_REQUEST_LINE_BYTES", 414, "detail: the limit"),
+    (
+        "a header over VERSOR_MAX_HEADER_LINE_BYTES, VERSOR_MAX_HEADER_BYTES or VERSOR_MAX_HEADERS",
+        431,
+        "detail: the limit",
+    ),
+    ("a Transfer-Encoding other than chunked", 501, "detail: the coding"),
+    ("in flight at the VERSOR_SHUTDOWN_TIMEOUT deadline", 503, "type `shutting-down`"),
 ]
 
 
