@@ -32,13 +32,13 @@ def connect(base_url: str, timeout: float = 10) -> socket.socket:
 
 def read_until_closed(sock: socket.socket) -> bytes:
     """Everything the server sends until it closes the connection (or the timeout)."""
-    received = b""
+    received = bytearray()  # grows in place: a large answer is not copied once per read
     try:
-        while chunk := sock.recv(65536):
+        while chunk := sock.recv(1 << 20):
             received += chunk
     except ConnectionResetError:
         pass  # closed with unread bytes of ours in its buffer: what it sent still counts
-    return received
+    return bytes(received)
 
 
 def parse(raw: bytes) -> Answer:
