@@ -236,10 +236,10 @@ class HttpProtocol(HttpToolsProtocol):
             self.cycle.keep_alive = False
 
     def _start_asgi_task(self, cycle: RequestResponseCycle, app: Any) -> None:
-        # What uvicorn answers when the app sends nothing (it raised before Starlette's error
-        # handling, or was cancelled at the shutdown deadline): a problem, not text/plain.
-        answer = functools.partial(_send_problem_instead_of_500, cycle)
-        cycle.send_500_response = answer  # type: ignore[method-assign]
+        # uvicorn builds its own cycle; this makes it one whose fallback answer is a problem.
+        # (A class swap rather than a bound method stored on the cycle: that would make every
+        # cycle a reference loop, garbage only the cyclic collector can free.)
+        cycle.__class__ = ProblemCycle
         super()._start_asgi_task(cycle, app)
 
     # -- refusals ---------------------------------------------------------------------------
@@ -290,27 +290,32 @@ class HttpProtocol(HttpToolsProtocol):
             self.transport.close()  # nothing came: nobody to answer
 
 
-async def _send_problem_instead_of_500(cycle: RequestResponseCycle) -> None:
-    task = asyncio.current_task()
-    if task is not None and task.cancelling():
-        kind = SHUTTING_DOWN
-        detail = "The server shut down before this request finished; retry it."
-    else:
-        kind = INTERNAL
-        detail = "The server failed to handle this request; it has been logged."
-    body = problem_document(ProblemError(kind, detail))
-    await cycle.send(
-        {
-            "type": "http.response.start",
-            "status": int(kind.status),
-            "headers": [
-                (b"content-type", PROBLEM_CONTENT_TYPE),
-                (b"content-length", str(len(body)).encode()),
-                (b"connection", b"close"),
-            ],
-        }
-    )
-    await cycle.send({"type": "http.response.body", "body": body, "more_body": False})
+class ProblemCycle(RequestResponseCycle):
+    """uvicorn's request-response cycle, answering a problem where uvicorn would answer a
+    text/plain 500: when the app sends nothing (it raised before Starlette's error handling),
+    or when the shutdown deadline cancels it (a 503)."""
+
+    async def send_500_response(self) -> None:
+        task = asyncio.current_task()
+        if task is not None and task.cancelling():
+            kind = SHUTTING_DOWN
+            detail = "The server shut down before this request finished; retry it."
+        else:
+            kind = INTERNAL
+            detail = "The server failed to handle this request; it has been logged."
+        body = problem_document(ProblemError(kind, detail))
+        await self.send(
+            {
+                "type": "http.response.start",
+                "status": int(kind.status),
+                "headers": [
+                    (b"content-type", PROBLEM_CONTENT_TYPE),
+                    (b"content-length", str(len(body)).encode()),
+                    (b"connection", b"close"),
+                ],
+            }
+        )
+        await self.send({"type": "http.response.body", "body": body, "more_body": False})
 
 
 def protocol_for(settings: Settings) -> type[HttpProtocol]:
