@@ -51,10 +51,10 @@ load: $(STAMP)  ## Load run: 60 s, 2 workers, 64 connections of mixed requests (
 load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped connection
 	$(BIN)/python -m load.run --short
 
-attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, about 2 minutes (attack/run.py)
+attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, about a minute (attack/run.py)
 	$(BIN)/python -m attack.run
 
-attack-smoke: $(STAMP)  ## The attack run in its short form (~30-40 s), as CI runs it
+attack-smoke: $(STAMP)  ## The attack run in its short form (~30 s), as CI runs it
 	$(BIN)/python -m attack.run --short
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app

@@ -15,7 +15,7 @@ every probe answered 200 within ``PROBE_LIMIT_MS``; after the heavy burst, memor
 20 % of its idle level.
 Prints a table and the goals; exits 1 when a goal is not met, 2 when the run could not be
 carried out. ``--short`` (for CI) uses fewer connections and a smaller burst: about 30 s; the
-full run takes about 2 minutes.
+full run takes about a minute (at most a few on a busy machine).
 """
 
 import argparse
