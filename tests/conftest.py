@@ -38,7 +38,7 @@ class _ThreadServer(uvicorn.Server):
 def serve(app: FastAPI) -> Iterator[str]:
     """Serve ``app`` with uvicorn on an ephemeral loopback port; yield its base URL."""
     # The protocol `python -m service` serves with, with the app's own limits.
-    protocol = protocol_for(app.state.settings)
+    protocol = protocol_for(getattr(app.state, "settings", None) or Settings())
     config = uvicorn.Config(
         app,
         host="127.0.0.1",
