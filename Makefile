@@ -11,7 +11,7 @@ PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
 	container-test fuzz bench bench-smoke load load-smoke browser-test screenshots vendor-web \
-	scale-test client-check
+	scale-test client-check attack attack-smoke
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -45,8 +45,8 @@ lint: $(STAMP)  ## ruff check and ruff format --check
 typecheck: $(STAMP)  ## mypy --strict
 	$(BIN)/mypy
 
-unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz)
-	$(BIN)/pytest -m "not browser"
+unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz); fails if a process it started outlives it
+	$(BIN)/python -m scripts.leftovers $(BIN)/pytest -m "not browser"
 
 fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
 	$(BIN)/python -m scripts.fuzz --max-examples 500
@@ -65,6 +65,12 @@ load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped conne
 
 client-check: $(STAMP)  ## pip install ./clients/python into a fresh venv; its README example vs a server
 	$(BIN)/python -m scripts.client_check
+
+attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, about a minute (attack/run.py)
+	$(BIN)/python -m attack.run
+
+attack-smoke: $(STAMP)  ## The attack run in its short form (~30 s), as CI runs it
+	$(BIN)/python -m attack.run --short
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
 	$(BIN)/python -m scripts.export_openapi

@@ -1,5 +1,7 @@
 """Operations: liveness (/health), readiness (/ready) and Prometheus metrics (/metrics)."""
 
+from typing import Any
+
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
@@ -18,30 +20,36 @@ HEALTH_EXAMPLE = {
 }
 
 
-@router.get(
-    "/health",
-    summary="Liveness",
-    description="200 while the process serves requests, with the service version and its "
+HEALTH: dict[str, Any] = {
+    "summary": "Liveness",
+    "description": "200 while the process serves requests, with the service version and its "
     "request limits (VERSOR_MAX_ITEMS, VERSOR_MAX_BODY_BYTES), which clients read to split "
     "larger batches. For a liveness probe: it checks nothing else, so a busy server is not "
-    "restarted.",
-    responses={200: {"content": {"application/json": {"example": HEALTH_EXAMPLE}}}},
-)
+    "restarted. HEAD answers the same status and headers without the body.",
+    "responses": {200: {"content": {"application/json": {"example": HEALTH_EXAMPLE}}}},
+}
+READY: dict[str, Any] = {
+    "summary": "Readiness",
+    "description": "200 once the app has started and checked its numerical core, 503 while it "
+    "starts or shuts down. For a readiness probe: traffic goes elsewhere meanwhile. HEAD "
+    "answers the same status and headers without the body.",
+    "responses": {
+        200: {"content": {"application/json": {"example": {"status": "ready"}}}},
+        **problem_responses(NOT_READY),
+    },
+}
+
+
+# GET and HEAD as two routes (not one with two methods), so each gets its own operation id.
+@router.get("/health", **HEALTH)
+@router.head("/health", **HEALTH)
 async def health(settings: SettingsDep) -> HealthResponse:
     limits = Limits(max_items=settings.max_items, max_body_bytes=settings.max_body_bytes)
     return HealthResponse(status="ok", version=__version__, limits=limits)
 
 
-@router.get(
-    "/ready",
-    summary="Readiness",
-    description="200 once the app has started and checked its numerical core, 503 while it "
-    "starts or shuts down. For a readiness probe: traffic goes elsewhere meanwhile.",
-    responses={
-        200: {"content": {"application/json": {"example": {"status": "ready"}}}},
-        **problem_responses(NOT_READY),
-    },
-)
+@router.get("/ready", **READY)
+@router.head("/ready", **READY)
 async def ready(request: Request) -> ReadyResponse:
     if not getattr(request.app.state, "ready", False):
         raise ProblemError(NOT_READY, "The service is starting or shutting down.")
