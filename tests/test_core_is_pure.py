@@ -33,6 +33,10 @@ ALLOWED_LOOPS: dict[tuple[str, str], Counter[str]] = {
     ("quaternion.py", "compose"): Counter({"While": 1}),
     # over blocks of BLOCK items, never over items (see its docstring)
     ("quaternion.py", "blockwise"): Counter({"For": 1, "comprehension": 4}),
+    # block cyclic reduction: halves the system each round, then recovers it level by level
+    ("interpolation.py", "solve_block_tridiagonal"): Counter({"While": 1, "For": 1}),
+    # at most SPLINE_ITERATIONS (10) solves of the spline's rates, whatever the keyframes
+    ("interpolation.py", "_angular_rates"): Counter({"For": 1}),
 }
 LOOP_NODES = (ast.For, ast.AsyncFor, ast.While, ast.comprehension)
 #: NumPy helpers that are Python loops per item in disguise.
@@ -79,6 +83,7 @@ def loops_by_function(tree: ast.Module) -> dict[str, Counter[str]]:
 def test_the_core_has_modules_to_check() -> None:
     names = {path.name for path in MODULES}
     assert {"__init__.py", "quaternion.py", "rotation.py"} <= names
+    assert {"geodesic.py", "interpolation.py", "statistics.py", "sampling.py", "groups.py"} <= names
 
 
 @pytest.mark.parametrize("path", MODULES, ids=lambda p: p.name)
@@ -187,3 +192,32 @@ def test_loop_checker_finds_loops_and_comprehensions_per_function(
     source: str, expected: dict[str, Counter[str]]
 ) -> None:
     assert loops_by_function(ast.parse(source)) == expected
+
+
+@pytest.mark.parametrize("m", [1, 2, 3, 4, 5, 8, 9, 100, 1025])
+def test_block_tridiagonal_solve_runs_about_log2_m_rounds(
+    m: int, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The two allowed loops of the solver run once per halving of the system, not per item.
+    from service.core import interpolation
+
+    calls: list[int] = []
+    real_solve = np.linalg.solve
+
+    def counting_solve(a: quaternion.FloatArray, b: quaternion.FloatArray) -> quaternion.FloatArray:
+        calls.append(len(a))
+        result: quaternion.FloatArray = real_solve(a, b)
+        return result
+
+    monkeypatch.setattr(interpolation.np.linalg, "solve", counting_solve)
+    rng = np.random.default_rng(m)
+    diagonal = np.eye(3) * 8 + rng.uniform(-1, 1, size=(m, 3, 3))
+    lower, upper = rng.uniform(-1, 1, size=(2, m, 3, 3))
+    lower[0] = upper[-1] = 0
+    x = rng.normal(size=(m, 3))
+    rhs = np.einsum("nij,nj->ni", diagonal, x)
+    rhs[1:] += np.einsum("nij,nj->ni", lower[1:], x[:-1])
+    rhs[:-1] += np.einsum("nij,nj->ni", upper[:-1], x[1:])
+    solved = interpolation.solve_block_tridiagonal(lower, diagonal, upper, rhs)
+    np.testing.assert_allclose(solved, x, rtol=0, atol=1e-13)
+    assert len(calls) <= 2 * max(1, m).bit_length()

@@ -8,7 +8,15 @@ arrays; q and −q are the same rotation.
 import numpy as np
 import numpy.typing as npt
 
-from service.core.quaternion import FloatArray, blockwise, components, items, norm, normalize
+from service.core.quaternion import (
+    FloatArray,
+    blockwise,
+    components,
+    conjugate,
+    items,
+    norm,
+    normalize,
+)
 
 # A matrix whose smallest singular value is below this fraction of its largest has no
 # well-defined nearest rotation in float64: it is treated as singular.
@@ -88,12 +96,15 @@ def _from_matrix(m: FloatArray) -> FloatArray:
     return items(np.stack([w * scale, x * scale, y * scale, z * scale]))
 
 
-def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
-    """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis.
+def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> FloatArray:
+    """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis;
+    with ``inverse``, by R⁻¹ (q̄·(0, p)·q, SciPy's ``apply(..., inverse=True)``).
 
     One quaternion and many points goes through its matrix (one product for all points);
     pairs use p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded.
     """
+    if inverse:
+        q = conjugate(q)
     if len(q) == 1:
         # Points near the float64 maximum may rotate out of range: that result is inf,
         # which callers check for, rather than a warning.

@@ -1,0 +1,124 @@
+"""Geodesics of the rotation group: rotation vectors, powers, slerp and the angle between.
+
+A rotation vector r = θ·a is the rotation by θ radians about the unit axis a (its quaternion is
+(cos θ/2, sin θ/2·a)). ``log`` and ``exp`` convert between unit quaternions and rotation
+vectors as SciPy's ``as_rotvec`` and ``from_rotvec`` do, with the same series below 1e-3 rad,
+so that tiny and zero rotations need no division by a vanishing sine. All functions take unit
+(N, 4) ``[w, x, y, z]`` quaternions and broadcast their leading axis.
+"""
+
+import numpy as np
+import numpy.typing as npt
+
+from service.core.quaternion import FloatArray, blockwise, components, conjugate
+from service.core.rotation import canonical
+
+# Below this angle (radians) log and exp use their Taylor series (as SciPy does): the
+# truncated terms are below 1e-16 relative there.
+SERIES_ANGLE = 1e-3
+# Below this angle between two unit quaternions (in R^4, half the rotation angle between them),
+# slerp weighs them 1 - t and t rather than by sines: the sines agree with that to below 1e-16
+# relative there, and at 0 the sine ratio would be 0/0.
+SLERP_LINEAR_BELOW = 1e-8
+
+
+def log(q: FloatArray) -> FloatArray:
+    """The rotation vectors (N, 3) of unit quaternions, each of norm in [0, π].
+
+    q is taken with its canonical sign (see ``rotation.canonical``), so q and −q give the same
+    vector; a half turn gives the vector of that sign.
+    """
+    q = canonical(q)
+    v = q[:, 1:]
+    v_norm = np.sqrt(np.einsum("ij,ij->i", v, v))
+    angle = 2 * np.arctan2(v_norm, q[:, 0])
+    small = angle <= SERIES_ANGLE
+    angle2 = angle * angle
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.where(
+            small, 2 + angle2 / 12 + 7 * angle2 * angle2 / 2880, angle / np.sin(angle / 2)
+        )
+    result: FloatArray = scale[:, np.newaxis] * v
+    return result
+
+
+def exp(rotvec: FloatArray) -> FloatArray:
+    """Unit quaternions (N, 4) of rotation vectors (N, 3): (cos θ/2, sin θ/2·r/θ), θ = ‖r‖."""
+    angle = np.sqrt(np.einsum("ij,ij->i", rotvec, rotvec))
+    small = angle <= SERIES_ANGLE
+    angle2 = angle * angle
+    with np.errstate(divide="ignore", invalid="ignore"):
+        scale = np.where(
+            small, 0.5 - angle2 / 48 + angle2 * angle2 / 3840, np.sin(angle / 2) / angle
+        )
+    out = np.empty((len(rotvec), 4))
+    out[:, 0] = np.cos(angle / 2)
+    out[:, 1:] = scale[:, np.newaxis] * rotvec
+    return out
+
+
+def power(q: FloatArray, exponent: npt.NDArray[np.float64]) -> FloatArray:
+    """q to the power p: the rotation by p times the angle of q about the same axis, SciPy's
+    ``Rotation.__pow__``. Exponent 0 gives the identity, 1 q itself and −1 its inverse exactly;
+    other exponents scale the rotation vector (``exp(p·log q)``). Broadcasts the leading axis.
+    """
+    n = 0 if 0 in (len(q), len(exponent)) else max(len(q), len(exponent))
+    q = np.broadcast_to(q, (n, 4))
+    p = np.broadcast_to(exponent, (n,))
+    result = exp(p[:, np.newaxis] * log(q))
+    result[p == 1] = q[p == 1]
+    result[p == -1] = conjugate(q[p == -1])
+    result[p == 0] = (1.0, 0.0, 0.0, 0.0)
+    return result
+
+
+def slerp(start: FloatArray, end: FloatArray, t: npt.NDArray[np.float64]) -> FloatArray:
+    """The point at fraction t ∈ [0, 1] of the shortest arc from start to end.
+
+    end is first given the sign that makes its dot product with start non-negative (−end is
+    the same rotation, and this makes the arc the shorter one). With Ω the angle between the
+    two in R^4, computed as 2·atan2(‖a − b‖, ‖a + b‖) (accurate at every angle), the result is
+    (sin((1 − t)Ω)·a + sin(tΩ)·b) / sin Ω; below SLERP_LINEAR_BELOW the weights are 1 − t and
+    t. Either way t = 0 gives start and t = 1 the (sign-adjusted) end exactly, and start = end
+    gives that quaternion for every t, to rounding. Broadcasts the leading axis of all three.
+    """
+    return blockwise(_slerp, start, end, t[:, np.newaxis])
+
+
+def _slerp(a: FloatArray, b: FloatArray, t: FloatArray) -> FloatArray:
+    n = 0 if 0 in (len(a), len(b), len(t)) else max(len(a), len(b), len(t))
+    a, b = np.broadcast_to(a, (n, 4)), np.broadcast_to(b, (n, 4))
+    t = np.broadcast_to(t[:, 0], (n,))
+    sign = np.where(np.einsum("ij,ij->i", a, b) < 0, -1.0, 1.0)
+    b = b * sign[:, np.newaxis]
+    difference, total = a - b, a + b
+    omega = 2 * np.arctan2(
+        np.sqrt(np.einsum("ij,ij->i", difference, difference)),
+        np.sqrt(np.einsum("ij,ij->i", total, total)),
+    )
+    linear = omega < SLERP_LINEAR_BELOW
+    with np.errstate(divide="ignore", invalid="ignore"):
+        sin_omega = np.sin(omega)
+        weight_a = np.where(linear, 1 - t, np.sin((1 - t) * omega) / sin_omega)
+        weight_b = np.where(linear, t, np.sin(t * omega) / sin_omega)
+    result: FloatArray = weight_a[:, np.newaxis] * a + weight_b[:, np.newaxis] * b
+    return result
+
+
+def angle_between(a: FloatArray, b: FloatArray) -> npt.NDArray[np.float64]:
+    """The angle in [0, π] of the rotation a⁻¹·b taking a to b, shape (N,): 2·atan2(‖v‖, |w|)
+    of (w, v) = ā·b, exact to rounding for tiny angles (where acos would lose them) and at π.
+    The same for a and b either way round, and for either sign of each. Broadcasts."""
+    return blockwise(_angle_between, a, b)
+
+
+def _angle_between(a: FloatArray, b: FloatArray) -> npt.NDArray[np.float64]:
+    w1, x1, y1, z1 = components(a)
+    w2, x2, y2, z2 = components(b)
+    # ā·b = (w1, −v1)·(w2, v2) = (w1 w2 + v1·v2, w1 v2 − w2 v1 − v1 × v2)
+    w = w1 * w2 + x1 * x2 + y1 * y2 + z1 * z2
+    x = w1 * x2 - w2 * x1 - (y1 * z2 - z1 * y2)
+    y = w1 * y2 - w2 * y1 - (z1 * x2 - x1 * z2)
+    z = w1 * z2 - w2 * z1 - (x1 * y2 - y1 * x2)
+    angle: npt.NDArray[np.float64] = 2 * np.arctan2(np.sqrt(x * x + y * y + z * z), np.abs(w))
+    return angle

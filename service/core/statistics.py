@@ -1,0 +1,141 @@
+"""Statistics of rotations: the mean of many, and the rotation best aligning two vector sets.
+
+``mean`` is SciPy's ``Rotation.mean``; ``align_vectors`` is SciPy's
+``Rotation.align_vectors(a, b)``, its infinite weight included (here ``primary``). Both reduce
+the whole batch with a few vectorised sums and then work on one 4×4 or 3×3 matrix.
+"""
+
+from typing import NamedTuple
+
+import numpy as np
+import numpy.typing as npt
+
+from service.core.geodesic import exp
+from service.core.quaternion import FloatArray, multiply
+from service.core.rotation import canonical, from_matrix, rotate
+
+Weights = npt.NDArray[np.float64]
+
+# The SVD's two smaller singular values (or, with a primary pair, the secondaries' pull about
+# the primary axis) below this fraction of the scale mean the vectors are all parallel to
+# within rounding: the rotation about them is then arbitrary.
+WELL_DEFINED_RATIO = 1e-12
+# Below this angle (radians) the primary pair's rotation uses the series of θ/sin θ, and
+# within it of π it is built from a half turn, as SciPy does.
+SMALL_ANGLE = 1e-3
+
+
+def mean(q: FloatArray, weights: Weights | None = None) -> FloatArray:
+    """The weighted chordal L2 mean of N ≥ 1 unit quaternions, shape (4,), canonical sign.
+
+    Markley's method: the eigenvector of the largest eigenvalue of K = Σ wᵢ qᵢ qᵢᵀ (4×4),
+    which minimizes Σ wᵢ ‖R − Rᵢ‖²_F. Independent of the sign of each qᵢ. Weights are finite,
+    non-negative and not all zero (callers check). Where the largest eigenvalue is repeated
+    (e.g. two rotations a half turn apart) the mean is not unique and one of them is returned.
+    """
+    weighted = q if weights is None else q * weights[:, np.newaxis]
+    k = weighted.T @ q
+    _, vectors = np.linalg.eigh(k)
+    result: FloatArray = canonical(vectors[:, -1][np.newaxis])[0]
+    return result
+
+
+class Alignment(NamedTuple):
+    quaternion: FloatArray
+    """(4,) the rotation C, canonical sign."""
+    rssd: float
+    """sqrt(Σ wᵢ ‖aᵢ − C bᵢ‖²), without the primary pair."""
+    well_defined: bool
+    sensitivity: FloatArray | None
+    """(3, 3) SciPy's sensitivity matrix, or None where it is not defined (a primary pair,
+    a single pair, or a rotation that is not well defined)."""
+
+
+def align_vectors(
+    a: FloatArray, b: FloatArray, weights: Weights | None = None, *, primary: bool = False
+) -> Alignment:
+    """The rotation C minimizing ½ Σ wᵢ ‖aᵢ − C bᵢ‖² over (N, 3) vector pairs, N ≥ 1.
+
+    Kabsch's SVD solution of Wahba's problem (SciPy's ``align_vectors``). With ``primary``,
+    or with one pair, the first pair is aligned exactly (its weight not used) by the smallest
+    rotation taking b₀ to a₀, and then turned about a₀ to align the others as well as it
+    allows. The vectors need not be unit; the primary pair must be non-zero (callers check).
+    ``well_defined`` is false where C is not unique: one pair, all vectors parallel, or no
+    secondary pair with a direction off the primary axis.
+    """
+    if primary or len(a) == 1:
+        return _align_primary(a, b, weights, primary=primary)
+    if weights is None:
+        matrix = a.T @ b
+        squares = float(np.einsum("ij,ij->", a, a) + np.einsum("ij,ij->", b, b))
+        mean_weight = 1.0
+    else:
+        matrix = (a * weights[:, np.newaxis]).T @ b
+        squares = float(weights @ (np.einsum("ij,ij->i", a, a) + np.einsum("ij,ij->i", b, b)))
+        mean_weight = float(np.mean(weights))
+    u, s, vh = np.linalg.svd(matrix)
+    if np.linalg.det(u @ vh) < 0:  # a reflection: the nearest rotation flips the last axis
+        s[-1] = -s[-1]
+        u[:, -1] = -u[:, -1]
+    c = u @ vh
+    rssd = float(np.sqrt(max(squares - 2 * float(np.sum(s)), 0.0)))
+    well_defined = bool(s[1] + s[2] > WELL_DEFINED_RATIO * s[0])
+    sensitivity = None
+    if well_defined:
+        zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0])
+        kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0]
+        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
+            sensitivity = mean_weight / zeta * (kappa * np.eye(3) + matrix @ matrix.T)
+        if not np.isfinite(sensitivity).all():
+            sensitivity = None
+    return Alignment(from_matrix(c[np.newaxis])[0], rssd, well_defined, sensitivity)
+
+
+def _align_primary(
+    a: FloatArray, b: FloatArray, weights: Weights | None, *, primary: bool
+) -> Alignment:
+    a_pri = a[0] / np.linalg.norm(a[0])
+    b_pri = b[0] / np.linalg.norm(b[0])
+    # The smallest rotation taking b_pri to a_pri: about b × a by the angle between them.
+    cross = np.cross(b_pri, a_pri)
+    cross_norm = float(np.linalg.norm(cross))
+    theta = float(np.arctan2(cross_norm, a_pri @ b_pri))
+    flip = np.array([1.0, 0.0, 0.0, 0.0])
+    if np.pi - theta < SMALL_ANGLE:
+        # Near a half turn θ/sin θ diverges: turn by π about an axis normal to a_pri, then
+        # back by the small angle π − θ.
+        if cross_norm == 0:  # antiparallel: any axis normal to a_pri
+            i = int(np.argmin(np.abs(a_pri)))
+            axis = np.zeros(3)
+            axis[i - 1], axis[i - 2] = a_pri[i - 2], -a_pri[i - 1]
+        else:
+            axis = cross
+        flip = exp((axis / np.linalg.norm(axis) * np.pi)[np.newaxis])[0]
+        theta = np.pi - theta
+        cross = -cross
+    if abs(theta) < SMALL_ANGLE:
+        theta2 = theta * theta
+        rotvec = cross * (1 + theta2 / 6 + theta2 * theta2 * 7 / 360)
+    else:
+        rotvec = cross * theta / np.sin(theta)
+    q_pri = multiply(exp(rotvec[np.newaxis]), flip[np.newaxis])
+
+    a_sec, b_sec = a[1:], b[1:]
+    w_sec = np.ones(len(a_sec)) if weights is None else weights[1:]
+    c_sec = rotate(q_pri, b_sec)
+    # The angle about a_pri best aligning the secondaries' projections on its normal plane.
+    sin_term = np.cross(c_sec, a_sec) @ a_pri
+    cos_term = np.einsum("ij,ij->i", c_sec, a_sec) - (c_sec @ a_pri) * (a_sec @ a_pri)
+    pull_sin, pull_cos = float(w_sec @ sin_term), float(w_sec @ cos_term)
+    phi = np.arctan2(pull_sin, pull_cos)
+    q = multiply(exp((phi * a_pri)[np.newaxis]), q_pri)
+
+    residual = a - rotate(q, b)
+    squares = np.einsum("ij,ij->i", residual, residual)
+    if primary or len(a) > 1:  # the primary pair's residual does not count (SciPy's)
+        rssd = float(np.sqrt(w_sec @ squares[1:]))
+    else:  # one pair, aligned as well as it can be: its residual counts with its weight
+        rssd = float(np.sqrt(squares[0] * (1.0 if weights is None else weights[0])))
+    scale = float(w_sec @ (np.linalg.norm(a_sec, axis=1) * np.linalg.norm(b_sec, axis=1)))
+    well_defined = bool(len(a) > 1 and np.hypot(pull_sin, pull_cos) > WELL_DEFINED_RATIO * scale)
+    return Alignment(canonical(q)[0], rssd, well_defined, None)
