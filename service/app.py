@@ -12,7 +12,14 @@ from service import __version__
 from service.api.docs import build_openapi
 from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.api.problems import install_problem_handlers
-from service.api.routes import operations, quaternions, rotations
+from service.api.routes import (
+    interpolation,
+    operations,
+    quaternions,
+    rotations,
+    sampling,
+    statistics,
+)
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
@@ -26,7 +33,14 @@ angles are radians. Fields take one item or a list of items. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
-ROUTERS = (quaternions.router, rotations.router, operations.router)
+ROUTERS = (
+    quaternions.router,
+    rotations.router,
+    operations.router,
+    interpolation.router,
+    statistics.router,
+    sampling.router,
+)
 
 
 @asynccontextmanager

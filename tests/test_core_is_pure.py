@@ -206,10 +206,10 @@ def test_block_tridiagonal_solve_runs_about_log2_m_rounds(
 
     def counting_solve(a: quaternion.FloatArray, b: quaternion.FloatArray) -> quaternion.FloatArray:
         calls.append(len(a))
-        result: quaternion.FloatArray = real_solve(a, b)
+        result: quaternion.FloatArray = np.asarray(real_solve(a, b))
         return result
 
-    monkeypatch.setattr(interpolation.np.linalg, "solve", counting_solve)
+    monkeypatch.setattr(np.linalg, "solve", counting_solve)
     rng = np.random.default_rng(m)
     diagonal = np.eye(3) * 8 + rng.uniform(-1, 1, size=(m, 3, 3))
     lower, upper = rng.uniform(-1, 1, size=(2, m, 3, 3))

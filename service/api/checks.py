@@ -24,20 +24,26 @@ def _flagged(bad: npt.NDArray[np.bool_] | np.bool_) -> Iterator[int]:
     return iter(np.flatnonzero(bad).tolist())
 
 
-def broadcast(first: Batch, second: Batch) -> int:
-    """The length of the result of pairing two fields like NumPy: equal lengths pair up, a
-    length of 1 pairs with any. Raises a 422 pointing at both fields otherwise."""
-    n, m = len(first), len(second)
-    if n != m and 1 not in (n, m):
+def broadcast(*fields: Batch) -> int:
+    """The length of the result of pairing fields like NumPy: equal lengths pair up, a length
+    of 1 pairs with any. Raises a 422 pointing at each field whose length does not pair."""
+    lengths = [len(field) for field in fields]
+    many = [field for field in fields if len(field) != 1]
+    if len({len(field) for field in many}) > 1:
         raise ProblemError(
             INVALID,
-            "The two fields must hold the same number of items, or one of them a single item.",
+            "The fields must hold the same number of items, or some of them a single item."
+            if len(fields) > 2
+            else "The two fields must hold the same number of items, or one of them a single item.",
             [
-                first.error(f"{n} items do not pair with the {m} items of {second.name}"),
-                second.error(f"{m} items do not pair with the {n} items of {first.name}"),
+                field.error(
+                    f"{len(field)} items do not pair with the {len(other)} items of {other.name}"
+                )
+                for field in many
+                for other in [next(o for o in many if len(o) != len(field))]
             ],
         )
-    return 0 if 0 in (n, m) else max(n, m)
+    return 0 if 0 in lengths else max(lengths)
 
 
 def _nonzero(values: FloatArray, batch: Batch, what: str, detail: str) -> FloatArray:
@@ -160,3 +166,72 @@ def rotation_matrices(batch: Batch, *, orthonormalize: bool, tolerance: float) -
             int(bad.sum()),
         )
     return matrices
+
+
+def nonzero_vectors(batch: Batch) -> FloatArray:
+    """The vectors of a field, rejecting zero ones (which have no direction)."""
+    return _nonzero(batch.values, batch, "vector", "Vectors to align must be non-zero.")
+
+
+def weights(batch: Batch | None, of: Batch) -> FloatArray | None:
+    """The weights of the items of ``of``: one per item, each ≥ 0, not all 0 (None if absent)."""
+    if batch is None:
+        return None
+    if len(batch) != len(of):
+        raise ProblemError(
+            INVALID,
+            "There must be one weight per item.",
+            [batch.error(f"{len(batch)} weights for the {len(of)} items of {of.name}")],
+        )
+    values = batch.values
+    negative = values < 0
+    if negative.any():
+        raise _reject(
+            "Weights must not be negative.",
+            (
+                batch.error(f"weight {float(values[i])!r} is negative", i)
+                for i in _flagged(negative)
+            ),
+            int(negative.sum()),
+        )
+    if len(values) and not values.any():
+        raise ProblemError(
+            INVALID, "The weights must not all be zero.", [batch.error("every weight is zero")]
+        )
+    return values
+
+
+def within(batch: Batch, low: float, high: float, what: str) -> FloatArray:
+    """The numbers of a field, each within [low, high]."""
+    values = batch.values
+    outside = ~((values >= low) & (values <= high))
+    if outside.any():
+        raise _reject(
+            f"Each {what} must be within [{low!r}, {high!r}].",
+            (
+                batch.error(f"{what} {float(values[i])!r} is outside [{low!r}, {high!r}]", i)
+                for i in _flagged(outside)
+            ),
+            int(outside.sum()),
+        )
+    return values
+
+
+def increasing(batch: Batch, what: str) -> FloatArray:
+    """The numbers of a field, each greater than the one before it."""
+    values = batch.values
+    flat = np.flatnonzero(~(np.diff(values) > 0)) + 1
+    if flat.size:
+        raise _reject(
+            f"The {what}s must be strictly increasing.",
+            (
+                batch.error(
+                    f"{what} {float(values[i])!r} is not greater than the one before, "
+                    f"{float(values[i - 1])!r}",
+                    i,
+                )
+                for i in flat.tolist()
+            ),
+            int(flat.size),
+        )
+    return values

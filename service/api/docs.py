@@ -108,13 +108,14 @@ def _document_npy(operation: dict[str, Any], layout: Layout[Any]) -> None:
         }
         for name, description in layout.parameters
     ]
-    operation["responses"]["200"]["content"][NPY] = {
-        "schema": {
-            **NPY_SCHEMA,
-            "description": "The result as a float64 .npy array, when "
-            f"Accept prefers {NPY} (the default for a {NPY} request).",
+    if layout.answers_npy:
+        operation["responses"]["200"]["content"][NPY] = {
+            "schema": {
+                **NPY_SCHEMA,
+                "description": "The result as a float64 .npy array, when "
+                f"Accept prefers {NPY} (the default for a {NPY} request).",
+            }
         }
-    }
     operation["responses"]["400"]["description"] += " (or not a .npy file)"
 
 

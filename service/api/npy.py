@@ -197,6 +197,23 @@ class Query:
             return self._stand_in(name)
         return Batch(numbers.reshape(1, 4), True, name, in_query=True)
 
+    def number(self, name: str) -> Batch | None:
+        """A number parameter as a one-item Batch of shape (1,), or None when absent. A
+        malformed one is recorded as an error."""
+        value = self._get(name)
+        if value is None:
+            return None
+        number = float(value) if _NUMBER.fullmatch(value.strip()) else None
+        if number is None or not np.isfinite(number):
+            self.error(
+                name,
+                f"expected a number, got {value!r}"
+                if number is None
+                else "number is out of the float64 range",
+            )
+            number = 0.0
+        return Batch(np.array([number]), True, name, in_query=True)
+
     def missing(self, name: str, message: str) -> Batch:
         """Record that quaternion parameter ``name`` is required but absent."""
         self.error(name, message)
@@ -225,3 +242,5 @@ class Layout(Generic[ModelT]):
     description: str
     parameters: tuple[tuple[str, str], ...]
     """(name, description) of the query parameters the layout reads."""
+    answers_npy: bool = True
+    """Whether the route can also answer in .npy (not where its answer has several fields)."""

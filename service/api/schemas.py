@@ -5,13 +5,22 @@ field validates into a ``Batch``: a float64 array of shape (N, *item shape) plus
 JSON held a single item, so responses can answer in kind.
 """
 
+import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Annotated, Any, Literal
 
 import numpy as np
 import numpy.typing as npt
-from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler
-from pydantic_core import core_schema
+from pydantic import (
+    BaseModel,
+    ConfigDict,
+    Field,
+    GetCoreSchemaHandler,
+    PlainValidator,
+    WithJsonSchema,
+)
+from pydantic_core import PydanticCustomError, core_schema
 
 from service.api.problems import ErrorItem
 from service.core.quaternion import Order
@@ -207,6 +216,9 @@ class RotateRequest(RequestModel):
     points: Points
     order: OrderField = "wxyz"
     normalize: NormalizeField = False
+    inverse: Annotated[
+        bool, Field(description="Rotate by the inverse rotation R⁻¹ (q̄·(0, p)·q) instead.")
+    ] = False
 
 
 class FromAxisAngleRequest(RequestModel):
@@ -268,3 +280,189 @@ class HealthResponse(BaseModel):
 
 class ReadyResponse(BaseModel):
     status: Literal["ready"]
+
+
+# --- Working with rotations: interpolation, statistics, random rotations, point groups -------
+# (routes/interpolation.py, statistics.py, sampling.py). JSON numbers arrive as float64,
+# integers included, so integer fields take numbers with an integral value, within a range.
+
+
+_JSON_KINDS = {
+    bool: "a boolean",
+    str: "a string",
+    list: "an array",
+    dict: "an object",
+    type(None): "null",
+}
+
+
+def _whole_number(minimum: int, maximum: int | None) -> Callable[[Any], int]:
+    def whole(value: Any) -> int:
+        if isinstance(value, bool) or not isinstance(value, int | float):
+            kind = _JSON_KINDS.get(type(value), "a value")
+            raise PydanticCustomError(
+                "integer_type", "expected an integer, got {kind}", {"kind": kind}
+            )
+        if isinstance(value, float) and not math.isfinite(value):
+            raise PydanticCustomError("finite_number", "number is out of the float64 range")
+        if value != int(value):
+            raise PydanticCustomError(
+                "integer_type", "expected an integer, got {value}", {"value": value}
+            )
+        number = int(value)
+        if number < minimum or (maximum is not None and number > maximum):
+            bound = (
+                f"from {minimum} to {maximum}" if maximum is not None else f"of at least {minimum}"
+            )
+            raise PydanticCustomError(
+                "integer_range",
+                "expected an integer {bound}, got {number}",
+                {"bound": bound, "number": number},
+            )
+        return number
+
+    return whole
+
+
+def _integer_schema(minimum: int, maximum: int | None, description: str) -> WithJsonSchema:
+    bounds = {"minimum": minimum, **({} if maximum is None else {"maximum": maximum})}
+    return WithJsonSchema({"type": "integer", **bounds, "description": description})
+
+
+# Larger integers are not exact as float64 JSON numbers: a seed beyond would silently change.
+MAX_SEED = 2**53
+Count = Annotated[
+    int,
+    PlainValidator(_whole_number(0, None)),
+    _integer_schema(0, None, "How many; at most VERSOR_MAX_ITEMS (default 1 000 000)."),
+]
+Seed = Annotated[
+    int,
+    PlainValidator(_whole_number(0, MAX_SEED)),
+    _integer_schema(
+        0, MAX_SEED, "Seeds NumPy's default_rng (PCG64): the same seed, the same answer."
+    ),
+]
+Derivatives = Annotated[
+    int,
+    PlainValidator(_whole_number(0, 2)),
+    _integer_schema(0, 2, "0: rotations only; 1: and angular velocities; 2: and accelerations."),
+]
+Scalars = Annotated[
+    Batch, OneOrMany(Annotated[Number, Field(title="Number")], depth=0, item_shape=())
+]
+Times = Annotated[Batch, OneOrMany(Annotated[Number, Field(title="Time")], depth=0, item_shape=())]
+WeightsField = Annotated[
+    Scalars | None,
+    Field(description="Non-negative weights, one per item, not all zero (default: all 1)."),
+]
+
+
+class SlerpRequest(RequestModel):
+    start: Quaternions
+    end: Quaternions
+    t: Annotated[
+        Batch,
+        OneOrMany(
+            Annotated[Number, Field(title="Fraction", description="In [0, 1].")],
+            depth=0,
+            item_shape=(),
+        ),
+    ]
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class InterpolateRequest(RequestModel):
+    times: Annotated[Times, Field(description="Keyframe times, strictly increasing, at least 2.")]
+    rotations: Annotated[Quaternions, Field(description="One rotation per keyframe time.")]
+    at: Annotated[Times, Field(description="Times within [times[0], times[-1]] to evaluate at.")]
+    method: Annotated[
+        Literal["slerp", "cubic"],
+        Field(description="slerp: piecewise (SciPy's Slerp); cubic: C² (SciPy's RotationSpline)."),
+    ]
+    derivatives: Derivatives = 0
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class MeanRequest(RequestModel):
+    rotations: Quaternions
+    weights: WeightsField = None
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class AngleBetweenRequest(RequestModel):
+    a: Quaternions
+    b: Quaternions
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class AlignVectorsRequest(RequestModel):
+    a: Annotated[Points, Field(description="The vectors a_i, in the frame C rotates into.")]
+    b: Annotated[Points, Field(description="The vectors b_i, one per a_i, which C rotates.")]
+    weights: WeightsField = None
+    primary: Annotated[
+        bool,
+        Field(description="Align the first pair exactly, the others as well as that allows."),
+    ] = False
+    sensitivity: Annotated[
+        bool, Field(description="Also return SciPy's 3×3 sensitivity matrix of the answer.")
+    ] = False
+    order: OrderField = "wxyz"
+
+
+class RandomRequest(RequestModel):
+    count: Count
+    seed: Seed | None = None
+    order: OrderField = "wxyz"
+
+
+class PowerRequest(RequestModel):
+    quaternion: Quaternions
+    exponent: Scalars
+    order: OrderField = "wxyz"
+    normalize: NormalizeField = False
+
+
+class GroupRequest(RequestModel):
+    group: Annotated[
+        str,
+        Field(
+            description="I (60 rotations), O (24), T (12), Cn (n) or Dn (2n), n a positive "
+            "integer, e.g. D6.",
+            examples=["D6"],
+        ),
+    ]
+    axis: Annotated[
+        Literal["x", "y", "z"] | None,
+        Field(description="The main axis of Cn and Dn (default z); not taken for I, O, T."),
+    ] = None
+    order: OrderField = "wxyz"
+
+
+class OneQuaternionResponse(BaseModel):
+    quaternion: Quaternion
+
+
+class QuaternionListResponse(BaseModel):
+    quaternion: list[Quaternion]
+
+
+class InterpolateResponse(BaseModel):
+    quaternion: QuaternionOut
+    angular_velocity: Vector | list[Vector] | None = None
+    angular_acceleration: Vector | list[Vector] | None = None
+
+
+class AngleResponse(BaseModel):
+    angle: Angle | list[Angle]
+
+
+class AlignVectorsResponse(BaseModel):
+    quaternion: Quaternion
+    rssd: Number
+    well_defined: bool
+    sensitivity: Matrix | None = None

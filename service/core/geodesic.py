@@ -44,16 +44,17 @@ def log(q: FloatArray) -> FloatArray:
 
 def exp(rotvec: FloatArray) -> FloatArray:
     """Unit quaternions (N, 4) of rotation vectors (N, 3): (cos θ/2, sin θ/2·r/θ), θ = ‖r‖."""
-    angle = np.sqrt(np.einsum("ij,ij->i", rotvec, rotvec))
-    small = angle <= SERIES_ANGLE
-    angle2 = angle * angle
-    with np.errstate(divide="ignore", invalid="ignore"):
+    # A vector too long to square gives NaN, not a warning: callers check results are finite.
+    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
+        angle = np.sqrt(np.einsum("ij,ij->i", rotvec, rotvec))
+        small = angle <= SERIES_ANGLE
+        angle2 = angle * angle
         scale = np.where(
             small, 0.5 - angle2 / 48 + angle2 * angle2 / 3840, np.sin(angle / 2) / angle
         )
-    out = np.empty((len(rotvec), 4))
-    out[:, 0] = np.cos(angle / 2)
-    out[:, 1:] = scale[:, np.newaxis] * rotvec
+        out = np.empty((len(rotvec), 4))
+        out[:, 0] = np.cos(angle / 2)
+        out[:, 1:] = scale[:, np.newaxis] * rotvec
     return out
 
 
@@ -65,7 +66,8 @@ def power(q: FloatArray, exponent: npt.NDArray[np.float64]) -> FloatArray:
     n = 0 if 0 in (len(q), len(exponent)) else max(len(q), len(exponent))
     q = np.broadcast_to(q, (n, 4))
     p = np.broadcast_to(exponent, (n,))
-    result = exp(p[:, np.newaxis] * log(q))
+    with np.errstate(over="ignore", invalid="ignore"):
+        result = exp(p[:, np.newaxis] * log(q))
     result[p == 1] = q[p == 1]
     result[p == -1] = conjugate(q[p == -1])
     result[p == 0] = (1.0, 0.0, 0.0, 0.0)

@@ -33,10 +33,15 @@ def mean(q: FloatArray, weights: Weights | None = None) -> FloatArray:
     non-negative and not all zero (callers check). Where the largest eigenvalue is repeated
     (e.g. two rotations a half turn apart) the mean is not unique and one of them is returned.
     """
+    if weights is not None:
+        # Scaled by a power of two (exactly) so that no sum overflows; K's eigenvectors do
+        # not depend on its scale.
+        _, exponent = np.frexp(np.max(weights))
+        weights = np.ldexp(weights, -exponent)
     weighted = q if weights is None else q * weights[:, np.newaxis]
     k = weighted.T @ q
     _, vectors = np.linalg.eigh(k)
-    result: FloatArray = canonical(vectors[:, -1][np.newaxis])[0]
+    result: FloatArray = canonical(vectors[:, -1][np.newaxis])[0] + 0.0  # + 0.0: no −0
     return result
 
 
@@ -63,8 +68,14 @@ def align_vectors(
     ``well_defined`` is false where C is not unique: one pair, all vectors parallel, or no
     secondary pair with a direction off the primary axis.
     """
-    if primary or len(a) == 1:
-        return _align_primary(a, b, weights, primary=primary)
+    # Vectors so large that their products overflow give NaN (callers check), not warnings.
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        if primary or len(a) == 1:
+            return _align_primary(a, b, weights, primary=primary)
+        return _align_kabsch(a, b, weights)
+
+
+def _align_kabsch(a: FloatArray, b: FloatArray, weights: Weights | None) -> Alignment:
     if weights is None:
         matrix = a.T @ b
         squares = float(np.einsum("ij,ij->", a, a) + np.einsum("ij,ij->", b, b))
@@ -73,6 +84,8 @@ def align_vectors(
         matrix = (a * weights[:, np.newaxis]).T @ b
         squares = float(weights @ (np.einsum("ij,ij->i", a, a) + np.einsum("ij,ij->i", b, b)))
         mean_weight = float(np.mean(weights))
+    if not (np.isfinite(matrix).all() and np.isfinite(squares)):
+        return Alignment(np.full(4, np.nan), float("nan"), False, None)
     u, s, vh = np.linalg.svd(matrix)
     if np.linalg.det(u @ vh) < 0:  # a reflection: the nearest rotation flips the last axis
         s[-1] = -s[-1]
@@ -84,8 +97,7 @@ def align_vectors(
     if well_defined:
         zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0])
         kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0]
-        with np.errstate(divide="ignore", invalid="ignore", over="ignore"):
-            sensitivity = mean_weight / zeta * (kappa * np.eye(3) + matrix @ matrix.T)
+        sensitivity = mean_weight / zeta * (kappa * np.eye(3) + matrix @ matrix.T)
         if not np.isfinite(sensitivity).all():
             sensitivity = None
     return Alignment(from_matrix(c[np.newaxis])[0], rssd, well_defined, sensitivity)

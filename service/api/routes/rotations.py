@@ -69,7 +69,7 @@ def _matrices_from_npy(array: FloatArray, query: Query) -> FromMatrixRequest:
 
 
 def _rotate_from_npy(array: FloatArray, query: Query) -> RotateRequest:
-    order, normalize = query.order(), query.flag("normalize")
+    order, normalize, inverse = query.order(), query.flag("normalize"), query.flag("inverse")
     if array.shape[1] == 3:
         quaternion = query.quaternion("quaternion") or query.missing(
             "quaternion", "required with an (N, 3) array of points"
@@ -80,7 +80,7 @@ def _rotate_from_npy(array: FloatArray, query: Query) -> RotateRequest:
         quaternion, points = Batch(array[:, :4], False, ""), Batch(array[:, 4:], False, "")
     query.check()  # raises for a missing, malformed or unknown parameter
     return RotateRequest.model_construct(
-        quaternion=quaternion, points=points, order=order, normalize=normalize
+        quaternion=quaternion, points=points, order=order, normalize=normalize, inverse=inverse
     )
 
 
@@ -108,6 +108,7 @@ ROTATE_NPY = Layout(
         ("quaternion", "With an (N, 3) body: the unit quaternion rotating every point, w,x,y,z."),
         ORDER,
         NORMALIZE,
+        ("inverse", "true to rotate by the inverse rotation."),
     ),
 )
 
@@ -192,7 +193,9 @@ def from_matrix(
     **operation(
         summary="Rotate points by unit quaternions",
         description="q·(0, p)·q̄ for each pair of quaternion and point: one quaternion with "
-        "many points, many with one, or two lists of equal length pairing up." + UNIT,
+        "many points, many with one, or two lists of equal length pairing up. With "
+        '"inverse": true, by the inverse rotation: q̄·(0, p)·q (SciPy\'s apply(p, '
+        "inverse=True))." + UNIT,
         response_model=PointsResponse,
         request_example={"quaternion": [C, 0, 0, C], "points": [[1, 0, 0], [0, 2, 0]]},
         response_example={"points": [[0.0, 1.0, 0.0], [-2.0, 0.0, 0.0]]},
@@ -208,7 +211,8 @@ def rotate(
     q = unit_quaternions(
         body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
-    points = finite(rotation.rotate(q, body.points.values), "rotated point", body.points)
+    rotated = rotation.rotate(q, body.points.values, inverse=body.inverse)
+    points = finite(rotated, "rotated point", body.points)
     return reply(body.quaternion.single and body.points.single, points=points)
 
 

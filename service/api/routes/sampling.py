@@ -1,0 +1,190 @@
+"""/v1/rotations: sets of rotations: uniformly random ones, the finite rotation groups, and the
+canonical sign of a quaternion."""
+
+import re
+from typing import Annotated, Any
+
+from fastapi import APIRouter, Depends
+from starlette.responses import Response
+
+from service.api import offload
+from service.api.body import request_body
+from service.api.checks import unit_quaternions
+from service.api.dependencies import SettingsDep
+from service.api.docs import NPY_SCHEMA, operation
+from service.api.media import NPY
+from service.api.offload import offloaded
+from service.api.problems import INVALID, ErrorItem, ProblemError
+from service.api.replies import JsonOrNpyReply, JsonReply
+from service.api.routes.rotations import TO_MATRIX_NPY, UNIT, C
+from service.api.schemas import (
+    GroupRequest,
+    QuaternionListResponse,
+    QuaternionResponse,
+    RandomRequest,
+    UnitQuaternionInput,
+)
+from service.core import groups, sampling
+from service.core.quaternion import FloatArray, to_order
+from service.core.rotation import canonical as canonical_sign
+
+router = APIRouter(prefix="/v1/rotations", tags=["rotations"])
+
+
+def _answers_npy_too(documentation: dict[str, Any]) -> dict[str, Any]:
+    """Document that a JSON route answers in .npy when Accept prefers it."""
+    documentation["responses"][200]["content"][NPY] = {
+        "schema": {
+            **NPY_SCHEMA,
+            "description": f"The (N, 4) quaternions as a float64 .npy array, when Accept "
+            f"prefers {NPY}.",
+        }
+    }
+    return documentation
+
+
+@router.post(
+    "/random",
+    **_answers_npy_too(
+        operation(
+            summary="Uniformly random rotations",
+            description="count rotations drawn uniformly (Haar measure) from all rotations, "
+            "with the canonical sign. The generator is NumPy's default_rng(seed) (PCG64): "
+            "standard_normal((count, 4)) read as [x, y, z, w] rows, normalized, as SciPy's "
+            "Rotation.random(count, rng=default_rng(seed)); so a seed (an integer in "
+            "[0, 2^53]) gives the same rotations on every version, and no seed fresh ones. "
+            "count is at most VERSOR_MAX_ITEMS. Answers in .npy under Accept: "
+            "application/x-npy.",
+            response_model=QuaternionListResponse,
+            request_example={"count": 2, "seed": 42},
+            response_example={
+                "quaternion": [
+                    [
+                        0.5808325393650813,
+                        0.18817375576319426,
+                        -0.6422275881713418,
+                        0.4634306030554158,
+                    ],
+                    [
+                        0.1334159522093214,
+                        0.8230998094189101,
+                        0.5493615441488346,
+                        -0.0539331182210158,
+                    ],
+                ]
+            },
+        )
+    ),
+)
+async def random(
+    reply: JsonOrNpyReply,
+    body: Annotated[RandomRequest, Depends(request_body(RandomRequest))],
+    settings: SettingsDep,
+) -> Response:
+    if body.count > settings.max_items:
+        raise ProblemError(
+            INVALID,
+            f"At most {settings.max_items} rotations (VERSOR_MAX_ITEMS) are drawn at once.",
+            [
+                ErrorItem(
+                    pointer="/count",
+                    message=f"count {body.count} is over the limit of {settings.max_items}",
+                )
+            ],
+        )
+    q = await offload.run(
+        sampling.random, body.count, body.seed, inline=body.count <= offload.INLINE_ITEMS
+    )
+    return reply(False, quaternion=to_order(q, body.order))
+
+
+_GROUP = re.compile(r"(?P<symbol>[IOT])|(?P<family>[CD])(?P<n>[0-9]+)")
+_AXES = {"x": 0, "y": 1, "z": 2}
+
+
+def _group_problem(field: str, message: str) -> ProblemError:
+    return ProblemError(
+        INVALID,
+        "group is I, O, T, Cn or Dn (n a positive integer); axis only goes with Cn and Dn.",
+        [ErrorItem(pointer=f"/{field}", message=message)],
+    )
+
+
+def _group(body: GroupRequest, max_items: int) -> FloatArray:
+    match = _GROUP.fullmatch(body.group)
+    if match is None:
+        raise _group_problem(
+            "group", f"expected 'I', 'O', 'T', 'Cn' or 'Dn', got {body.group[:40]!r}"
+        )
+    if match["symbol"]:
+        if body.axis is not None:
+            raise _group_problem("axis", f"not taken with the group {body.group}")
+        return {"I": groups.icosahedral, "O": groups.octahedral, "T": groups.tetrahedral}[
+            match["symbol"]
+        ]()
+    n = int(match["n"])
+    size = n if match["family"] == "C" else 2 * n
+    if n < 1:
+        raise _group_problem("group", f"n must be a positive integer, got {n}")
+    if size > max_items:
+        raise _group_problem(
+            "group", f"{body.group} has {size} rotations, over the limit of {max_items}"
+        )
+    axis = _AXES[body.axis or "z"]
+    return groups.cyclic(n, axis) if match["family"] == "C" else groups.dihedral(n, axis)
+
+
+@router.post(
+    "/group",
+    **operation(
+        summary="The rotations of a point group",
+        description="The rotations of a finite rotation group (SciPy's Rotation.create_group), "
+        "canonical, each once: I (icosahedral, 60), O (octahedral, 24), T (tetrahedral, 12), "
+        "Cn (cyclic, n) or Dn (dihedral, 2n), n a positive integer. Cn is the turns by 2πk/n "
+        "about axis (x, y or z; default z), k = 0, ..., n − 1; Dn is Cn then the n half turns "
+        "about the axes normal to it at angles πk/n from the next axis (y for x, z for y, x "
+        "for z). I, O and T take no axis and are in descending order of [w, x, y, z], the "
+        "identity first.",
+        response_model=QuaternionListResponse,
+        request_example={"group": "D2"},
+        response_example={
+            "quaternion": [
+                [1.0, 0.0, 0.0, 0.0],
+                [0.0, 0.0, 0.0, 1.0],
+                [0.0, 1.0, 0.0, 0.0],
+                [0.0, 0.0, 1.0, 0.0],
+            ]
+        },
+    ),
+)
+@offloaded
+def group(
+    reply: JsonReply,
+    body: Annotated[GroupRequest, Depends(request_body(GroupRequest))],
+    settings: SettingsDep,
+) -> Response:
+    return reply(False, quaternion=to_order(_group(body, settings.max_items), body.order))
+
+
+@router.post(
+    "/canonical",
+    **operation(
+        summary="The canonical sign of a unit quaternion",
+        description="q or −q (the same rotation), whichever has w > 0, or, where w = 0, the "
+        "first non-zero of x, y, z positive: the sign from-matrix returns." + UNIT,
+        response_model=QuaternionResponse,
+        request_example={"quaternion": [[-C, 0, 0, C], [0, 0, -1, 0]]},
+        response_example={"quaternion": [[C, 0.0, 0.0, -C], [0.0, 0.0, 1.0, 0.0]]},
+    ),
+)
+@offloaded
+def canonical(
+    reply: JsonOrNpyReply,
+    body: Annotated[UnitQuaternionInput, Depends(request_body(UnitQuaternionInput, TO_MATRIX_NPY))],
+    settings: SettingsDep,
+) -> Response:
+    q = unit_quaternions(
+        body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
+    )
+    signed = canonical_sign(q) + 0.0  # no −0 components in the answer
+    return reply(body.quaternion.single, quaternion=to_order(signed, body.order))
