@@ -109,7 +109,8 @@ def _slerp(a: FloatArray, b: FloatArray, t: FloatArray) -> FloatArray:
 
 def angle_between(a: FloatArray, b: FloatArray) -> npt.NDArray[np.float64]:
     """The angle in [0, π] of the rotation a⁻¹·b taking a to b, shape (N,): 2·atan2(‖v‖, |w|)
-    of (w, v) = ā·b, exact to rounding for tiny angles (where acos would lose them) and at π.
+    of (w, v) = ā·b, exact to rounding for tiny angles (where acos would lose them; ‖v‖ is
+    computed without underflow down to subnormal angles) and at π.
     The same for a and b either way round, and for either sign of each. Broadcasts."""
     return blockwise(_angle_between, a, b)
 
@@ -122,5 +123,9 @@ def _angle_between(a: FloatArray, b: FloatArray) -> npt.NDArray[np.float64]:
     x = w1 * x2 - w2 * x1 - (y1 * z2 - z1 * y2)
     y = w1 * y2 - w2 * y1 - (z1 * x2 - x1 * z2)
     z = w1 * z2 - w2 * z1 - (x1 * y2 - y1 * x2)
-    angle: npt.NDArray[np.float64] = 2 * np.arctan2(np.sqrt(x * x + y * y + z * z), np.abs(w))
+    v_norm = np.sqrt(x * x + y * y + z * z)
+    tiny = v_norm < 1e-140  # where the squares may have underflowed: the safe norm
+    if tiny.any():
+        v_norm[tiny] = np.hypot(np.hypot(x[tiny], y[tiny]), z[tiny])
+    angle: npt.NDArray[np.float64] = 2 * np.arctan2(v_norm, np.abs(w))
     return angle

@@ -180,6 +180,11 @@ class Spline(NamedTuple):
     rotations: FloatArray
     coefficients: FloatArray
     """(4, K − 1, 3): ρ(s) = ((c0·s + c1)·s + c2)·s + c3 on each segment."""
+    converged: bool
+    """Whether the angular rates settled within SPLINE_ITERATIONS. They do not where
+    neighbouring keyframes turn far (towards a half turn) in little time compared with their
+    neighbours' spacing; RotationSpline then returns what its last iteration gave, this
+    spline says so."""
 
 
 def cubic_spline(times: Times, rotations: FloatArray) -> Spline:
@@ -187,22 +192,23 @@ def cubic_spline(times: Times, rotations: FloatArray) -> Spline:
     rotvecs = _segment_rotvecs(rotations)
     dt = np.diff(times)
     rates = rotvecs / dt[:, np.newaxis]
+    converged = True
     if len(rotations) == 2:
         rotvecs_dot = rates
     else:
-        rates, rotvecs_dot = _angular_rates(dt, rates, rotvecs)
+        rates, rotvecs_dot, converged = _angular_rates(dt, rates, rotvecs)
     step = dt[:, np.newaxis]
     coefficients = np.empty((4, len(dt), 3))
     coefficients[0] = (-2 * rotvecs + step * rates + step * rotvecs_dot) / step**3
     coefficients[1] = (3 * rotvecs - 2 * step * rates - step * rotvecs_dot) / step**2
     coefficients[2] = rates
     coefficients[3] = 0
-    return Spline(times, rotations, coefficients)
+    return Spline(times, rotations, coefficients, converged)
 
 
 def _angular_rates(
     dt: Times, rates: FloatArray, rotvecs: FloatArray
-) -> tuple[FloatArray, FloatArray]:
+) -> tuple[FloatArray, FloatArray, bool]:
     """RotationSpline's angular rates at the keyframes: those at the first and last keyframes
     are the segments' mean rates; the inner ones solve a block tridiagonal system whose right
     side depends on them slightly, so it is solved up to SPLINE_ITERATIONS times."""
@@ -219,16 +225,20 @@ def _angular_rates(
     b0 = 6 * (rotvecs[:-1] / dt[:-1, np.newaxis] ** 2 + rotvecs[1:] / dt[1:, np.newaxis] ** 2)
     b0[0] -= 2 / dt[0] * a_inv[0] @ first
     b0[-1] -= 2 / dt[-1] * a[-1] @ rates[-1]
-    for _ in range(SPLINE_ITERATIONS):  # a fixed bound, not a loop over keyframes
+    converged = False
+    # Diverging rates overflow: the result is then flagged as not converged, not warned about.
+    with np.errstate(over="ignore", invalid="ignore"):
+        for _ in range(SPLINE_ITERATIONS):  # a fixed bound, not a loop over keyframes
+            rotvecs_dot = _apply(a, rates)
+            b = b0 - _nonlinear_term(rotvecs[:-1], rotvecs_dot[:-1])
+            new = solve_block_tridiagonal(lower, diagonal, upper, b)
+            delta = np.abs(new - rates[:-1])
+            rates[:-1] = new
+            if np.all(delta < SPLINE_TOLERANCE * (1 + np.abs(new))):
+                converged = True
+                break
         rotvecs_dot = _apply(a, rates)
-        b = b0 - _nonlinear_term(rotvecs[:-1], rotvecs_dot[:-1])
-        new = solve_block_tridiagonal(lower, diagonal, upper, b)
-        delta = np.abs(new - rates[:-1])
-        rates[:-1] = new
-        if np.all(delta < SPLINE_TOLERANCE * (1 + np.abs(new))):
-            break
-    rotvecs_dot = _apply(a, rates)
-    return np.vstack([first, rates[:-1]]), rotvecs_dot
+    return np.vstack([first, rates[:-1]]), rotvecs_dot, converged
 
 
 def evaluate_spline(spline: Spline, at: Times) -> Interpolated:

@@ -49,7 +49,8 @@ class Alignment(NamedTuple):
     quaternion: FloatArray
     """(4,) the rotation C, canonical sign."""
     rssd: float
-    """sqrt(Σ wᵢ ‖aᵢ − C bᵢ‖²), without the primary pair."""
+    """sqrt(Σ wᵢ ‖aᵢ − C bᵢ‖²), without the primary pair; from the residuals themselves (SciPy
+    takes Σ wᵢ(‖aᵢ‖² + ‖bᵢ‖²) − 2 Σ σ, which loses half the digits where C fits well)."""
     well_defined: bool
     sensitivity: FloatArray | None
     """(3, 3) SciPy's sensitivity matrix, or None where it is not defined (a primary pair,
@@ -76,31 +77,26 @@ def align_vectors(
 
 
 def _align_kabsch(a: FloatArray, b: FloatArray, weights: Weights | None) -> Alignment:
-    if weights is None:
-        matrix = a.T @ b
-        squares = float(np.einsum("ij,ij->", a, a) + np.einsum("ij,ij->", b, b))
-        mean_weight = 1.0
-    else:
-        matrix = (a * weights[:, np.newaxis]).T @ b
-        squares = float(weights @ (np.einsum("ij,ij->i", a, a) + np.einsum("ij,ij->i", b, b)))
-        mean_weight = float(np.mean(weights))
-    if not (np.isfinite(matrix).all() and np.isfinite(squares)):
+    matrix = (a if weights is None else a * weights[:, np.newaxis]).T @ b
+    if not np.isfinite(matrix).all():
         return Alignment(np.full(4, np.nan), float("nan"), False, None)
     u, s, vh = np.linalg.svd(matrix)
     if np.linalg.det(u @ vh) < 0:  # a reflection: the nearest rotation flips the last axis
         s[-1] = -s[-1]
         u[:, -1] = -u[:, -1]
     c = u @ vh
-    rssd = float(np.sqrt(max(squares - 2 * float(np.sum(s)), 0.0)))
+    q = from_matrix(c[np.newaxis])
+    rssd = _rssd(a, rotate(q, b), weights)
     well_defined = bool(s[1] + s[2] > WELL_DEFINED_RATIO * s[0])
     sensitivity = None
     if well_defined:
         zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0])
         kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0]
+        mean_weight = 1.0 if weights is None else float(np.mean(weights))
         sensitivity = mean_weight / zeta * (kappa * np.eye(3) + matrix @ matrix.T)
         if not np.isfinite(sensitivity).all():
             sensitivity = None
-    return Alignment(from_matrix(c[np.newaxis])[0], rssd, well_defined, sensitivity)
+    return Alignment(q[0], rssd, well_defined, sensitivity)
 
 
 def _align_primary(
@@ -151,3 +147,9 @@ def _align_primary(
     scale = float(w_sec @ (np.linalg.norm(a_sec, axis=1) * np.linalg.norm(b_sec, axis=1)))
     well_defined = bool(len(a) > 1 and np.hypot(pull_sin, pull_cos) > WELL_DEFINED_RATIO * scale)
     return Alignment(canonical(q)[0], rssd, well_defined, None)
+
+
+def _rssd(a: FloatArray, rotated: FloatArray, weights: Weights | None) -> float:
+    residual = a - rotated
+    squares = np.einsum("ij,ij->i", residual, residual)
+    return float(np.sqrt(np.sum(squares) if weights is None else weights @ squares))
