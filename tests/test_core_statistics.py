@@ -26,8 +26,9 @@ def clustered(n: int, seed: int, spread: float = 0.3) -> FloatArray:
     centre = random_unit_quaternions(1, seed)[0]
     q = centre + spread * rng.normal(size=(n, 4))
     q /= np.linalg.norm(q, axis=1, keepdims=True)
-    signs: FloatArray = rng.choice([-1.0, 1.0], size=(n, 1))
-    return q * signs
+    signs = rng.choice([-1.0, 1.0], size=(n, 1))
+    result: FloatArray = q * signs
+    return result
 
 
 @pytest.mark.parametrize("n", [1, 2, 10, 1000])
