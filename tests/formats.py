@@ -26,8 +26,27 @@ RESULT_FIELD = {
     "/v1/rotations/rotate": "points",
     "/v1/rotations/to-matrix": "matrix",
     "/v1/rotations/from-matrix": "quaternion",
+    "/v1/rotations/canonical": "quaternion",
+    "/v1/rotations/slerp": "quaternion",
+    "/v1/rotations/angle-between": "angle",
+    "/v1/rotations/mean": "quaternion",
 }
-ITEM_SHAPE = {"a": (4,), "b": (4,), "quaternion": (4,), "points": (3,), "matrix": (3, 3)}
+ITEM_SHAPE = {
+    "a": (4,),
+    "b": (4,),
+    "quaternion": (4,),
+    "points": (3,),
+    "matrix": (3, 3),
+    "start": (4,),
+    "end": (4,),
+    "t": (),
+    "rotations": (4,),
+}
+#: Routes whose .npy requests are answered in JSON (several fields), and whose one answer
+#: is a whole array even for a list of inputs.
+JSON_ANSWER = {"/v1/rotations/align-vectors"}
+ONE_ANSWER = {"/v1/rotations/mean"}
+FLAGS = ("order", "normalize", "orthonormalize", "inverse", "primary", "sensitivity")
 
 
 def npy_bytes(array: Any, dtype: str = "<f8", fortran: bool = False) -> bytes:
@@ -51,12 +70,10 @@ def _batch(value: Any, field: str) -> FloatArray:
     return np.asarray(value, dtype=np.float64).reshape(-1, *ITEM_SHAPE[field])
 
 
-def _paired(first: FloatArray, second: FloatArray) -> tuple[FloatArray, FloatArray]:
-    n = 0 if 0 in (len(first), len(second)) else max(len(first), len(second))
-    return (
-        np.broadcast_to(first, (n, *first.shape[1:])),
-        np.broadcast_to(second, (n, *second.shape[1:])),
-    )
+def _paired(*arrays: FloatArray) -> tuple[FloatArray, ...]:
+    lengths = [len(a) for a in arrays]
+    n = 0 if 0 in lengths else max(lengths)
+    return tuple(np.broadcast_to(a, (n, *a.shape[1:])) for a in arrays)
 
 
 def _text(value: Any) -> str:
@@ -65,9 +82,7 @@ def _text(value: Any) -> str:
 
 def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, str]]:
     """The .npy body and query parameters equivalent to a JSON request body."""
-    params = {
-        k: str(v).lower() for k, v in body.items() if k in ("order", "normalize", "orthonormalize")
-    }
+    params = {k: str(v).lower() for k, v in body.items() if k in FLAGS}
     if path == "/v1/quaternions/multiply":
         if is_single(body["a"], "a") and not is_single(body["b"], "b"):
             return npy_bytes(_batch(body["b"], "b")), {**params, "a": _text(body["a"])}
@@ -81,7 +96,24 @@ def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, st
             return npy_bytes(points), {**params, "quaternion": _text(body["quaternion"])}
         q, p = _paired(_batch(body["quaternion"], "quaternion"), _batch(body["points"], "points"))
         return npy_bytes(np.concatenate([q, p], axis=1).reshape(-1, 7)), params
-    field = "quaternion" if path == "/v1/rotations/to-matrix" else "matrix"
+    if path == "/v1/rotations/slerp":
+        start, end = _batch(body["start"], "start"), _batch(body["end"], "end")
+        if is_single(body["t"], "t"):
+            start, end = _paired(start, end)
+            rows = np.concatenate([start, end], axis=1).reshape(-1, 8)
+            return npy_bytes(rows), {**params, "t": repr(float(body["t"]))}
+        start, end, t = _paired(start, end, _batch(body["t"], "t")[:, np.newaxis])
+        return npy_bytes(np.concatenate([start, end, t], axis=1).reshape(-1, 9)), params
+    if path == "/v1/rotations/angle-between":
+        a, b = _paired(_batch(body["a"], "a"), _batch(body["b"], "b"))
+        return npy_bytes(np.concatenate([a, b], axis=1).reshape(-1, 8)), params
+    if path == "/v1/rotations/align-vectors":
+        a = np.asarray(body["a"], dtype=np.float64).reshape(-1, 3)
+        b = np.asarray(body["b"], dtype=np.float64).reshape(-1, 3)
+        return npy_bytes(np.concatenate([a, b], axis=1).reshape(-1, 6)), params
+    if path == "/v1/rotations/mean":
+        return npy_bytes(_batch(body["rotations"], "rotations")), params
+    field = "matrix" if path == "/v1/rotations/from-matrix" else "quaternion"
     return npy_bytes(_batch(body[field], field)), params
 
 
@@ -100,14 +132,15 @@ def result(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> A
     """The JSON document of a successful answer to ``body`` sent in format ``fmt``."""
     response = post(client, path, body, fmt)
     assert response.status_code == 200, response.text
-    if fmt != "npy":
+    if fmt != "npy" or path in JSON_ANSWER:
         assert response.headers["content-type"] == "application/json"
         return response.json()
     assert response.headers["content-type"] == NPY
     array = read_npy(response.content)
     assert array.dtype == np.float64
     singles = [is_single(v, k) for k, v in body.items() if k in ITEM_SHAPE]
-    return {RESULT_FIELD[path]: (array[0] if all(singles) else array).tolist()}
+    one = all(singles) and path not in ONE_ANSWER
+    return {RESULT_FIELD[path]: (array[0] if one else array).tolist()}
 
 
 BatchOk = Callable[[str, dict[str, Any]], Any]

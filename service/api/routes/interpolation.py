@@ -139,7 +139,9 @@ def _keyframes(body: InterpolateRequest, tolerance: float) -> tuple[FloatArray, 
         "[times[0], times[-1]]. With `derivatives` 1 the answer also holds the angular "
         "velocity, with 2 also the angular acceleration: in the rotating (body) frame, in rad "
         "per unit of time (squared), as RotationSpline gives them (for slerp: constant per "
-        "segment, acceleration 0)." + UNIT,
+        "segment, acceleration 0). Where the cubic spline's rates do not settle (keyframes that "
+        "turn towards a half turn in little time), the answer is a 422, not an unsettled path."
+        + UNIT,
         response_model=InterpolateResponse,
         request_example={
             "times": [0, 1, 2],
@@ -168,7 +170,16 @@ def interpolate(
     if body.method == "slerp":
         result = interpolation.slerp_keyframes(times, rotations, at)
     else:
-        result = interpolation.evaluate_spline(interpolation.cubic_spline(times, rotations), at)
+        spline = interpolation.cubic_spline(times, rotations)
+        if not spline.converged:
+            raise ProblemError(
+                INVALID,
+                "The cubic spline's angular rates did not settle in "
+                f"{interpolation.SPLINE_ITERATIONS} iterations: neighbouring keyframes turn "
+                'too far for their spacing in time. Use "method": "slerp", or add keyframes.',
+                [body.rotations.error("keyframes too far apart for a cubic spline")],
+            )
+        result = interpolation.evaluate_spline(spline, at)
     fields = {"quaternion": to_order(result.quaternion, body.order)}
     if body.derivatives >= 1:
         fields["angular_velocity"] = result.angular_velocity
