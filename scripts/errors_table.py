@@ -36,6 +36,17 @@ ELSEWHERE = [
     ("an Accept the route cannot serve", 406, "detail: the media types it answers in"),
     ("a body slower than VERSOR_BODY_TIMEOUT", 408, "detail: the timeout"),
     ("over VERSOR_MAX_CONCURRENCY in flight", 503, "detail: the limit; `Retry-After: 1`"),
+    ("a random count over VERSOR_MAX_ITEMS", 422, "`/count` count 11 is over the limit of 10"),
+    (
+        "a group over VERSOR_MAX_ITEMS rotations",
+        422,
+        "`/group` D6 has 12 rotations, over the limit of 10",
+    ),
+    (
+        "a cubic spline whose rates do not settle",
+        422,
+        "`/rotations` keyframes too far apart for a cubic spline",
+    ),
 ]
 
 

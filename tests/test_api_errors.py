@@ -340,6 +340,205 @@ CATALOGUE = [
     ),
 ]
 
+# The rules of the endpoints that work with rotations (slerp ... group); appended as a block.
+SLERP = "/v1/rotations/slerp"
+INTERPOLATE = "/v1/rotations/interpolate"
+MEAN = "/v1/rotations/mean"
+ALIGN = "/v1/rotations/align-vectors"
+RANDOM = "/v1/rotations/random"
+GROUP = "/v1/rotations/group"
+POWER = "/v1/rotations/power"
+KEYFRAMES = {"times": [0, 1], "rotations": [IDENTITY, IDENTITY], "at": [0.5], "method": "cubic"}
+CATALOGUE += [
+    Bad(
+        "slerp t out of range",
+        SLERP,
+        doc({"start": IDENTITY, "end": IDENTITY, "t": [0.5, 1.5]}),
+        422,
+        [("/t/1", "t 1.5 is outside [0.0, 1.0]")],
+    ),
+    Bad(
+        "slerp fields that do not pair",
+        SLERP,
+        doc({"start": [IDENTITY] * 2, "end": [IDENTITY] * 3, "t": 0.5}),
+        422,
+        [
+            ("/start", "2 items do not pair with the 3 items of /end"),
+            ("/end", "3 items do not pair with the 2 items of /start"),
+        ],
+    ),
+    Bad(
+        "non-increasing times",
+        INTERPOLATE,
+        doc({**KEYFRAMES, "times": [0, 1, 1], "rotations": [IDENTITY] * 3}),
+        422,
+        [("/times/2", "time 1.0 is not greater than the one before, 1.0")],
+    ),
+    Bad(
+        "one keyframe",
+        INTERPOLATE,
+        doc({**KEYFRAMES, "times": [0], "rotations": [IDENTITY]}),
+        422,
+        [("/times", "1 keyframe times, at least 2 are needed")],
+    ),
+    Bad(
+        "times and rotations of different lengths",
+        INTERPOLATE,
+        doc({**KEYFRAMES, "times": [0, 1, 2]}),
+        422,
+        [("/times", "3 times for 2 rotations"), ("/rotations", "2 rotations for 3 times")],
+    ),
+    Bad(
+        "at out of range",
+        INTERPOLATE,
+        doc({**KEYFRAMES, "at": [0.5, -0.25]}),
+        422,
+        [("/at/1", "time -0.25 is outside [0.0, 1.0]")],
+    ),
+    Bad(
+        "unknown method",
+        INTERPOLATE,
+        doc({**KEYFRAMES, "method": "linear"}),
+        422,
+        [("/method", "expected 'slerp' or 'cubic', got \"linear\"")],
+    ),
+    Bad(
+        "derivatives of 3",
+        INTERPOLATE,
+        doc({**KEYFRAMES, "derivatives": 3}),
+        422,
+        [("/derivatives", "expected an integer from 0 to 2, got 3")],
+    ),
+    Bad(
+        "negative weight",
+        MEAN,
+        doc({"rotations": [IDENTITY] * 2, "weights": [1, -1]}),
+        422,
+        [("/weights/1", "weight -1.0 is negative")],
+    ),
+    Bad(
+        "all-zero weights",
+        MEAN,
+        doc({"rotations": [IDENTITY] * 2, "weights": [0, 0]}),
+        422,
+        [("/weights", "every weight is zero")],
+    ),
+    Bad(
+        "a weight per item",
+        MEAN,
+        doc({"rotations": [IDENTITY] * 2, "weights": [1]}),
+        422,
+        [("/weights", "1 weights for the 2 items of /rotations")],
+    ),
+    Bad(
+        "mean of nothing",
+        MEAN,
+        doc({"rotations": []}),
+        422,
+        [("/rotations", "at least 1 rotation is needed")],
+    ),
+    Bad(
+        "zero vector to align",
+        ALIGN,
+        doc({"a": [[1, 0, 0], [0, 1, 0]], "b": [[1, 0, 0], [0, 0, 0]]}),
+        422,
+        [("/b/1", "vector is zero")],
+    ),
+    Bad(
+        "vectors that do not pair",
+        ALIGN,
+        doc({"a": [[1, 0, 0], [0, 1, 0]], "b": [[1, 0, 0]]}),
+        422,
+        [
+            ("/a", "2 vectors do not pair with the 1 of /b"),
+            ("/b", "1 vectors do not pair with the 2 of /a"),
+        ],
+    ),
+    Bad(
+        "sensitivity with a primary pair",
+        ALIGN,
+        doc(
+            {
+                "a": [[1, 0, 0], [0, 1, 0]],
+                "b": [[1, 0, 0], [0, 1, 0]],
+                "primary": True,
+                "sensitivity": True,
+            }
+        ),
+        422,
+        [("/sensitivity", "not defined with a primary pair")],
+    ),
+    Bad(
+        "sensitivity of parallel vectors",
+        ALIGN,
+        doc({"a": [[1, 0, 0], [2, 0, 0]], "b": [[0, 1, 0], [0, 3, 0]], "sensitivity": True}),
+        422,
+        [("/sensitivity", "unbounded: the rotation is not well defined")],
+    ),
+    Bad(
+        "vectors too large to align",
+        ALIGN,
+        doc({"a": [[1e200, 0, 0], [0, 1e200, 0]], "b": [[1e200, 0, 0], [0, 1e200, 0]]}),
+        422,
+        [
+            ("/a", "products are out of the float64 range"),
+            ("/b", "products are out of the float64 range"),
+        ],
+    ),
+    Bad(
+        "negative count",
+        RANDOM,
+        doc({"count": -1}),
+        422,
+        [("/count", "expected an integer of at least 0, got -1")],
+    ),
+    Bad(
+        "fractional count",
+        RANDOM,
+        doc({"count": 2.5}),
+        422,
+        [("/count", "expected an integer, got 2.5")],
+    ),
+    Bad(
+        "seed beyond 2^53",
+        RANDOM,
+        doc({"count": 1, "seed": 2**60}),
+        422,
+        [("/seed", "expected an integer from 0 to 9007199254740992, got 1152921504606846976")],
+    ),
+    Bad(
+        "unknown group",
+        GROUP,
+        doc({"group": "X"}),
+        422,
+        [("/group", "expected 'I', 'O', 'T', 'Cn' or 'Dn', got 'X'")],
+    ),
+    Bad(
+        "group C0",
+        GROUP,
+        doc({"group": "C0"}),
+        422,
+        [("/group", "n must be a positive integer, got 0")],
+    ),
+    Bad(
+        "axis for a polyhedral group",
+        GROUP,
+        doc({"group": "I", "axis": "x"}),
+        422,
+        [("/axis", "not taken with the group I")],
+    ),
+    Bad(
+        "power out of range",
+        POWER,
+        doc({"quaternion": [[0, 1, 0, 0]], "exponent": 1e308}),
+        422,
+        [
+            ("/quaternion/0", "power is out of the float64 range"),
+            ("/exponent", "power is out of the float64 range"),
+        ],
+    ),
+]
+
 
 def send(client: httpx.Client, bad: Bad) -> Any:
     headers = dict(bad.headers)

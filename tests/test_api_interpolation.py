@@ -7,7 +7,7 @@ import pytest
 from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
 from tests.formats import BatchOk
-from tests.support import array, ok, pointers, problem, unit_quaternions
+from tests.support import array, ok, problem, unit_quaternions
 from tests.test_api_rotations import ATOL, same_rotation, scipy
 
 pytestmark = pytest.mark.contract
@@ -138,7 +138,9 @@ def test_interpolate_refuses_a_spline_whose_rates_do_not_settle(client: httpx.Cl
         "method": "cubic",
     }
     document = problem(client, INTERPOLATE, 422, json=body)
-    assert pointers(document) == ["/rotations"]
+    assert document["errors"] == [
+        {"pointer": "/rotations", "message": "keyframes too far apart for a cubic spline"}
+    ]
     assert ok(client, INTERPOLATE, {**body, "method": "slerp"})
 
 

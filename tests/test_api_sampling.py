@@ -7,7 +7,7 @@ from scipy.spatial.transform import Rotation
 
 from tests.conftest import ServerFactory
 from tests.formats import NPY, BatchOk, read_npy
-from tests.support import array, ok, pointers, problem, unit_quaternions
+from tests.support import array, ok, problem, unit_quaternions
 
 pytestmark = pytest.mark.contract
 
@@ -76,7 +76,9 @@ def test_group_limit_and_order(client_with: ServerFactory) -> None:
     limited = client_with(max_items=10)
     assert len(ok(limited, GROUP, {"group": "C10", "order": "xyzw"})["quaternion"]) == 10
     document = problem(limited, GROUP, 422, json={"group": "D6"})
-    assert pointers(document) == ["/group"]
+    assert document["errors"] == [
+        {"pointer": "/group", "message": "D6 has 12 rotations, over the limit of 10"}
+    ]
 
 
 def test_canonical_gives_the_from_matrix_sign(batch_ok: BatchOk) -> None:

@@ -49,6 +49,20 @@ def test_spec_is_openapi_3_1_with_every_endpoint_of_the_contract(served_spec: An
             "to-axis-angle",
         )
     }
+    expected |= {
+        f"/v1/rotations/{n}"
+        for n in (
+            "slerp",
+            "interpolate",
+            "power",
+            "mean",
+            "angle-between",
+            "align-vectors",
+            "random",
+            "group",
+            "canonical",
+        )
+    }
     assert set(served_spec["paths"]) == expected | {"/health", "/ready", "/metrics"}
 
 
