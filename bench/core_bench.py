@@ -28,7 +28,7 @@ import numpy.typing as npt
 from scipy.spatial.transform import Rotation
 
 from bench.servers import BenchError
-from service.core import quaternion, rotation
+from service.core import geodesic, quaternion, rotation, statistics
 
 FloatArray = npt.NDArray[np.float64]
 Thunk = Callable[[], object]
@@ -179,7 +179,89 @@ def operations(rng: np.random.Generator, n: int) -> list[Operation]:
         theirs *= np.where(theirs[:, 3:] < 0, -1.0, 1.0)  # versor returns w ≥ 0
         check_close("matrix → quaternion", xyzw(from_matrix()), theirs)
 
+    t = rng.uniform(0.0, 1.0, size=n)
+    vectors_a = rng.normal(size=(n, 3))
+    vectors_b = rotation.rotate(q, rng.normal(scale=0.01, size=(n, 3)) + vectors_a)
+
+    def slerp() -> FloatArray:
+        return geodesic.slerp(quaternion.normalize(q), quaternion.normalize(b), t)
+
+    def slerp_scipy() -> FloatArray:
+        start, end = Rotation.from_quat(qx), Rotation.from_quat(bx)
+        return as_array(
+            (start * Rotation.from_rotvec(t[:, None] * (start.inv() * end).as_rotvec())).as_quat()
+        )
+
+    def slerp_scipy_kernel() -> FloatArray:
+        start, end = raw(qx), raw(bx)
+        return as_array(
+            (start * Rotation.from_rotvec(t[:, None] * (start.inv() * end).as_rotvec())).as_quat()
+        )
+
+    def mean() -> FloatArray:
+        return statistics.mean(quaternion.normalize(q))
+
+    def mean_scipy() -> FloatArray:
+        return as_array(Rotation.from_quat(qx).mean().as_quat())
+
+    def angle_between() -> FloatArray:
+        return geodesic.angle_between(quaternion.normalize(q), quaternion.normalize(b))
+
+    def angle_between_scipy() -> FloatArray:
+        return as_array((Rotation.from_quat(qx).inv() * Rotation.from_quat(bx)).magnitude())
+
+    def align() -> FloatArray:
+        return statistics.align_vectors(vectors_a, vectors_b).quaternion
+
+    def align_scipy() -> FloatArray:
+        return as_array(Rotation.align_vectors(vectors_a, vectors_b)[0].as_quat())
+
+    def up_to_sign(ours: FloatArray, theirs: FloatArray) -> FloatArray:
+        """theirs with the sign of ours, row by row (q and −q are one rotation)."""
+        dot = np.sum(np.atleast_2d(ours) * np.atleast_2d(theirs), axis=1, keepdims=True)
+        return np.where(dot < 0, -1.0, 1.0) * np.atleast_2d(theirs)
+
+    def check_slerp() -> None:
+        ours = xyzw(slerp())
+        check_close("slerp", ours, up_to_sign(ours, slerp_scipy()))
+
+    def check_mean() -> None:
+        ours = xyzw(mean()[np.newaxis])
+        check_close("mean", ours, up_to_sign(ours, mean_scipy()))
+
+    def check_angle_between() -> None:
+        check_close("angle between", angle_between(), angle_between_scipy())
+
+    def check_align() -> None:
+        ours = xyzw(align()[np.newaxis])
+        check_close("align vectors", ours, up_to_sign(ours, align_scipy()))
+
     return [
+        Operation(
+            "slerp",
+            slerp,
+            slerp_scipy,
+            lambda: geodesic.slerp(q, b, t),
+            slerp_scipy_kernel,
+            check_slerp,
+        ),
+        Operation(
+            "mean",
+            mean,
+            mean_scipy,
+            lambda: statistics.mean(q),
+            lambda: raw(qx).mean().as_quat(),
+            check_mean,
+        ),
+        Operation(
+            "angle between",
+            angle_between,
+            angle_between_scipy,
+            lambda: geodesic.angle_between(q, b),
+            lambda: (raw(qx).inv() * raw(bx)).magnitude(),
+            check_angle_between,
+        ),
+        Operation("align vectors", align, align_scipy, align, align_scipy, check_align),
         Operation(
             "rotate 1-to-N",
             rotate1,
@@ -242,8 +324,10 @@ def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> lis
                 "versor_kernel": op.versor_kernel,
                 "scipy_kernel": op.scipy_kernel,
             }
-            if op.versor_kernel is op.versor:  # multiply: versor has no separate kernel
+            if op.versor_kernel is op.versor:  # multiply, align: no separate kernel
                 del contenders["versor_kernel"]
+            if op.scipy_kernel is op.scipy:
+                del contenders["scipy_kernel"]
             if op.name.startswith("rotate"):
                 contenders["copy"] = copy
             seconds = compare(contenders, repeats=repeats, min_sample=min_sample)
@@ -257,8 +341,8 @@ def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> lis
                 "scipy_per_s": n / seconds["scipy"],
                 "ratio": seconds["scipy"] / seconds["versor"],
                 "versor_kernel_seconds": versor_kernel,
-                "scipy_kernel_seconds": seconds["scipy_kernel"],
-                "kernel_ratio": seconds["scipy_kernel"] / versor_kernel,
+                "scipy_kernel_seconds": seconds.get("scipy_kernel", seconds["scipy"]),
+                "kernel_ratio": seconds.get("scipy_kernel", seconds["scipy"]) / versor_kernel,
             }
             if "copy" in seconds:
                 row["copy_seconds"] = seconds["copy"]

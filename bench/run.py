@@ -202,6 +202,12 @@ def core_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
             at_least("core", f"{text}, N={fmt_n(n)}", threshold, by.get((operation, n)))
             for n in config.core_ns
         )
+    # Working with rotations: at least SciPy's speed on large batches.
+    for operation in ("slerp", "mean", "angle between", "align vectors"):
+        goals.extend(
+            at_least("core", f"{operation} vs SciPy, N={fmt_n(n)}", 1.0, by.get((operation, n)))
+            for n in config.core_1_to_n_goal_ns
+        )
     return goals
 
 

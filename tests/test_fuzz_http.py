@@ -37,6 +37,22 @@ FIELDS = [
     "order",
     "normalize",
     "orthonormalize",
+    # the endpoints that work with rotations
+    "start",
+    "end",
+    "t",
+    "times",
+    "at",
+    "method",
+    "derivatives",
+    "weights",
+    "primary",
+    "sensitivity",
+    "count",
+    "seed",
+    "exponent",
+    "group",
+    "inverse",
 ]
 
 numbers = st.one_of(

@@ -220,7 +220,7 @@ def within(batch: Batch, low: float, high: float, what: str) -> FloatArray:
 def increasing(batch: Batch, what: str) -> FloatArray:
     """The numbers of a field, each greater than the one before it."""
     values = batch.values
-    flat = np.flatnonzero(~(np.diff(values) > 0)) + 1
+    flat = np.flatnonzero(~(values[1:] > values[:-1])) + 1  # no difference to overflow
     if flat.size:
         raise _reject(
             f"The {what}s must be strictly increasing.",

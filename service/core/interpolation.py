@@ -50,7 +50,14 @@ def _segment_rotvecs(rotations: FloatArray) -> FloatArray:
 def slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpolated:
     """Piecewise slerp between keyframes at the times ``at`` (each within [times[0],
     times[-1]]), as SciPy's ``Slerp``: a time equal to an inner keyframe's time ends the
-    segment before it. The angular velocity is constant per segment, the acceleration 0."""
+    segment before it. The angular velocity is constant per segment, the acceleration 0.
+    Times so far apart (or so close) that their differences overflow give non-finite values
+    rather than warnings: callers check."""
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        return _slerp_keyframes(times, rotations, at)
+
+
+def _slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpolated:
     rotvecs = _segment_rotvecs(rotations)
     dt = np.diff(times)
     index = np.searchsorted(times, at) - 1
@@ -188,7 +195,13 @@ class Spline(NamedTuple):
 
 
 def cubic_spline(times: Times, rotations: FloatArray) -> Spline:
-    """The C² rotation spline through the keyframes, as SciPy's ``RotationSpline``."""
+    """The C² rotation spline through the keyframes, as SciPy's ``RotationSpline``. Times whose
+    differences overflow give a spline that has not converged, without warnings."""
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        return _cubic_spline(times, rotations)
+
+
+def _cubic_spline(times: Times, rotations: FloatArray) -> Spline:
     rotvecs = _segment_rotvecs(rotations)
     dt = np.diff(times)
     rates = rotvecs / dt[:, np.newaxis]
@@ -242,7 +255,13 @@ def _angular_rates(
 
 
 def evaluate_spline(spline: Spline, at: Times) -> Interpolated:
-    """The spline's rotations, angular velocities and accelerations at the times ``at``."""
+    """The spline's rotations, angular velocities and accelerations at the times ``at``
+    (non-finite, without warnings, where they overflow: callers check)."""
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        return _evaluate_spline(spline, at)
+
+
+def _evaluate_spline(spline: Spline, at: Times) -> Interpolated:
     times, c = spline.times, spline.coefficients
     index = np.clip(np.searchsorted(times, at, side="right") - 1, 0, len(times) - 2)
     s = (at - times[index])[:, np.newaxis]

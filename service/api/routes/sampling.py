@@ -122,13 +122,16 @@ def _group(body: GroupRequest, max_items: int) -> FloatArray:
         return {"I": groups.icosahedral, "O": groups.octahedral, "T": groups.tetrahedral}[
             match["symbol"]
         ]()
-    n = int(match["n"])
+    digits = match["n"].lstrip("0") or "0"
+    # More digits than any limit has: not converted (int() refuses thousands of digits).
+    n = int(digits) if len(digits) <= 18 else 10**18
     size = n if match["family"] == "C" else 2 * n
     if n < 1:
         raise _group_problem("group", f"n must be a positive integer, got {n}")
     if size > max_items:
+        count = f"{size} rotations" if len(digits) <= 18 else "more rotations than can be counted"
         raise _group_problem(
-            "group", f"{body.group} has {size} rotations, over the limit of {max_items}"
+            "group", f"{body.group[:40]} has {count}, over the limit of {max_items}"
         )
     axis = _AXES[body.axis or "z"]
     return groups.cyclic(n, axis) if match["family"] == "C" else groups.dihedral(n, axis)
