@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
-from tests.formats import BatchOk
+from tests.formats import NPY, BatchOk, npy_bytes
 from tests.support import array, ok, problem, unit_quaternions
 from tests.test_api_rotations import ATOL, same_rotation, scipy
 
@@ -177,3 +177,28 @@ def test_rotate_with_inverse_matches_scipy_inverse_apply(
     }
     got = array(batch_ok(ROTATE, body)["points"]).reshape(-1, 3)
     np.testing.assert_allclose(got, scipy(q).apply(p, inverse=True), atol=ATOL)
+
+
+def test_slerp_npy_takes_t_in_the_query_or_the_ninth_column(client: httpx.Client) -> None:
+    rows = np.array([[1.0, 0, 0, 0, 0, 0, 0, 1]])
+    headers = {"content-type": NPY}
+    missing = client.post(SLERP, content=npy_bytes(rows), headers=headers)
+    assert missing.status_code == 422
+    assert missing.json()["errors"] == [
+        {"parameter": "t", "message": "required with an (N, 8) array of start and end quaternions"}
+    ]
+    bad = client.post(SLERP, content=npy_bytes(rows), params={"t": "half"}, headers=headers)
+    assert bad.json()["errors"] == [{"parameter": "t", "message": "expected a number, got 'half'"}]
+    outside = client.post(SLERP, content=npy_bytes(rows), params={"t": "2"}, headers=headers)
+    assert outside.json()["errors"] == [
+        {"parameter": "t", "message": "t 2.0 is outside [0.0, 1.0]"}
+    ]
+    nine = np.concatenate([rows, [[0.5]]], axis=1)
+    refused = client.post(SLERP, content=npy_bytes(nine), params={"t": "0.5"}, headers=headers)
+    assert refused.json()["errors"] == [
+        {"parameter": "t", "message": "not taken with an (N, 9) array, whose last column holds it"}
+    ]
+    row_out = client.post(
+        SLERP, content=npy_bytes(np.concatenate([nine, nine * [[1] * 8 + [3]]])), headers=headers
+    )
+    assert row_out.json()["errors"] == [{"pointer": "/1", "message": "t 1.5 is outside [0.0, 1.0]"}]

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 from scipy.spatial.transform import Rotation
 
-from tests.formats import BatchOk
+from tests.formats import NPY, BatchOk, npy_bytes, read_npy
 from tests.support import array, ok, unit_quaternions
 from tests.test_api_rotations import ATOL, same_rotation, scipy
 
@@ -114,3 +114,22 @@ def test_align_vectors_recovers_a_rotation_and_reports_a_one_pair_answer(
     assert one["well_defined"] is False
     parallel = ok(client, ALIGN, {"a": [[1, 2, 3], [2, 4, 6]], "b": [[1, 2, 3], [-3, -6, -9]]})
     assert parallel["well_defined"] is False
+
+
+def test_align_vectors_npy_answers_json_and_refuses_an_npy_accept(client: httpx.Client) -> None:
+    rows = np.array([[0.0, 1, 0, 1, 0, 0], [-1, 0, 0, 0, 1, 0]])
+    headers = {"content-type": NPY}
+    response = client.post(ALIGN, content=npy_bytes(rows), headers=headers)
+    assert response.status_code == 200
+    assert response.headers["content-type"] == "application/json"
+    refused = client.post(ALIGN, content=npy_bytes(rows), headers={**headers, "accept": NPY})
+    assert refused.status_code == 406
+
+
+def test_mean_npy_answers_one_quaternion_of_shape_4(client: httpx.Client) -> None:
+    q = clustered(10, seed=9)
+    response = client.post(MEAN, content=npy_bytes(q), headers={"content-type": NPY})
+    assert response.status_code == 200
+    mean = read_npy(response.content)
+    assert mean.shape == (4,)
+    same_rotation(mean[None], scipy(q).mean().as_quat(scalar_first=True)[None])
