@@ -21,7 +21,8 @@ def clustered(n: int, seed: int) -> np.ndarray:
     rng = np.random.default_rng(seed)
     q = unit_quaternions(1, seed)[0] + 0.3 * rng.normal(size=(n, 4))
     q /= np.linalg.norm(q, axis=1, keepdims=True)
-    return q * rng.choice([-1.0, 1.0], size=(n, 1))
+    signed: np.ndarray = q * rng.choice([-1.0, 1.0], size=(n, 1))
+    return signed
 
 
 @pytest.mark.parametrize("n", [1, 2, 50])
