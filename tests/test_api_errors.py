@@ -500,11 +500,11 @@ CATALOGUE += [
         [("/count", "expected an integer, got 2.5")],
     ),
     Bad(
-        "seed beyond 2^53",
+        "seed of 2^53 or more",
         RANDOM,
         doc({"count": 1, "seed": 2**60}),
         422,
-        [("/seed", "expected an integer from 0 to 9007199254740992, got 1152921504606846976")],
+        [("/seed", "expected an integer from 0 to 9007199254740991, got 1152921504606846976")],
     ),
     Bad(
         "unknown group",

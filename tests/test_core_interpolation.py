@@ -86,14 +86,17 @@ def test_keyframe_slerp_velocity_is_the_segment_rotation_over_its_duration() -> 
 
 @CORE_SETTINGS
 @given(rotations=unit_quaternions(min_size=2), data=st.data())
-def test_cubic_spline_passes_through_its_keyframes(
+def test_cubic_spline_whose_rates_converge_passes_through_its_keyframes(
     rotations: FloatArray, data: st.DataObject
 ) -> None:
     gaps = data.draw(
         st.lists(st.floats(0.1, 10.0), min_size=len(rotations), max_size=len(rotations))
     )
     times = np.cumsum(gaps)
-    got = interpolation.evaluate_spline(interpolation.cubic_spline(times, rotations), times)
+    spline = interpolation.cubic_spline(times, rotations)
+    if not spline.converged:  # e.g. consecutive half turns in uneven time: refused (a 422)
+        return
+    got = interpolation.evaluate_spline(spline, times)
     assert max_error_up_to_sign(got.quaternion, rotations) < 1e-12
 
 

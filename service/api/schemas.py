@@ -329,8 +329,9 @@ def _integer_schema(minimum: int, maximum: int | None, description: str) -> With
     return WithJsonSchema({"type": "integer", **bounds, "description": description})
 
 
-# Larger integers are not exact as float64 JSON numbers: a seed beyond would silently change.
-MAX_SEED = 2**53
+# Integers from 2^53 on are not all exact as float64 JSON numbers (2^53 + 1 reads as 2^53): a
+# seed there could silently change, so seeds stop just below.
+MAX_SEED = 2**53 - 1
 Count = Annotated[
     int,
     PlainValidator(_whole_number(0, None)),

@@ -52,7 +52,7 @@ def _answers_npy_too(documentation: dict[str, Any]) -> dict[str, Any]:
             "with the canonical sign. The generator is NumPy's default_rng(seed) (PCG64): "
             "standard_normal((count, 4)) read as [x, y, z, w] rows, normalized, as SciPy's "
             "Rotation.random(count, rng=default_rng(seed)); so a seed (an integer in "
-            "[0, 2^53]) gives the same rotations on every version, and no seed fresh ones. "
+            "[0, 2^53 − 1]) gives the same rotations on every version, and no seed fresh ones. "
             "count is at most VERSOR_MAX_ITEMS. Answers in .npy under Accept: "
             "application/x-npy.",
             response_model=QuaternionListResponse,
