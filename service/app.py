@@ -16,6 +16,7 @@ from service.api.routes import (
     interpolation,
     operations,
     quaternions,
+    representations,
     rotations,
     sampling,
     statistics,
@@ -23,6 +24,7 @@ from service.api.routes import (
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
+from service.web.pages import install_pages
 
 DESCRIPTION = """\
 Unit quaternions and 3D rotations, exact to rounding.
@@ -37,6 +39,7 @@ ROUTERS = (
     quaternions.router,
     rotations.router,
     operations.router,
+    representations.router,
     interpolation.router,
     statistics.router,
     sampling.router,
@@ -67,9 +70,16 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         openapi_tags=[
             {"name": "quaternions", "description": "The algebra of quaternions, unit or not."},
             {"name": "rotations", "description": "Unit quaternions as 3D rotations."},
+            {
+                "name": "representations",
+                "description": "Euler and Davenport angles, rotation vectors and MRPs.",
+            },
             {"name": "operations", "description": "Probes and metrics."},
         ],
         lifespan=_lifespan,
+        # Served by service.web from the service itself, not from a CDN.
+        docs_url=None,
+        redoc_url=None,
     )
     app.state.settings = settings
     app.state.ready = False
@@ -85,6 +95,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(RequestContextMiddleware, metrics=app.state.metrics)
     for router in ROUTERS:
         app.include_router(router)
+    install_pages(app)
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:

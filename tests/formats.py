@@ -30,6 +30,9 @@ RESULT_FIELD = {
     "/v1/rotations/slerp": "quaternion",
     "/v1/rotations/angle-between": "angle",
     "/v1/rotations/mean": "quaternion",
+    "/v1/rotations/from-euler": "quaternion",
+    "/v1/rotations/from-rotation-vector": "quaternion",
+    "/v1/rotations/to-rotation-vector": "rotation_vector",
 }
 ITEM_SHAPE = {
     "a": (4,),
@@ -41,12 +44,35 @@ ITEM_SHAPE = {
     "end": (4,),
     "t": (),
     "rotations": (4,),
+    "angles": (-1,),  # one angle per letter of the sequence
+    "rotation_vector": (3,),
 }
 #: Routes whose .npy requests are answered in JSON (several fields), and whose one answer
 #: is a whole array even for a list of inputs.
 JSON_ANSWER = {"/v1/rotations/align-vectors"}
 ONE_ANSWER = {"/v1/rotations/mean"}
-FLAGS = ("order", "normalize", "orthonormalize", "inverse", "primary", "sensitivity")
+# The routes of one field in the body, which the .npy body holds.
+BODY_FIELD = {
+    "/v1/rotations/to-matrix": "quaternion",
+    "/v1/rotations/from-matrix": "matrix",
+    "/v1/rotations/from-euler": "angles",
+    "/v1/rotations/to-euler": "quaternion",
+    "/v1/rotations/from-rotation-vector": "rotation_vector",
+    "/v1/rotations/to-rotation-vector": "quaternion",
+    "/v1/rotations/canonical": "quaternion",
+    "/v1/rotations/mean": "rotations",
+}
+# The small fields, which travel as query parameters.
+QUERY_FIELDS = (
+    "order",
+    "normalize",
+    "orthonormalize",
+    "sequence",
+    "degrees",
+    "inverse",
+    "primary",
+    "sensitivity",
+)
 
 
 def npy_bytes(array: Any, dtype: str = "<f8", fortran: bool = False) -> bytes:
@@ -66,8 +92,9 @@ def is_single(value: Any, field: str) -> bool:
     return value != [] and np.asarray(value).ndim == len(ITEM_SHAPE[field])
 
 
-def _batch(value: Any, field: str) -> FloatArray:
-    return np.asarray(value, dtype=np.float64).reshape(-1, *ITEM_SHAPE[field])
+def _batch(value: Any, field: str, columns: int = 0) -> FloatArray:
+    shape = [columns if n == -1 else n for n in ITEM_SHAPE[field]]
+    return np.asarray(value, dtype=np.float64).reshape(-1, *shape)
 
 
 def _paired(*arrays: FloatArray) -> tuple[FloatArray, ...]:
@@ -82,7 +109,11 @@ def _text(value: Any) -> str:
 
 def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, str]]:
     """The .npy body and query parameters equivalent to a JSON request body."""
-    params = {k: str(v).lower() for k, v in body.items() if k in FLAGS}
+    params = {
+        k: str(v).lower() if isinstance(v, bool) else str(v)
+        for k, v in body.items()
+        if k in QUERY_FIELDS
+    }
     if path == "/v1/quaternions/multiply":
         if is_single(body["a"], "a") and not is_single(body["b"], "b"):
             return npy_bytes(_batch(body["b"], "b")), {**params, "a": _text(body["a"])}
@@ -111,10 +142,8 @@ def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, st
         a = np.asarray(body["a"], dtype=np.float64).reshape(-1, 3)
         b = np.asarray(body["b"], dtype=np.float64).reshape(-1, 3)
         return npy_bytes(np.concatenate([a, b], axis=1).reshape(-1, 6)), params
-    if path == "/v1/rotations/mean":
-        return npy_bytes(_batch(body["rotations"], "rotations")), params
-    field = "matrix" if path == "/v1/rotations/from-matrix" else "quaternion"
-    return npy_bytes(_batch(body[field], field)), params
+    field = BODY_FIELD[path]
+    return npy_bytes(_batch(body[field], field, len(body.get("sequence", "")))), params
 
 
 def post(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> httpx.Response:
@@ -139,6 +168,11 @@ def result(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> A
     array = read_npy(response.content)
     assert array.dtype == np.float64
     singles = [is_single(v, k) for k, v in body.items() if k in ITEM_SHAPE]
+    if path == "/v1/rotations/to-euler":  # (N, 4): the angles, then 1.0 at gimbal lock
+        angles, locked = array[:, :3], array[:, 3] == 1.0
+        if all(singles):
+            return {"angles": angles[0].tolist(), "gimbal_lock": bool(locked[0])}
+        return {"angles": angles.tolist(), "gimbal_lock": locked.tolist()}
     one = all(singles) and path not in ONE_ANSWER
     return {RESULT_FIELD[path]: (array[0] if one else array).tolist()}
 
