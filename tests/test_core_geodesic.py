@@ -8,6 +8,7 @@ from scipy.spatial.transform import Rotation
 
 from service.core import geodesic
 from service.core.quaternion import conjugate, multiply
+from service.core.representations import from_rotation_vector, to_rotation_vector
 from tests.strategies import CORE_SETTINGS, FloatArray, finite_floats, unit_quaternions
 from tests.test_core_reference_scipy import (
     TOLERANCE,
@@ -20,13 +21,6 @@ from tests.test_core_reference_scipy import (
 
 A = random_unit_quaternions(4000, seed=31)
 B = np.random.default_rng(32).permutation(random_unit_quaternions(4000, seed=33))
-
-
-def test_log_and_exp_match_scipy_rotation_vectors_on_hard_batches() -> None:
-    rotvecs = geodesic.log(A)
-    assert max_error(rotvecs, scipy_rotation(A).as_rotvec()) < TOLERANCE
-    assert max_error_up_to_sign(geodesic.exp(rotvecs), A) < TOLERANCE
-    assert max_error(geodesic.log(-A), rotvecs) == 0
 
 
 def test_slerp_matches_scipy_on_hard_batches() -> None:
@@ -47,20 +41,22 @@ def test_slerp_is_exact_at_t_0_and_t_1_up_to_sign() -> None:
 
 def test_slerp_of_nearly_equal_rotations_has_no_0_over_0() -> None:
     for gap in (0.0, 1e-300, 1e-12, 1e-9, 1e-7):
-        end = geodesic.exp(np.array([[gap, 0.0, 0.0]]))
+        end = from_rotation_vector(np.array([[gap, 0.0, 0.0]]))
         got = geodesic.slerp(np.array([[1.0, 0.0, 0.0, 0.0]]), end, np.array([0.25, 0.5]))
         assert np.isfinite(got).all()
-        np.testing.assert_allclose(geodesic.log(got)[:, 0], [0.25 * gap, 0.5 * gap], rtol=1e-15)
+        np.testing.assert_allclose(
+            to_rotation_vector(got)[:, 0], [0.25 * gap, 0.5 * gap], rtol=1e-15
+        )
 
 
 def test_angle_between_matches_scipy_and_is_exact_when_tiny_and_at_pi() -> None:
     reference = (scipy_rotation(A).inv() * scipy_rotation(B)).magnitude()
     assert max_error(geodesic.angle_between(A, B), reference) < TOLERANCE
     identity = np.array([[1.0, 0.0, 0.0, 0.0]])
-    tiny = geodesic.exp(np.array([[1e-12, 0.0, 0.0], [0.0, 3e-200, 0.0]]))
+    tiny = from_rotation_vector(np.array([[1e-12, 0.0, 0.0], [0.0, 3e-200, 0.0]]))
     np.testing.assert_allclose(geodesic.angle_between(identity, tiny), [1e-12, 3e-200], rtol=1e-15)
     # a rotated by 1e-12 further about some axis: exact to the rounding of the product
-    b = multiply(A, geodesic.exp(np.array([[0.0, 0.0, 1e-12]])))
+    b = multiply(A, from_rotation_vector(np.array([[0.0, 0.0, 1e-12]])))
     assert np.abs(geodesic.angle_between(A, b) - 1e-12).max() < 2e-15
     half_turns = np.array([[0.0, 1.0, 0.0, 0.0], [0.0, 0.0, 0.6, 0.8]])
     assert np.array_equal(geodesic.angle_between(identity, half_turns), [np.pi, np.pi])

@@ -8,8 +8,9 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import RotationSpline, Slerp
 
-from service.core import geodesic, interpolation
+from service.core import interpolation
 from service.core.quaternion import multiply
+from service.core.representations import from_rotation_vector
 from tests.strategies import CORE_SETTINGS, FloatArray, unit_quaternions
 from tests.test_core_reference_scipy import (
     max_error,
@@ -32,7 +33,7 @@ def keyframes(k: int, seed: int, hard: bool = False) -> tuple[FloatArray, FloatA
     if hard:
         angles[1::4] = 0.0
         angles[2::4] = 10.0 ** rng.uniform(-9, -3, len(angles[2::4]))
-    steps = geodesic.exp(axes * angles[:, None])
+    steps = from_rotation_vector(axes * angles[:, None])
     rotations = np.empty((k, 4))
     rotations[0] = random_unit_quaternions(1, seed)[0]
     for i in range(1, k):  # the reference path, built step by step

@@ -1,61 +1,21 @@
-"""Geodesics of the rotation group: rotation vectors, powers, slerp and the angle between.
+"""Geodesics of the rotation group: powers, slerp and the angle between two rotations.
 
-A rotation vector r = θ·a is the rotation by θ radians about the unit axis a (its quaternion is
-(cos θ/2, sin θ/2·a)). ``log`` and ``exp`` convert between unit quaternions and rotation
-vectors as SciPy's ``as_rotvec`` and ``from_rotvec`` do, with the same series below 1e-3 rad,
-so that tiny and zero rotations need no division by a vanishing sine. All functions take unit
-(N, 4) ``[w, x, y, z]`` quaternions and broadcast their leading axis.
+The geodesic from the identity through q is exp(t·log q), log and exp being the conversions
+to and from rotation vectors (``representations``; log reads q with its canonical sign, so its
+angle is in [0, π]). All functions take unit (N, 4) ``[w, x, y, z]`` quaternions and broadcast
+their leading axis.
 """
 
 import numpy as np
 import numpy.typing as npt
 
 from service.core.quaternion import FloatArray, blockwise, components, conjugate
-from service.core.rotation import canonical
+from service.core.representations import from_rotation_vector, to_rotation_vector
 
-# Below this angle (radians) log and exp use their Taylor series (as SciPy does): the
-# truncated terms are below 1e-16 relative there.
-SERIES_ANGLE = 1e-3
 # Below this angle between two unit quaternions (in R^4, half the rotation angle between them),
 # slerp weighs them 1 - t and t rather than by sines: the sines agree with that to below 1e-16
 # relative there, and at 0 the sine ratio would be 0/0.
 SLERP_LINEAR_BELOW = 1e-8
-
-
-def log(q: FloatArray) -> FloatArray:
-    """The rotation vectors (N, 3) of unit quaternions, each of norm in [0, π].
-
-    q is taken with its canonical sign (see ``rotation.canonical``), so q and −q give the same
-    vector; a half turn gives the vector of that sign.
-    """
-    q = canonical(q)
-    v = q[:, 1:]
-    v_norm = np.sqrt(np.einsum("ij,ij->i", v, v))
-    angle = 2 * np.arctan2(v_norm, q[:, 0])
-    small = angle <= SERIES_ANGLE
-    angle2 = angle * angle
-    with np.errstate(divide="ignore", invalid="ignore"):
-        scale = np.where(
-            small, 2 + angle2 / 12 + 7 * angle2 * angle2 / 2880, angle / np.sin(angle / 2)
-        )
-    result: FloatArray = scale[:, np.newaxis] * v
-    return result
-
-
-def exp(rotvec: FloatArray) -> FloatArray:
-    """Unit quaternions (N, 4) of rotation vectors (N, 3): (cos θ/2, sin θ/2·r/θ), θ = ‖r‖."""
-    # A vector too long to square gives NaN, not a warning: callers check results are finite.
-    with np.errstate(over="ignore", divide="ignore", invalid="ignore"):
-        angle = np.sqrt(np.einsum("ij,ij->i", rotvec, rotvec))
-        small = angle <= SERIES_ANGLE
-        angle2 = angle * angle
-        scale = np.where(
-            small, 0.5 - angle2 / 48 + angle2 * angle2 / 3840, np.sin(angle / 2) / angle
-        )
-        out = np.empty((len(rotvec), 4))
-        out[:, 0] = np.cos(angle / 2)
-        out[:, 1:] = scale[:, np.newaxis] * rotvec
-    return out
 
 
 def power(q: FloatArray, exponent: npt.NDArray[np.float64]) -> FloatArray:
@@ -67,7 +27,7 @@ def power(q: FloatArray, exponent: npt.NDArray[np.float64]) -> FloatArray:
     q = np.broadcast_to(q, (n, 4))
     p = np.broadcast_to(exponent, (n,))
     with np.errstate(over="ignore", invalid="ignore"):
-        result = exp(p[:, np.newaxis] * log(q))
+        result = from_rotation_vector(p[:, np.newaxis] * to_rotation_vector(q))
     result[p == 1] = q[p == 1]
     result[p == -1] = conjugate(q[p == -1])
     result[p == 0] = (1.0, 0.0, 0.0, 0.0)

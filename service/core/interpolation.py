@@ -19,8 +19,9 @@ from typing import NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from service.core.geodesic import exp, log
 from service.core.quaternion import FloatArray, conjugate, multiply
+from service.core.representations import from_rotation_vector as exp
+from service.core.representations import to_rotation_vector as log
 
 Times = npt.NDArray[np.float64]
 

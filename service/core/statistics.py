@@ -10,8 +10,8 @@ from typing import NamedTuple
 import numpy as np
 import numpy.typing as npt
 
-from service.core.geodesic import exp
 from service.core.quaternion import FloatArray, multiply
+from service.core.representations import from_rotation_vector as exp
 from service.core.rotation import canonical, from_matrix, rotate
 
 Weights = npt.NDArray[np.float64]
