@@ -49,6 +49,17 @@ ELSEWHERE = [
     ),
     ("a Transfer-Encoding other than chunked", 501, "detail: the coding"),
     ("in flight at the VERSOR_SHUTDOWN_TIMEOUT deadline", 503, "type `shutting-down`"),
+    ("a random count over VERSOR_MAX_ITEMS", 422, "`/count` count 11 is over the limit of 10"),
+    (
+        "a group over VERSOR_MAX_ITEMS rotations",
+        422,
+        "`/group` D6 has 12 rotations, over the limit of 10",
+    ),
+    (
+        "a cubic spline whose rates do not settle",
+        422,
+        "`/rotations` keyframes too far apart for a cubic spline",
+    ),
 ]
 
 

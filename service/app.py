@@ -13,7 +13,15 @@ from service.api import offload
 from service.api.docs import build_openapi
 from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.api.problems import install_problem_handlers
-from service.api.routes import operations, quaternions, representations, rotations
+from service.api.routes import (
+    interpolation,
+    operations,
+    quaternions,
+    representations,
+    rotations,
+    sampling,
+    statistics,
+)
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
@@ -28,7 +36,15 @@ angles are radians. Fields take one item or a list of items. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
-ROUTERS = (quaternions.router, rotations.router, operations.router, representations.router)
+ROUTERS = (
+    quaternions.router,
+    rotations.router,
+    operations.router,
+    representations.router,
+    interpolation.router,
+    statistics.router,
+    sampling.router,
+)
 
 
 @asynccontextmanager

@@ -26,6 +26,10 @@ RESULT_FIELD = {
     "/v1/rotations/rotate": "points",
     "/v1/rotations/to-matrix": "matrix",
     "/v1/rotations/from-matrix": "quaternion",
+    "/v1/rotations/canonical": "quaternion",
+    "/v1/rotations/slerp": "quaternion",
+    "/v1/rotations/angle-between": "angle",
+    "/v1/rotations/mean": "quaternion",
     "/v1/rotations/from-euler": "quaternion",
     "/v1/rotations/from-rotation-vector": "quaternion",
     "/v1/rotations/to-rotation-vector": "rotation_vector",
@@ -36,9 +40,17 @@ ITEM_SHAPE = {
     "quaternion": (4,),
     "points": (3,),
     "matrix": (3, 3),
+    "start": (4,),
+    "end": (4,),
+    "t": (),
+    "rotations": (4,),
     "angles": (-1,),  # one angle per letter of the sequence
     "rotation_vector": (3,),
 }
+#: Routes whose .npy requests are answered in JSON (several fields), and whose one answer
+#: is a whole array even for a list of inputs.
+JSON_ANSWER = {"/v1/rotations/align-vectors"}
+ONE_ANSWER = {"/v1/rotations/mean"}
 # The routes of one field in the body, which the .npy body holds.
 BODY_FIELD = {
     "/v1/rotations/to-matrix": "quaternion",
@@ -47,9 +59,20 @@ BODY_FIELD = {
     "/v1/rotations/to-euler": "quaternion",
     "/v1/rotations/from-rotation-vector": "rotation_vector",
     "/v1/rotations/to-rotation-vector": "quaternion",
+    "/v1/rotations/canonical": "quaternion",
+    "/v1/rotations/mean": "rotations",
 }
 # The small fields, which travel as query parameters.
-QUERY_FIELDS = ("order", "normalize", "orthonormalize", "sequence", "degrees")
+QUERY_FIELDS = (
+    "order",
+    "normalize",
+    "orthonormalize",
+    "sequence",
+    "degrees",
+    "inverse",
+    "primary",
+    "sensitivity",
+)
 
 
 def npy_bytes(array: Any, dtype: str = "<f8", fortran: bool = False) -> bytes:
@@ -74,12 +97,10 @@ def _batch(value: Any, field: str, columns: int = 0) -> FloatArray:
     return np.asarray(value, dtype=np.float64).reshape(-1, *shape)
 
 
-def _paired(first: FloatArray, second: FloatArray) -> tuple[FloatArray, FloatArray]:
-    n = 0 if 0 in (len(first), len(second)) else max(len(first), len(second))
-    return (
-        np.broadcast_to(first, (n, *first.shape[1:])),
-        np.broadcast_to(second, (n, *second.shape[1:])),
-    )
+def _paired(*arrays: FloatArray) -> tuple[FloatArray, ...]:
+    lengths = [len(a) for a in arrays]
+    n = 0 if 0 in lengths else max(lengths)
+    return tuple(np.broadcast_to(a, (n, *a.shape[1:])) for a in arrays)
 
 
 def _text(value: Any) -> str:
@@ -106,6 +127,21 @@ def as_npy_request(path: str, body: dict[str, Any]) -> tuple[bytes, dict[str, st
             return npy_bytes(points), {**params, "quaternion": _text(body["quaternion"])}
         q, p = _paired(_batch(body["quaternion"], "quaternion"), _batch(body["points"], "points"))
         return npy_bytes(np.concatenate([q, p], axis=1).reshape(-1, 7)), params
+    if path == "/v1/rotations/slerp":
+        start, end = _batch(body["start"], "start"), _batch(body["end"], "end")
+        if is_single(body["t"], "t"):
+            start, end = _paired(start, end)
+            rows = np.concatenate([start, end], axis=1).reshape(-1, 8)
+            return npy_bytes(rows), {**params, "t": repr(float(body["t"]))}
+        start, end, t = _paired(start, end, _batch(body["t"], "t")[:, np.newaxis])
+        return npy_bytes(np.concatenate([start, end, t], axis=1).reshape(-1, 9)), params
+    if path == "/v1/rotations/angle-between":
+        a, b = _paired(_batch(body["a"], "a"), _batch(body["b"], "b"))
+        return npy_bytes(np.concatenate([a, b], axis=1).reshape(-1, 8)), params
+    if path == "/v1/rotations/align-vectors":
+        a = np.asarray(body["a"], dtype=np.float64).reshape(-1, 3)
+        b = np.asarray(body["b"], dtype=np.float64).reshape(-1, 3)
+        return npy_bytes(np.concatenate([a, b], axis=1).reshape(-1, 6)), params
     field = BODY_FIELD[path]
     return npy_bytes(_batch(body[field], field, len(body.get("sequence", "")))), params
 
@@ -125,7 +161,7 @@ def result(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> A
     """The JSON document of a successful answer to ``body`` sent in format ``fmt``."""
     response = post(client, path, body, fmt)
     assert response.status_code == 200, response.text
-    if fmt != "npy":
+    if fmt != "npy" or path in JSON_ANSWER:
         assert response.headers["content-type"] == "application/json"
         return response.json()
     assert response.headers["content-type"] == NPY
@@ -137,7 +173,8 @@ def result(client: httpx.Client, path: str, body: dict[str, Any], fmt: str) -> A
         if all(singles):
             return {"angles": angles[0].tolist(), "gimbal_lock": bool(locked[0])}
         return {"angles": angles.tolist(), "gimbal_lock": locked.tolist()}
-    return {RESULT_FIELD[path]: (array[0] if all(singles) else array).tolist()}
+    one = all(singles) and path not in ONE_ANSWER
+    return {RESULT_FIELD[path]: (array[0] if one else array).tolist()}
 
 
 BatchOk = Callable[[str, dict[str, Any]], Any]

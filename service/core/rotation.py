@@ -15,6 +15,7 @@ from service.core.quaternion import (
     _scaled,
     blockwise,
     components,
+    conjugate,
     items,
     norm,
     normalize,
@@ -98,8 +99,9 @@ def _from_matrix(m: FloatArray) -> FloatArray:
     return items(np.stack([w * scale, x * scale, y * scale, z * scale]))
 
 
-def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
-    """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis.
+def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> FloatArray:
+    """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis;
+    with ``inverse``, by R⁻¹ (q̄·(0, p)·q, SciPy's ``apply(..., inverse=True)``).
 
     One quaternion and many points goes through its matrix (one product for all points);
     pairs use p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded. Either is
@@ -107,6 +109,8 @@ def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
     whose intermediate overflows while its result is in range is redone with its point
     scaled by a power of two. A result beyond the float64 range is ``inf``.
     """
+    if inverse:
+        q = conjugate(q)
     if len(q) == 1:
         matrix = to_matrix(q)[0]
         return _redo_overflowed(
