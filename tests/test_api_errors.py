@@ -431,9 +431,9 @@ CATALOGUE = [
     Bad(
         "an item of too many numbers",
         TO_MATRIX,
-        b'{"quaternion": [[' + b"0, " * 4_000_002 + b"0]]}",
+        b'{"quaternion": [[' + b"0, " * 4_001_024 + b"0]]}",
         413,
-        [("", "4000003 values, limit 4000002")],
+        [("", "4001025 values, limit 4001024")],
     ),
     Bad(
         ".npy: forged header length",

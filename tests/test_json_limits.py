@@ -16,6 +16,7 @@ from service.api.schemas import (
     ComposeRequest,
     FromEulerRequest,
     FromMatrixRequest,
+    MeanRequest,
     QuaternionInput,
     QuaternionPair,
 )
@@ -44,19 +45,19 @@ def test_compose_respects_the_item_limit_on_both_paths(
         headers={"content-type": "application/json"},
     )
     assert ok.status_code == 200, ok.text
-    # Eleven rotations are refused: by their numbers before parsing,
-    problem(limited, compose, 413, content=doc({"rotations": [IDENTITY] * 11}) + padding)
-    # and, with few enough numbers to pass that, by their count.
-    document = problem(
-        limited, compose, 413, content=doc({"rotations": [[1, 0, 0]] * 11}) + padding
-    )
+    # Eleven rotations are refused by their count (their 44 numbers pass the number limit),
+    document = problem(limited, compose, 413, content=doc({"rotations": [IDENTITY] * 11}) + padding)
     assert document["errors"] == [{"pointer": "/rotations", "message": "11 items, limit 10"}]
+    # and rotations holding more numbers than 10 rotations may, before parsing.
+    many_numbers = doc({"rotations": [[0] * 2000] * 3}) + padding
+    document = problem(limited, compose, 413, content=many_numbers)
+    assert document["errors"] == [{"pointer": "", "message": "6000 values, limit 1064"}]
 
 
 def test_an_item_of_8_000_000_numbers_is_refused_before_parsing(client: httpx.Client) -> None:
     body = b'{"quaternion": [[' + b"0, " * 7_999_999 + b"0]]}"
     document = problem(client, "/v1/rotations/to-matrix", 413, content=body)
-    assert document["errors"] == [{"pointer": "", "message": "8000000 values, limit 4000002"}]
+    assert document["errors"] == [{"pointer": "", "message": "8000000 values, limit 4001024"}]
 
 
 def test_numbers_over_the_limit_in_one_item_are_a_413_naming_the_field(
@@ -70,9 +71,12 @@ def test_numbers_over_the_limit_in_one_item_are_a_413_naming_the_field(
 
 
 def test_number_limit_counts_each_field_of_the_model() -> None:
-    assert json_body.number_limit(QuaternionPair, 10) == 10 * 8 + 1  # a, b and order
-    assert json_body.number_limit(ComposeRequest, 10) == 10 * 4 + 2
-    assert json_body.number_limit(FromMatrixRequest, 10) == 10 * 9 + 2
+    small = json_body.SMALL_FIELD_VALUES
+    assert json_body.number_limit(QuaternionPair, 10) == 10 * 8 + small  # a and b
+    assert json_body.number_limit(ComposeRequest, 10) == 10 * 4 + small
+    assert json_body.number_limit(FromMatrixRequest, 10) == 10 * 9 + small
+    # an optional batch field (weights) counts as one too
+    assert json_body.number_limit(MeanRequest, 10) == 10 * (4 + 1) + small
 
 
 def test_100000_bad_items_are_counted_and_the_first_50_listed(client: httpx.Client) -> None:
@@ -175,5 +179,21 @@ def test_euler_angles_of_the_requests_own_length_are_neither_capped_nor_refused(
 
 
 def test_number_limit_counts_the_longest_item_of_a_variable_length_field() -> None:
-    # 10 items of up to 3 angles, and one value for each of the 3 other fields
-    assert json_body.number_limit(FromEulerRequest, 10) == 10 * 3 + 3
+    # 10 items of up to 3 angles
+    assert json_body.number_limit(FromEulerRequest, 10) == 10 * 3 + json_body.SMALL_FIELD_VALUES
+
+
+@pytest.mark.parametrize(
+    ("path", "body", "pointer"),
+    [
+        ("/v1/rotations/random", {"count": 2, "seed": [None, None]}, "/seed"),
+        ("/v1/rotations/group", {"group": "D2", "order": [None, None]}, "/order"),
+    ],
+)
+def test_a_small_body_with_an_array_in_a_small_field_is_a_422_not_a_413(
+    client: httpx.Client, path: str, body: Any, pointer: str
+) -> None:
+    # Found by schemathesis: fields without items once allowed one value each, so a
+    # two-element array there read as a body over the number limit.
+    document = problem(client, path, 422, json=body)
+    assert pointer in [error["pointer"] for error in document["errors"]]

@@ -236,15 +236,20 @@ def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> Mode
     return validate(model, document)
 
 
+# Values allowed beyond the item fields' own: the small fields (names, flags, Davenport axes)
+# hold a few, and a body this small costs nothing to parse, so its errors are the precise 422s
+# of validation rather than a 413.
+SMALL_FIELD_VALUES = 1024
+
+
 def number_limit(model: type[BaseModel], max_items: int) -> int:
     """The most values a body of ``model`` may hold: ``max_items`` items of every field
-    that holds items (its numbers per item each), and one value for each other field."""
-    fields = item_fields(model)
+    that holds items (its numbers per item each), and SMALL_FIELD_VALUES more."""
     numbers = sum(
         spec.numbers_per_item if spec is not None else math.prod(shape)
-        for shape, spec in fields.values()
+        for shape, spec in item_fields(model).values()
     )
-    return max_items * numbers + len(model.model_fields) - len(fields)
+    return max_items * numbers + SMALL_FIELD_VALUES
 
 
 def check_number_limit(model: type[BaseModel], body: bytes | bytearray, max_items: int) -> None:

@@ -9,7 +9,7 @@ import math
 from collections.abc import Callable
 from dataclasses import dataclass
 from itertools import pairwise
-from typing import Annotated, Any, Literal
+from typing import Annotated, Any, Literal, get_args
 
 import numpy as np
 import numpy.typing as npt
@@ -180,7 +180,11 @@ def item_fields(model: type[BaseModel]) -> dict[str, tuple[tuple[int, ...], OneO
     one-or-many spec where the field may also hold one item rather than a list."""
     fields: dict[str, tuple[tuple[int, ...], OneOrMany | None]] = {}
     for name, info in model.model_fields.items():
-        for spec in info.metadata:
+        # An optional field (``Batch | None``) carries its spec inside the union.
+        inside = [
+            meta for arg in get_args(info.annotation) for meta in getattr(arg, "__metadata__", ())
+        ]
+        for spec in [*info.metadata, *inside]:
             if isinstance(spec, OneOrMany):
                 fields[name] = (spec.item_shape, spec)
             elif isinstance(spec, ListOf):
