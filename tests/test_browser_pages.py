@@ -10,12 +10,14 @@ the messages shown). The forms for endpoints the server does not list in /openap
 disabled, and are exercised when it does. Screenshots go to build/browser/.
 """
 
+import itertools
 import json
 import math
 import os
 import re
 import shutil
 import subprocess
+import time
 from collections.abc import Callable, Iterator
 from typing import Any
 
@@ -41,7 +43,9 @@ from scripts.browser import (
     wait_for,
 )
 from scripts.processes import PROJECT_DIR
-from tests.conftest import BASE_URL_VARIABLE
+from service.app import create_app
+from service.settings import Settings
+from tests.conftest import BASE_URL_VARIABLE, serve
 from tests.support import ok
 
 pytestmark = pytest.mark.browser
@@ -80,8 +84,13 @@ class Page:
     def settle(self) -> None:
         wait_for(lambda: self.script("return document.body.dataset.pending") == "0", what="answers")
 
-    def offers(self, name: str) -> bool:
-        return all(path in self.spec["paths"] for path in OPTIONAL_PATHS[name])
+    def require(self, name: str) -> None:
+        """The form's endpoints must be listed: this project's server has them all. A server
+        elsewhere (VERSOR_TEST_BASE_URL) may be older, and its missing forms are skipped."""
+        missing = [path for path in OPTIONAL_PATHS[name] if path not in self.spec["paths"]]
+        if missing and os.environ.get(BASE_URL_VARIABLE):
+            pytest.skip(f"the server at {self.base_url} does not offer {', '.join(missing)}")
+        assert missing == [], f"the spec does not list {missing}"
 
     def inputs(self, form: str, key: str) -> list[WebElement]:
         found = self.driver.find_elements(By.CSS_SELECTOR, f"#{form} [data-key='{key}'] input")
@@ -288,16 +297,42 @@ def test_3d_view_draws_and_changes_with_the_rotation_and_the_camera(page: Page) 
     assert keyed != dragged
 
 
-def test_forms_follow_what_the_server_offers(page: Page) -> None:
+def test_forms_are_enabled_for_the_paths_the_server_lists(page: Page) -> None:
     page.open()
-    for name, paths in OPTIONAL_PATHS.items():
+    for name in OPTIONAL_PATHS:
+        page.require(name)
         form = page.driver.find_element(By.ID, name if name == "slerp" else f"form-{name}")
-        disabled = form.get_attribute("disabled") is not None
-        assert disabled is not page.offers(name), name
-        if disabled:
-            missing = (form.get_attribute("data-missing") or "").split()
-            assert missing == [p for p in paths if p not in page.spec["paths"]]
-            assert f"does not offer POST {missing[0]}" in form.text
+        assert form.get_attribute("disabled") is None, name
+        assert "does not offer" not in form.text, name
+
+
+def test_forms_are_disabled_where_the_server_does_not_list_their_paths(
+    driver: Chrome, browser_paths: tuple[str, str]
+) -> None:
+    app = create_app(Settings())
+    spec = app.openapi()
+    listed = {path for paths in OPTIONAL_PATHS.values() for path in paths}
+    # What an older server's /openapi.json says: the same, without these paths.
+    app.openapi_schema = {
+        **spec,
+        "paths": {path: item for path, item in spec["paths"].items() if path not in listed},
+    }
+    with serve(app) as url, httpx.Client(base_url=url, timeout=30) as api:
+        emulate_width(driver, *DESKTOP)
+        driver.get_log("browser")  # type: ignore[no-untyped-call]  # what earlier tests left
+        requested_urls(driver)
+        older = Page(driver, url, api)
+        older.open()
+        for name, paths in OPTIONAL_PATHS.items():
+            form = driver.find_element(By.ID, name if name == "slerp" else f"form-{name}")
+            assert form.get_attribute("disabled") is not None, name
+            assert (form.get_attribute("data-missing") or "").split() == list(paths)
+            assert f"does not offer POST {paths[0]}" in form.text
+        # The rest of the page still works.
+        older.type("form-quaternion", "quaternion", [C, 0, 0, C])
+        matrix = ok(api, "/v1/rotations/to-matrix", {"quaternion": [C, 0, 0, C]})["matrix"]
+        assert older.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+        older.check_clean()
 
 
 def test_controls_have_names_for_screen_readers(page: Page) -> None:
@@ -324,89 +359,197 @@ def test_desktop_screenshot(page: Page) -> None:
     (SHOTS / "playground-desktop.png").write_bytes(page.driver.get_screenshot_as_png())
 
 
-def test_euler_form_gives_the_api_answers_and_flags_gimbal_lock(page: Page) -> None:
+def test_euler_sequence_picker_offers_exactly_the_24_sequences_the_api_accepts(
+    page: Page,
+) -> None:
     page.open()
-    if not page.offers("euler"):
-        pytest.skip("this server does not offer from-euler and to-euler yet: re-run after merging")
-    Select(page.driver.find_element(By.ID, "euler-sequence")).select_by_value("xyz")
+    page.require("euler")
+    picker = Select(page.driver.find_element(By.ID, "euler-sequence"))
+    offered = [o.get_attribute("value") for o in picker.options]
+    candidates = ["".join(letters) for letters in itertools.product("xyz", repeat=3)]
+    candidates += [c.upper() for c in candidates]
+    accepted = [
+        c
+        for c in candidates
+        if page.api.post(
+            "/v1/rotations/to-euler", json={"quaternion": [1, 0, 0, 0], "sequence": c}
+        ).status_code
+        == 200
+    ]
+    assert len(offered) == 24
+    assert sorted(offered) == sorted(accepted)
+    assert {o for o in offered if o and o.islower()} == {c.lower() for c in offered if c}
+    groups = page.driver.find_elements(By.CSS_SELECTOR, "#euler-sequence optgroup")
+    assert [g.get_attribute("label") for g in groups] == [
+        "Extrinsic: about the fixed axes",
+        "Intrinsic: about the body's axes",
+    ]
+    assert picker.first_selected_option.get_attribute("value") == "ZYX"
+    labels = page.driver.find_elements(By.CSS_SELECTOR, "#form-euler .cell label")
+    assert [label.text for label in labels] == ["about Z′ (°)", "about Y′ (°)", "about X′ (°)"]
+
+
+@pytest.mark.parametrize("sequence", ["xyz", "ZYX", "zxz", "YXY"])
+def test_euler_form_shows_the_api_answers_in_degrees_and_radians(page: Page, sequence: str) -> None:
+    page.open()
+    page.require("euler")
+    Select(page.driver.find_element(By.ID, "euler-sequence")).select_by_value(sequence)
     page.settle()
-    degrees = page.driver.find_element(By.ID, "euler-degrees").is_selected()
+    degrees = page.driver.find_element(By.ID, "euler-degrees")
+    assert degrees.is_selected()
     page.type("form-euler", "angles", [30, 20, 10])
-    body = {"sequence": "xyz", "angles": [30, 20, 10], "degrees": degrees}
+    body = {"sequence": sequence, "angles": [30, 20, 10], "degrees": True}
     q = ok(page.api, "/v1/rotations/from-euler", body)["quaternion"]
     assert page.numbers("form-quaternion", "quaternion") == q
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    for in_degrees in (True, False):
+        back = ok(
+            page.api,
+            "/v1/rotations/to-euler",
+            {"quaternion": [0.5, 0.5, 0.5, 0.5], "sequence": sequence, "degrees": in_degrees},
+        )
+        assert back["gimbal_lock"] is False
+        assert page.numbers("form-euler", "angles") == back["angles"]
+        assert not page.driver.find_element(By.ID, "euler-flag").is_displayed()
+        if in_degrees:
+            degrees.click()  # to radians: the page asks the API again
+            page.settle()
+    unit = page.driver.find_element(By.CSS_SELECTOR, "#form-euler .cell label").text
+    assert unit.endswith("(rad)")
+
+
+@pytest.mark.parametrize(
+    ("sequence", "angles"),
+    [("ZYX", [0.3, math.pi / 2, 0.2]), ("xyz", [0.3, -math.pi / 2, 0.2]), ("zxz", [0.3, 0.0, 0.2])],
+)
+def test_euler_form_flags_gimbal_lock_when_the_api_says_so(
+    page: Page, sequence: str, angles: list[float]
+) -> None:
+    page.open()
+    page.require("euler")
+    Select(page.driver.find_element(By.ID, "euler-sequence")).select_by_value(sequence)
+    page.driver.find_element(By.ID, "euler-degrees").click()  # radians
+    page.settle()
+    q = ok(page.api, "/v1/rotations/from-euler", {"sequence": sequence, "angles": angles})[
+        "quaternion"
+    ]
     page.type("form-quaternion", "quaternion", q)
-    back = ok(
-        page.api, "/v1/rotations/to-euler", {"quaternion": q, "sequence": "xyz", "degrees": degrees}
-    )
-    assert page.numbers("form-euler", "angles") == back["angles"]
-    note = page.driver.find_element(By.CSS_SELECTOR, "#form-euler .note")
-    assert not note.is_displayed()
-    middle = 90 if degrees else math.pi / 2
-    page.type("form-euler", "angles", [10, middle, 20])
-    lock = ok(
-        page.api,
-        "/v1/rotations/to-euler",
-        {
-            "quaternion": ok(
-                page.api, "/v1/rotations/from-euler", {**body, "angles": [10, middle, 20]}
-            )["quaternion"],
-            "sequence": "xyz",
-            "degrees": degrees,
-        },
-    )
+    lock = ok(page.api, "/v1/rotations/to-euler", {"quaternion": q, "sequence": sequence})
     assert lock["gimbal_lock"] is True
-    assert "Gimbal lock" in note.text
+    assert page.numbers("form-euler", "angles") == lock["angles"]
+    assert lock["angles"][2] == 0  # the API's choice, which the note states
+    flag = page.driver.find_element(By.ID, "euler-flag")
+    assert flag.is_displayed()
+    assert flag.text == "Gimbal lock"
+    card = page.driver.find_element(By.ID, "form-euler")
+    assert "flagged" in (card.get_attribute("class") or "")
+    note = page.driver.find_element(By.CSS_SELECTOR, "#form-euler .note")
+    assert note.is_displayed()
+    assert note.text.startswith("Gimbal lock:")
+    # Typed as Euler angles, the note also gives the angles the API reads back.
+    page.type("form-euler", "angles", angles)
+    assert flag.is_displayed()
+    assert json.loads(note.text[note.text.rindex("[") : -1]) == lock["angles"]
+    # Away from the lock, the flag goes.
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    assert not flag.is_displayed()
+    assert not note.is_displayed()
 
 
 def test_rotation_vector_form_gives_the_api_answers(page: Page) -> None:
     page.open()
-    if not page.offers("rotation-vector"):
-        pytest.skip(
-            "this server does not offer the rotation-vector endpoints yet: re-run after merging"
-        )
-    degrees = page.driver.find_element(By.ID, "rotation-vector-degrees").is_selected()
-    vector = [0, 0, 90] if degrees else [0, 0, math.pi / 2]
+    page.require("rotation-vector")
+    degrees = page.driver.find_element(By.ID, "rotation-vector-degrees")
+    assert not degrees.is_selected()
+    vector = [0.1, -0.2, math.pi / 2]
     page.type("form-rotation-vector", "rotation_vector", vector)
-    body = {"rotation_vector": vector, "degrees": degrees}
-    q = ok(page.api, "/v1/rotations/from-rotation-vector", body)["quaternion"]
+    q = ok(page.api, "/v1/rotations/from-rotation-vector", {"rotation_vector": vector})[
+        "quaternion"
+    ]
     assert page.numbers("form-quaternion", "quaternion") == q
     page.type("form-quaternion", "quaternion", [C, C, 0, 0])
-    back = ok(
+    for in_degrees in (False, True):
+        back = ok(
+            page.api,
+            "/v1/rotations/to-rotation-vector",
+            {"quaternion": [C, C, 0, 0], "degrees": in_degrees},
+        )
+        assert page.numbers("form-rotation-vector", "rotation_vector") == back["rotation_vector"]
+        if not in_degrees:
+            degrees.click()
+            page.settle()
+    page.type("form-rotation-vector", "rotation_vector", [0, 90, 0])
+    q = ok(
         page.api,
-        "/v1/rotations/to-rotation-vector",
-        {"quaternion": [C, C, 0, 0], "degrees": degrees},
-    )
-    assert page.numbers("form-rotation-vector", "rotation_vector") == back["rotation_vector"]
+        "/v1/rotations/from-rotation-vector",
+        {"rotation_vector": [0, 90, 0], "degrees": True},
+    )["quaternion"]
+    assert page.numbers("form-quaternion", "quaternion") == q
 
 
-def test_slerp_slider_shows_the_api_answer_and_moves_the_view(page: Page) -> None:
+def slerp_shown(page: Page) -> Any:
+    output = page.driver.find_element(By.CSS_SELECTOR, "#slerp output[id^='slerp-0']")
+    return json.loads(output.get_attribute("data-value") or "null")
+
+
+def test_slerp_slider_goes_from_q1_to_q2_as_the_api_answers_and_moves_the_view(
+    page: Page,
+) -> None:
     page.open()
-    if not page.offers("slerp"):
-        pytest.skip("this server does not offer /v1/rotations/slerp yet: re-run after merging")
-    q1, q2 = [1, 0, 0, 0], [0, 0, 0, 1]
+    page.require("slerp")
+    q1, q2 = [C, C, 0, 0], [0.5, 0.5, 0.5, 0.5]
     page.type("pair-inputs", "q1", q1)
     page.type("pair-inputs", "q2", q2)
     slider = page.driver.find_element(By.ID, "slerp-t")
+
+    def api(t: float) -> Any:
+        return ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": t})["quaternion"]
+
     slider.send_keys(Keys.HOME)
     page.settle()
+    assert slider.get_attribute("value") == "0"
+    assert slerp_shown(page) == api(0) == q1
+    assert page.numbers("form-quaternion", "quaternion") != q1  # the view, not the forms
     _, start = page.canvas_pixels()
     for _ in range(25):
         slider.send_keys(Keys.ARROW_RIGHT)
     page.settle()
     t = float(slider.get_attribute("value") or "nan")
     assert t == pytest.approx(0.25)
-    shown = json.loads(
-        page.driver.find_element(By.CSS_SELECTOR, "#slerp output[id^='slerp-0']").get_attribute(
-            "data-value"
-        )
-        or "null"
-    )
-    assert (
-        shown == ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": t})["quaternion"]
-    )
+    assert slerp_shown(page) == api(t)
     _, moved = page.canvas_pixels()
     assert moved != start
+    slider.send_keys(Keys.END)
+    page.settle()
+    assert slider.get_attribute("value") == "1"
+    assert slerp_shown(page) == api(1) == q2
+    assert page.driver.find_element(By.ID, "slerp-t-value").text == "1.00"
+    assert "slerp(q1, q2, 1.00)" in page.driver.find_element(By.ID, "view-caption").text
+
+
+def test_slerp_play_animates_from_q1_to_q2(page: Page) -> None:
+    page.open()
+    page.require("slerp")
+    q1, q2 = [1, 0, 0, 0], [C, 0, 0, C]
+    page.type("pair-inputs", "q1", q1)
+    page.type("pair-inputs", "q2", q2)
+    play = page.driver.find_element(By.ID, "slerp-play")
+    play.click()
+    seen = set()
+    deadline = time.monotonic() + 30
+    while page.script("return document.body.dataset.pending") != "0":
+        seen.add(page.driver.find_element(By.ID, "slerp-t-value").text)
+        assert time.monotonic() < deadline, "Play did not finish"
+        time.sleep(0.05)
+    assert len(seen) >= 3  # it moved through the values on the way, not in one jump
+    assert play.text == "Play"
+    assert play.get_attribute("aria-pressed") == "false"
+    assert page.driver.find_element(By.ID, "slerp-t").get_attribute("value") == "1"
+    shown = slerp_shown(page)
+    assert (
+        shown == ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": 1})["quaternion"]
+    )
+    assert shown == q2
 
 
 def found_in(element: WebElement, selector: str) -> Callable[[], list[WebElement]]:

@@ -14,8 +14,19 @@
 (function () {
   // ---- The table ------------------------------------------------------------------------
 
-  const EULER_SEQUENCES = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
+  // The 24 conventions of to-euler: 3 axes, no axis twice in a row (6 Tait-Bryan and 6 proper
+  // Euler orders), lower-case extrinsic (about the fixed axes) or upper-case intrinsic (about
+  // the moving body's axes), as the API spells them.
+  const EULER_ORDERS = ["xyz", "xzy", "yxz", "yzx", "zxy", "zyx",
     "xyx", "xzx", "yxy", "yzy", "zxz", "zyz"];
+  const EULER_SEQUENCES = [
+    ...EULER_ORDERS.map((s) => [s, `${s} (extrinsic)`, "Extrinsic: about the fixed axes"]),
+    ...EULER_ORDERS.map((s) => s.toUpperCase())
+      .map((s) => [s, `${s} (intrinsic)`, "Intrinsic: about the body's axes"]),
+  ];
+  // Yaw, pitch, roll about the aircraft's own axes: what the 3D view's aircraft suggests.
+  const EULER_INITIAL = "ZYX";
+  const unit = (v) => (v.degrees ? "°" : "rad");
 
   const REPRESENTATIONS = [
     {
@@ -48,9 +59,11 @@
     {
       id: "euler",
       title: "Euler angles",
-      numbers: [{ key: "angles", labels: (v) => [...v.sequence].map((c) => `about ${c}`) }],
+      numbers: [{ key: "angles",
+        labels: (v) => [...v.sequence].map((c) => `about ${c}${c === c.toUpperCase() ? "′" : ""} (${unit(v)})`) }],
       options: [
-        { key: "sequence", kind: "select", label: "sequence", choices: () => eulerSequences() },
+        { key: "sequence", kind: "select", label: "sequence", choices: () => EULER_SEQUENCES,
+          initial: EULER_INITIAL },
         { key: "degrees", kind: "checkbox", label: "degrees", initial: true },
       ],
       to: { path: "/v1/rotations/from-euler",
@@ -58,14 +71,19 @@
       from: { path: "/v1/rotations/to-euler",
         body: (q, v) => ({ quaternion: q, sequence: v.sequence, degrees: v.degrees }),
         read: (a) => ({ angles: a.angles }),
-        note: (a) => (a.gimbal_lock
-          ? "Gimbal lock: the first and third rotations turn about one line here, so the "
-            + "angles are not unique (the API answers one choice of them)." : "") },
+        // to-euler's gimbal_lock: the middle angle is at its limit, where the first and third
+        // axes line up and only the sum (or difference) of their angles is the rotation.
+        flag: (a) => (a.gimbal_lock ? "Gimbal lock" : ""),
+        note: (a, source) => (a.gimbal_lock
+          ? "Gimbal lock: the middle angle is at its limit, so the first and third axes line up "
+            + "and only their combined turn counts. The API gives the whole of it to the first "
+            + `angle and 0 to the third${source ? `: [${a.angles.map(show).join(", ")}]` : ""}.`
+          : "") },
     },
     {
       id: "rotation-vector",
       title: "Rotation vector",
-      numbers: [{ key: "rotation_vector", labels: () => ["x", "y", "z"] }],
+      numbers: [{ key: "rotation_vector", labels: (v) => ["x", "y", "z"].map((c) => `${c} (${unit(v)})`) }],
       options: [{ key: "degrees", kind: "checkbox", label: "degrees", initial: false }],
       to: { path: "/v1/rotations/from-rotation-vector",
         body: (v) => ({ rotation_vector: v.rotation_vector, degrees: v.degrees }) },
@@ -139,13 +157,6 @@
     const ref = state.spec?.paths?.[path]?.post?.requestBody?.content?.["application/json"]
       ?.schema?.$ref;
     return ref ? state.spec.components.schemas[ref.split("/").pop()] : null;
-  }
-
-  function eulerSequences() {
-    const property = requestSchema("/v1/rotations/from-euler")?.properties?.sequence;
-    const listed = property?.enum || property?.anyOf?.flatMap((s) => s.enum || []);
-    const names = listed && listed.length ? listed : EULER_SEQUENCES;
-    return names.map((s) => [s, s]);
   }
 
   // ---- Requests --------------------------------------------------------------------------
@@ -298,8 +309,13 @@
 
   function buildRepresentation(entry) {
     const fieldset = element("fieldset", { class: "card", id: `form-${entry.id}` });
-    fieldset.append(element("legend", {}, entry.title));
+    const legend = element("legend", {}, entry.title);
+    fieldset.append(legend);
     const form = { entry, fieldset, groups: {}, options: {} };
+    if (entry.from?.flag) {
+      form.flag = element("span", { class: "flag", id: `${entry.id}-flag`, hidden: "" });
+      legend.append(" ", form.flag);
+    }
     const optionRow = element("div", { class: "options" });
     for (const option of entry.options || []) {
       const id = `${entry.id}-${option.key}`;
@@ -307,7 +323,12 @@
       let input;
       if (option.kind === "select") {
         input = element("select", { id });
-        for (const [value, text] of option.choices()) input.append(element("option", { value }, text));
+        let group = null;
+        for (const [value, text, heading] of option.choices()) {
+          if (heading && heading !== group?.label) input.append(group = element("optgroup", { label: heading }));
+          (group || input).append(element("option", { value }, text));
+        }
+        if (option.initial) input.value = option.initial;
         wrap.append(element("label", { for: id }, option.label), input);
       } else {
         input = element("input", { id, type: "checkbox" });
@@ -377,6 +398,17 @@
   function showNote(form, text) {
     form.note.textContent = text;
     form.note.hidden = !text;
+  }
+
+  // What a form's `from` answer says beside its numbers: its flag (in the legend) and note.
+  function showRemarks(form, answer, source = false) {
+    const from = form.entry.from;
+    showNote(form, answer && from?.note ? from.note(answer, source) : "");
+    if (!form.flag) return;
+    const flag = answer && from.flag ? from.flag(answer) : "";
+    form.flag.textContent = flag;
+    form.flag.hidden = !flag;
+    form.fieldset.classList.toggle("flagged", Boolean(flag));
   }
 
   // ---- Errors as the API gives them ------------------------------------------------------
@@ -485,6 +517,7 @@
     } catch (problem) {
       if (mine !== generation) return;
       showProblem(source, problem);
+      for (const form of [source, ...others]) showRemarks(form, null);
       for (const form of others) form.fieldset.classList.add("stale");
       status.textContent = `${source.entry.title}: the API refused it.`;
       return;
@@ -499,6 +532,7 @@
     if (refused) {
       const errors = showProblem(source, refused.reason);
       if (sourceId === "quaternion") offerNormalize(source, "quaternion", errors);
+      for (const form of [source, ...others]) showRemarks(form, null);
       for (const form of others) form.fieldset.classList.add("stale");
       status.textContent = `${source.entry.title}: the API refused it.`;
       return;
@@ -506,14 +540,14 @@
     targets.forEach((form, i) => {
       const answer = answers[i].value;
       if (form === source) {
-        showNote(form, form.entry.from.note(answer));
+        showRemarks(form, answer, true);
         return;
       }
       if (form.entry.id === "quaternion") writeForm(form, { quaternion: q });
       else writeForm(form, form.entry.from.read(answer));
-      showNote(form, form.entry.from?.note ? form.entry.from.note(answer) : "");
+      showRemarks(form, answer);
     });
-    if (source.entry.from?.note === undefined) showNote(source, "");
+    if (source.entry.from?.note === undefined) showRemarks(source, null);
     state.current = q.map(numeric);
     showRotation(state.current, "The current rotation.");
     status.textContent = `Updated from the ${source.entry.title.toLowerCase()}.`;
@@ -540,8 +574,9 @@
     try {
       const answer = await call(form.entry.from.path, form.entry.from.body(state.current, optionValues(form)));
       writeForm(form, form.entry.from.read(answer));
-      showNote(form, form.entry.from.note ? form.entry.from.note(answer) : "");
+      showRemarks(form, answer);
     } catch (problem) {
+      showRemarks(form, null);
       showProblem(form, problem);
     }
   }
@@ -637,18 +672,22 @@
 
   const slider = document.getElementById("slerp-t");
   const sliderValue = document.getElementById("slerp-t-value");
-  let pairGeneration = 0;
+  // The newest run of each operation: a slider move (slerp only) does not drop the answers of
+  // an edit's run (compose too), only those of an older slerp.
+  let pairRuns = 0;
+  const latestRun = {};
 
   async function runPair(only) {
-    const mine = ++pairGeneration;
+    const mine = ++pairRuns;
     const p = { q1: readGroup(pairGroups[0]), q2: readGroup(pairGroups[1]), t: Number(slider.value) };
     clearErrors(pairForm);
     const runs = Object.values(operationForms).filter((o) => o.enabled && (!only || o.operation.id === only));
+    for (const o of runs) latestRun[o.operation.id] = mine;
     const jobs = runs.flatMap((o) => o.operation.requests(p).map((r, i) => ({ o, r, row: o.rows[i] })));
     const answers = await Promise.allSettled(jobs.map((j) => call(j.o.operation.path, j.r.body)));
-    if (mine !== pairGeneration) return;
     let shown = false;
     jobs.forEach((job, i) => {
+      if (latestRun[job.o.operation.id] !== mine) return;
       const a = answers[i];
       if (a.status === "fulfilled") {
         job.row.value.textContent = `[${a.value.quaternion.map(show).join(", ")}]`;
