@@ -365,7 +365,7 @@ def test_euler_sequence_picker_offers_exactly_the_24_sequences_the_api_accepts(
     page.open()
     page.require("euler")
     picker = Select(page.driver.find_element(By.ID, "euler-sequence"))
-    offered = [o.get_attribute("value") for o in picker.options]
+    offered = [o.get_attribute("value") or "" for o in picker.options]
     candidates = ["".join(letters) for letters in itertools.product("xyz", repeat=3)]
     candidates += [c.upper() for c in candidates]
     accepted = [
@@ -378,7 +378,7 @@ def test_euler_sequence_picker_offers_exactly_the_24_sequences_the_api_accepts(
     ]
     assert len(offered) == 24
     assert sorted(offered) == sorted(accepted)
-    assert {o for o in offered if o and o.islower()} == {c.lower() for c in offered if c}
+    assert {o for o in offered if o.islower()} == {o.lower() for o in offered}
     groups = page.driver.find_elements(By.CSS_SELECTOR, "#euler-sequence optgroup")
     assert [g.get_attribute("label") for g in groups] == [
         "Extrinsic: about the fixed axes",
