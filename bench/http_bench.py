@@ -7,6 +7,8 @@
   floor beside them.
 * ``memory``: peak resident memory of a freshly started server during one large JSON request
   and one large ``.npy`` request, relative to the request body.
+* ``peer``: ``wrk`` against one-item requests to versor, with its defaults, and to a plain
+  FastAPI peer doing the same work (``peer_app.py``), in interleaved rounds.
 
 Every path is checked against the core's own result before it is timed: a wrong answer fails
 the run instead of being measured.
@@ -384,3 +386,126 @@ def peak_memory(server: Server, kind: str, n: int, seed: int = 2) -> dict[str, A
         "growth_bytes": growth,
         "growth_over_body": growth / len(body),
     }
+
+
+# -- section 5: small requests against a plain FastAPI peer -------------------------------------
+
+# A unit quaternion, (1, 2, 3, 4) / √30, to full precision: within any tolerance of unit norm.
+UNIT_Q = [0.18257418583505536, 0.3651483716701107, 0.5477225575051661, 0.7302967433402214]
+# Each endpoint's one-item request: versor's path, the peer's path, the JSON body (None: GET).
+PEER_ENDPOINTS: dict[str, tuple[str, str, dict[str, Any] | None]] = {
+    "multiply": (MULTIPLY, "/multiply", {"a": [0.5, 0.5, 0.5, 0.5], "b": UNIT_Q}),
+    "to-matrix": ("/v1/rotations/to-matrix", "/to-matrix", {"quaternion": UNIT_Q}),
+    "rotate": (
+        "/v1/rotations/rotate",
+        "/rotate",
+        {"quaternion": UNIT_Q, "points": [1.0, 2.0, 3.0]},
+    ),
+    "from-axis-angle": (
+        "/v1/rotations/from-axis-angle",
+        "/from-axis-angle",
+        {"axis": [1.0, 2.0, 2.0], "angle": 0.75},
+    ),
+    "health": (HEALTH, HEALTH, None),
+}
+
+
+def peer_targets() -> dict[str, dict[str, tuple[str, bytes | None]]]:
+    """For "versor" and "peer": each endpoint's path and request body (None for a GET)."""
+    targets: dict[str, dict[str, tuple[str, bytes | None]]] = {"versor": {}, "peer": {}}
+    for name, (versor_path, peer_path, document) in PEER_ENDPOINTS.items():
+        body = None if document is None else orjson.dumps(document)
+        targets["versor"][name] = (versor_path, body)
+        targets["peer"][name] = (peer_path, body)
+    return targets
+
+
+def _answer(server: str, client: Client, path: str, body: bytes | None) -> dict[str, Any]:
+    if body is None:
+        reply = client.request("GET", path, None, {})
+    else:
+        reply = client.request("POST", path, body, {"Content-Type": JSON})
+    if reply.status != 200:
+        raise BenchError(f"{server} {path}: status {reply.status}: {excerpt(reply.body)}")
+    document: dict[str, Any] = orjson.loads(reply.body)
+    return document
+
+
+def check_peer(servers: dict[str, Server]) -> dict[str, dict[str, tuple[str, bytes | None]]]:
+    """Every server answers every endpoint, each with the numbers versor's "versor" server
+    gives (to 1e-12); the targets of each server ("peer" takes the peer's paths)."""
+    paths = peer_targets()
+    targets = {name: paths["peer" if name == "peer" else "versor"] for name in servers}
+    for endpoint in PEER_ENDPOINTS:
+        answers = {
+            name: _answer(name, Client(server.port), *targets[name][endpoint])
+            for name, server in servers.items()
+        }
+        if endpoint == "health":
+            if any(a.get("status") != "ok" for a in answers.values()):
+                raise BenchError(f"/health: answered {answers}")
+            continue
+        reference = answers["versor"]
+        for name, answer in answers.items():
+            if answer.keys() != reference.keys():
+                raise BenchError(f"{endpoint}: {name} answers {answer}, versor {reference}")
+            for key, value in reference.items():
+                mine = np.asarray(value, dtype=np.float64)
+                theirs = np.asarray(answer[key], dtype=np.float64)
+                if mine.shape != theirs.shape or not np.max(np.abs(mine - theirs)) <= AGREEMENT:
+                    raise BenchError(f"{endpoint}: versor answered {value}, {name} {answer[key]}")
+    return targets
+
+
+def peer_requests(
+    servers: dict[str, Server], wrk: str, *, seconds: int, runs: int, concurrencies: list[int]
+) -> list[dict[str, Any]]:
+    """wrk against each endpoint of each server ("versor", "peer", and optionally another
+    versor, "baseline"), ``runs`` interleaved rounds per concurrency: every endpoint on every
+    server in each round, the servers taking turns to go first. Each row holds, per server,
+    the run with the highest throughput and the range over the rounds."""
+    targets = check_peer(servers)
+    names = list(servers)
+    rows: list[dict[str, Any]] = []
+    for concurrency in concurrencies:
+        threads = 1 if concurrency == 1 else 2
+        results: dict[tuple[str, str], list[dict[str, Any]]] = {}
+        for round_ in range(runs):
+            for index, endpoint in enumerate(PEER_ENDPOINTS):
+                shift = (round_ + index) % len(names)
+                for name in names[shift:] + names[:shift]:
+                    path, body = targets[name][endpoint]
+                    result = run_wrk(
+                        wrk,
+                        f"http://{HOST}:{servers[name].port}{path}",
+                        threads=threads,
+                        connections=concurrency,
+                        seconds=seconds,
+                        body=body,
+                    )
+                    results.setdefault((endpoint, name), []).append(result)
+        for endpoint in PEER_ENDPOINTS:
+            row: dict[str, Any] = {
+                "endpoint": endpoint,
+                "concurrency": concurrency,
+                "threads": threads,
+                "seconds": seconds,
+                "runs": runs,
+                "servers": names,
+            }
+            for name in names:
+                runs_here = results[(endpoint, name)]
+                best = max(runs_here, key=lambda r: r["requests_per_s"])
+                row[f"{name}_requests_per_s"] = best["requests_per_s"]
+                row[f"{name}_range"] = [
+                    min(r["requests_per_s"] for r in runs_here),
+                    best["requests_per_s"],
+                ]
+                row[f"{name}_p50_ms"] = best["p50_us"] / 1000
+                row[f"{name}_p99_ms"] = best["p99_us"] / 1000
+                row[f"{name}_wrk"] = runs_here
+            row["ratio"] = row["versor_requests_per_s"] / row["peer_requests_per_s"]
+            if "baseline" in servers:
+                row["baseline_ratio"] = row["baseline_requests_per_s"] / row["peer_requests_per_s"]
+            rows.append(row)
+    return rows

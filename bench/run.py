@@ -6,7 +6,8 @@ Measures, side by side in one run on this machine, and prints as a table with ev
 2. small requests over HTTP (``wrk`` against ``multiply`` and ``/health``);
 3. batch rotation over HTTP: the JSON path, the ``.npy`` path, a naive FastAPI + pydantic
    baseline and the in-process JSON floor;
-4. peak server memory during one large JSON and one large ``.npy`` request.
+4. peak server memory during one large JSON and one large ``.npy`` request;
+5. one-item requests to versor, with its defaults, against a plain FastAPI peer.
 
 Writes everything to ``bench/results/<UTC timestamp>.json`` and, when every section ran,
 ``bench/results/latest.json`` (``-quick`` in both names in quick mode). Exits 0 whether or
@@ -35,13 +36,15 @@ from bench.servers import (
     BENCH_DIR,
     BenchError,
     Server,
+    baseline_server,
     naive_server,
+    peer_server,
     server_env,
     versor_server,
 )
 from scripts.processes import PROJECT_DIR
 
-SECTIONS = ("core", "small", "batch", "memory")
+SECTIONS = ("core", "small", "batch", "memory", "peer")
 # Limits of the servers under test: the 1 M-point JSON body is about 60 MB with full-precision
 # numbers, close to the default 64 MiB limit, so the limit is raised to keep the measurement
 # independent of how many digits the random points happen to need.
@@ -68,6 +71,8 @@ class Config:
     naive_goal_ns: list[int]
     npy_goal_n: int
     memory_n: int
+    peer_seconds: int = 2
+    peer_runs: int = 3
 
 
 FULL = Config(
@@ -99,6 +104,8 @@ QUICK = Config(
     naive_goal_ns=[10**4],
     npy_goal_n=10**4,
     memory_n=10**4,
+    peer_seconds=1,
+    peer_runs=1,
 )
 
 
@@ -288,6 +295,36 @@ def memory_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
     return goals
 
 
+PEER_GOAL_ENDPOINTS = ("multiply", "to-matrix", "rotate", "from-axis-angle")
+
+
+def peer_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
+    by = {(r["endpoint"], r["concurrency"]): r for r in rows}
+    goals = [
+        at_least(
+            "peer",
+            f"{name} req/s vs FastAPI peer, c={c}",
+            1.0,
+            by[(name, c)]["ratio"] if (name, c) in by else None,
+        )
+        for c in config.concurrencies
+        for name in PEER_GOAL_ENDPOINTS
+    ]
+    for name in PEER_GOAL_ENDPOINTS:
+        p99 = by[(name, 1)]["versor_p99_ms"] if (name, 1) in by else None
+        goals.append(
+            Goal(
+                "peer",
+                f"{name} p99 latency, c=1",
+                "< 1 ms",
+                p99,
+                "ms",
+                None if p99 is None else p99 < 1,
+            )
+        )
+    return goals
+
+
 # -- section tables -----------------------------------------------------------------------------
 
 
@@ -409,6 +446,49 @@ def memory_table(rows: list[dict[str, Any]]) -> str:
     )
 
 
+def peer_table(rows: list[dict[str, Any]]) -> str:
+    def span(r: dict[str, Any], server: str) -> str:
+        low, high = r[f"{server}_range"]
+        return f"{low:,.0f}–{high:,.0f}"
+
+    body = [
+        [
+            r["endpoint"],
+            str(r["concurrency"]),
+            f"{r['versor_requests_per_s']:,.0f}",
+            f"{r['peer_requests_per_s']:,.0f}",
+            fmt_ratio(r["ratio"]),
+            f"{r['versor_p50_ms']:.3f}",
+            f"{r['versor_p99_ms']:.3f}",
+            f"{r['peer_p99_ms']:.3f}",
+            span(r, "versor"),
+            span(r, "peer"),
+        ]
+        for r in rows
+    ]
+    headers = [
+        "endpoint",
+        "conns",
+        "versor req/s",
+        "peer req/s",
+        "ratio",
+        "versor p50",
+        "versor p99",
+        "peer p99",
+        "versor range",
+        "peer range",
+    ]
+    if rows and "baseline" in rows[0]["servers"]:
+        for cells, r in zip(body, rows, strict=True):
+            cells += [
+                f"{r['baseline_requests_per_s']:,.0f}",
+                fmt_ratio(r["baseline_ratio"]),
+                f"{r['baseline_p99_ms']:.3f}",
+            ]
+        headers += ["baseline req/s", "baseline ratio", "baseline p99"]
+    return table(headers, body)
+
+
 def goals_table(goals: list[Goal]) -> str:
     body = [
         [
@@ -518,7 +598,11 @@ def started(servers: list[Server]) -> Iterator[None]:
 
 
 def benchmark(
-    run: Run, sections: list[str], wrk_path: str | None, blas_threads: int | None
+    run: Run,
+    sections: list[str],
+    wrk_path: str | None,
+    blas_threads: int | None,
+    baseline: Path | None = None,
 ) -> None:
     from bench import core_bench, http_bench
 
@@ -529,6 +613,13 @@ def benchmark(
         servers["versor"] = versor_server("versor", env)
     if "batch" in sections:
         servers["naive"] = naive_server("naive baseline", env)
+    if "peer" in sections:
+        # versor as deployed: its defaults (info access log, limits), one worker.
+        defaults = server_env(blas_threads, {"VERSOR_WORKERS": "1"})
+        servers["versor-defaults"] = versor_server("versor (defaults)", defaults)
+        servers["peer"] = peer_server("FastAPI peer", defaults)
+        if baseline is not None:
+            servers["baseline"] = baseline_server("versor (baseline)", defaults, baseline)
     if "memory" in sections:
         servers["memory-json"] = versor_server("versor (memory, JSON)", env)
         servers["memory-npy"] = versor_server("versor (memory, .npy)", env)
@@ -576,11 +667,41 @@ def benchmark(
         run.goals.extend(memory_goals(rows, config))
         return memory_table(rows)
 
+    def peer() -> str:
+        wrk = http_bench.find_wrk(wrk_path)
+        run.results["meta"]["wrk"] = wrk_version(wrk)
+        contenders = {"versor": servers["versor-defaults"], "peer": servers["peer"]}
+        if "baseline" in servers:
+            contenders["baseline"] = servers["baseline"]
+        rows = http_bench.peer_requests(
+            contenders,
+            wrk,
+            seconds=config.peer_seconds,
+            runs=config.peer_runs,
+            concurrencies=config.concurrencies,
+        )
+        run.results["peer"] = {"rows": rows}
+        run.goals.extend(peer_goals(rows, config))
+        note = (
+            f"wrk -t1 -c1 and -t2 -c32, {config.peer_runs} interleaved rounds of "
+            f"{config.peer_seconds} s per endpoint and server; best run shown (p50, p99 in ms "
+            "from it), range = worst–best req/s. ratio = versor ÷ peer req/s. versor runs with "
+            "its defaults (request ids, metrics, JSON access log at info, limits, strict "
+            "validation); the peer is bench/peer_app.py."
+            + (
+                " baseline = the checkout given by --baseline, with the same settings."
+                if "baseline" in servers
+                else ""
+            )
+        )
+        return peer_table(rows) + "\n" + wrap(note)
+
     bodies: dict[str, tuple[str, Callable[[], str]]] = {
         "core": ("1. Core vs SciPy, in-process", core),
         "small": ("2. Small requests over HTTP (wrk, one uvicorn server on loopback)", small),
         "batch": ("3. Batch rotate over HTTP (one quaternion, N points)", batch),
         "memory": ("4. Peak server RSS during one large request", memory),
+        "peer": ("5. One-item requests: versor vs a plain FastAPI peer (wrk)", peer),
     }
     http_sections = [s for s in sections if s != "core"]
     if "core" in sections:
@@ -632,6 +753,12 @@ def main(argv: list[str] | None = None) -> int:
     )
     parser.add_argument("--wrk", help="the wrk executable (default: wrk on PATH)")
     parser.add_argument(
+        "--baseline",
+        type=Path,
+        help="another checkout of versor (a previous commit, say) to run beside this one in "
+        "section 5, with the same tools, for a before-and-after comparison",
+    )
+    parser.add_argument(
         "--blas-threads",
         type=int,
         default=1,
@@ -672,7 +799,7 @@ def main(argv: list[str] | None = None) -> int:
         f"{meta['versions']['scipy']}; BLAS threads: {blas_threads or 'default'}"
     )
     started_clock = time.monotonic()
-    benchmark(run, sections, args.wrk, blas_threads)
+    benchmark(run, sections, args.wrk, blas_threads, args.baseline)
 
     meta["load_average_end"] = os.getloadavg()
     meta["seconds"] = round(time.monotonic() - started_clock, 1)

@@ -71,3 +71,21 @@ def naive_server(name: str, env: dict[str, str]) -> Server:
     port = free_port()
     argv = [sys.executable, str(BENCH_DIR / "naive_app.py"), "--port", str(port)]
     return Server(name, argv, port, env)
+
+
+def peer_server(name: str, env: dict[str, str]) -> Server:
+    """The plain FastAPI peer for small requests (``peer_app.py``) on a free port."""
+    port = free_port()
+    argv = [sys.executable, str(BENCH_DIR / "peer_app.py"), "--port", str(port)]
+    return Server(name, argv, port, env)
+
+
+def baseline_server(name: str, env: dict[str, str], source: Path) -> Server:
+    """``python -m service`` from another checkout of versor (``source``) on a free port.
+
+    ``-P`` keeps the working directory (this checkout) off ``sys.path``, so the package found
+    is the one on ``PYTHONPATH``.
+    """
+    port = free_port()
+    argv = [sys.executable, "-P", "-m", "service", "--host", HOST, "--port", str(port)]
+    return Server(name, argv, port, {**env, "PYTHONPATH": str(source.resolve())})

@@ -10,6 +10,7 @@ from fastapi import FastAPI
 
 from service import __version__
 from service.api.docs import build_openapi
+from service.api.fast_path import DirectRoutes
 from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.api.problems import install_problem_handlers
 from service.api.routes import operations, quaternions, rotations
@@ -62,6 +63,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.state.metrics = Metrics()
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
+    # Innermost: the routes whose parameters are all request-level dependencies are served
+    # without FastAPI's routing and dependency solving (see api/fast_path.py).
+    app.add_middleware(
+        DirectRoutes, fastapi=app, routes=[route for router in ROUTERS for route in router.routes]
+    )
     # Added last is outermost: ids, logs and metrics see the 503s of the limit too.
     app.add_middleware(
         ConcurrencyLimitMiddleware,
