@@ -9,7 +9,14 @@ import logging
 from datetime import UTC, datetime
 from typing import Any
 
+import orjson
+
 ACCESS_LOGGER = "versor.access"
+
+# No line shows a record's thread or process names, which every record would otherwise look
+# up (the logging documentation's "Optimization" advice).
+logging.logThreads = False
+logging.logMultiprocessing = False
 
 
 class JsonFormatter(logging.Formatter):
@@ -25,7 +32,10 @@ class JsonFormatter(logging.Formatter):
         entry.update(getattr(record, "fields", {}))
         if record.exc_info:
             entry["exception"] = self.formatException(record.exc_info)
-        return json.dumps(entry, default=str)
+        try:  # orjson: a tenth of json's time, for the line written for every request
+            return orjson.dumps(entry, default=str).decode()
+        except TypeError:  # a key that is not a string, an integer beyond 64 bits
+            return json.dumps(entry, default=str)
 
 
 def log_config(level: str) -> dict[str, Any]:

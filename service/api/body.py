@@ -81,7 +81,7 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
 def _no_query_parameters(request: Request) -> None:
     # Query parameters carry the small fields of .npy requests only; a JSON request says
     # everything in its body, so a parameter there would be silently ignored.
-    if request.query_params:
+    if request.scope.get("query_string") and request.query_params:
         raise ProblemError(
             INVALID,
             "Query parameters are only taken with application/x-npy bodies.",

@@ -104,6 +104,8 @@ def unit_quaternions(
 
 def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
     """``result`` if every item is finite; else a 422 pointing at the inputs of each bad item."""
+    if np.isfinite(result).all():  # the common case, in one reduction
+        return result
     bad = ~np.isfinite(result).all(axis=tuple(range(1, result.ndim)))
     if bad.any():
         raise _reject(

@@ -4,13 +4,13 @@ Pure ASGI rather than Starlette's BaseHTTPMiddleware, which runs the app in anot
 breaks context propagation and streaming.
 """
 
+import itertools
 import logging
+import os
 import re
 import time
-import uuid
 from typing import Any
 
-from starlette.datastructures import MutableHeaders
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.api.problems import OVERLOADED, ProblemError, problem_response
@@ -18,9 +18,33 @@ from service.logs import ACCESS_LOGGER
 from service.metrics import Metrics
 
 REQUEST_ID_HEADER = "x-request-id"
+REQUEST_ID_HEADER_BYTES = REQUEST_ID_HEADER.encode("latin-1")
 # Taken from the client when it looks like an id, so it cannot inject into logs or headers.
 _WELL_FORMED_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9._:-]{0,127}")
 _access_log = logging.getLogger(ACCESS_LOGGER)
+
+
+class _RequestIds:
+    """New request ids: 32 hex digits, a random half drawn once per process and a counter.
+
+    Unique across processes and restarts without a system call per request (uuid4 reads
+    os.urandom each time). An id names a request in logs; it is no secret.
+    """
+
+    def __init__(self) -> None:
+        self.reseed()
+        # A forked worker must not repeat its parent's ids.
+        os.register_at_fork(after_in_child=self.reseed)
+
+    def reseed(self) -> None:
+        self.prefix = os.urandom(8).hex()
+        self.counter = itertools.count(1)
+
+    def new(self) -> str:
+        return f"{self.prefix}{next(self.counter):016x}"
+
+
+_request_ids = _RequestIds()
 
 
 def _client_request_id(scope: Scope) -> str | None:
@@ -44,12 +68,13 @@ class RequestContextMiddleware:
     def __init__(self, app: ASGIApp, metrics: Metrics) -> None:
         self.app = app
         self.metrics = metrics
+        self._children: dict[tuple[str, str, int], tuple[Any, Any, Any]] = {}
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        request_id = _client_request_id(scope) or uuid.uuid4().hex
+        request_id = _client_request_id(scope) or _request_ids.new()
         state: dict[str, Any] = scope.setdefault("state", {})
         state["request_id"] = request_id
         started = time.perf_counter()
@@ -68,7 +93,8 @@ class RequestContextMiddleware:
             nonlocal status, sent
             if message["type"] == "http.response.start":
                 status = message["status"]
-                MutableHeaders(scope=message).append(REQUEST_ID_HEADER, request_id)
+                header = (REQUEST_ID_HEADER_BYTES, request_id.encode("latin-1"))
+                message["headers"] = [*message.get("headers", ()), header]
             elif message["type"] == "http.response.body":
                 sent += len(message.get("body", b""))
             await send(message)
@@ -79,29 +105,47 @@ class RequestContextMiddleware:
             duration = time.perf_counter() - started
             route = _route_template(scope)
             self._record(scope, state, route, status, duration)
-            _access_log.info(
-                "request",
-                extra={
-                    "fields": {
-                        "method": scope["method"],
-                        "path": scope["path"],
-                        "route": route,
-                        "status": status,
-                        "duration_ms": round(duration * 1000, 3),
-                        "request_bytes": received,
-                        "response_bytes": sent,
-                        "request_id": request_id,
-                    }
-                },
-            )
+            if _access_log.isEnabledFor(logging.INFO):
+                fields = {
+                    "method": scope["method"],
+                    "path": scope["path"],
+                    "route": route,
+                    "status": status,
+                    "duration_ms": round(duration * 1000, 3),
+                    "request_bytes": received,
+                    "response_bytes": sent,
+                    "request_id": request_id,
+                }
+                # makeRecord and handle are Logger.info without its search of the stack for
+                # the caller's file and line, which no log line shows.
+                record = _access_log.makeRecord(
+                    ACCESS_LOGGER,
+                    logging.INFO,
+                    __file__,
+                    0,
+                    "request",
+                    (),
+                    None,
+                    extra={"fields": fields},
+                )
+                _access_log.handle(record)
 
     def _record(
         self, scope: Scope, state: dict[str, Any], route: str, status: int, duration: float
     ) -> None:
-        self.metrics.requests.labels(route, scope["method"], str(status)).inc()
-        self.metrics.latency.labels(route).observe(duration)
+        key = (route, scope["method"], status)
+        children = self._children.get(key)
+        if children is None:  # .labels() takes a lock and builds its key on every call
+            children = self._children[key] = (
+                self.metrics.requests.labels(route, scope["method"], str(status)),
+                self.metrics.latency.labels(route),
+                self.metrics.items.labels(route),
+            )
+        requests, latency, items = children
+        requests.inc()
+        latency.observe(duration)
         if status == 200 and "items" in state:
-            self.metrics.items.labels(route).inc(state["items"])
+            items.inc(state["items"])
         if "problem" in state:
             self.metrics.failures.labels(state["problem"]).inc()
 
