@@ -169,6 +169,39 @@ def test_product_matches_the_lecture_formula(pair: tuple[FloatArray, FloatArray]
     assert np.all(np.abs(multiply(a, b) - lecture_product(a, b)) <= tolerance)
 
 
+def same_bits(x: FloatArray, y: FloatArray) -> bool:
+    """Equal to the bit (the sign of zero included), NaN where the other is NaN."""
+    nan = np.isnan(x)
+    return bool(
+        np.array_equal(nan, np.isnan(y))
+        and np.array_equal(x[~nan].view(np.uint64), y[~nan].view(np.uint64))
+    )
+
+
+@CORE_SETTINGS
+@given(
+    st.one_of(
+        st.tuples(quaternions(size=1), quaternions(size=1)),
+        # subnormal to the float64 maximum: underflow, overflow to inf, inf − inf = NaN
+        st.tuples(any_magnitude_quaternions(size=1), any_magnitude_quaternions(size=1)),
+        st.tuples(unit_quaternions(size=1), unit_quaternions(size=1)),
+    )
+)
+@example((np.array([[-0.0, 0.0, -0.0, 0.0]]), np.array([[0.0, -0.0, 0.0, -0.0]])))
+@example((np.full((1, 4), MAX_FLOAT), np.array([[MAX_FLOAT, -MAX_FLOAT, MAX_FLOAT, 1.0]])))
+def test_one_pair_product_is_the_batch_kernel_to_the_bit(
+    pair: tuple[FloatArray, FloatArray],
+) -> None:
+    # One pair takes the scalar path; the same pair twice over takes the array kernel.
+    a, b = pair
+    with np.errstate(over="ignore", invalid="ignore"):
+        batch = multiply(np.repeat(a, 2, axis=0), np.repeat(b, 2, axis=0))
+    single = multiply(a, b)
+    assert single.shape == (1, 4)
+    assert single.dtype == np.float64
+    assert same_bits(single[0], batch[0])
+
+
 @CORE_SETTINGS
 @given(
     batch_sizes().flatmap(

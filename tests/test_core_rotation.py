@@ -34,6 +34,7 @@ from tests.strategies import (
     TINY,
     FloatArray,
     angle_arrays,
+    any_magnitude_quaternions,
     axes,
     batch_sizes,
     finite_arrays,
@@ -588,3 +589,26 @@ def test_validity_measures_of_huge_matrices_are_not_finite_and_raise_no_warning(
     m = np.full((1, 3, 3), 1.7e308)
     assert not np.isfinite(orthonormality_error(m)).all()
     assert not np.isfinite(determinant(m)).all()
+
+
+@CORE_SETTINGS
+@given(
+    st.one_of(
+        unit_quaternions(size=1),
+        half_turn_quaternions(size=1),
+        # not unit, of any magnitude: the homogeneous form divides by the norm squared
+        any_magnitude_quaternions(size=1, nonzero=True),
+    )
+)
+@example(np.array([[0.0, 0.0, 0.0, 0.0]]))  # a zero quaternion: NumPy's NaN either way
+@example(np.array([[-0.0, 1.0, -0.0, 0.0]]))
+def test_one_quaternion_matrix_is_the_batch_kernel_to_the_bit(q: FloatArray) -> None:
+    # One quaternion takes the scalar path; the same quaternion twice over takes the kernel.
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        single = to_matrix(q)
+        batch = to_matrix(np.repeat(q, 2, axis=0))
+    assert single.shape == (1, 3, 3)
+    assert single.dtype == np.float64
+    nan = np.isnan(single[0])
+    assert np.array_equal(nan, np.isnan(batch[0]))
+    assert np.array_equal(single[0][~nan].view(np.uint64), batch[0][~nan].view(np.uint64))

@@ -5,13 +5,15 @@ their leading axis (N with N, 1 with N, N with 1).
 """
 
 from collections.abc import Callable
-from typing import Literal
+from typing import Literal, TypeVar
 
 import numpy as np
 import numpy.typing as npt
 
 FloatArray = npt.NDArray[np.float64]
 Order = Literal["wxyz", "xyzw"]
+# A component: a row of components of N items, or one item's as a Python float.
+T = TypeVar("T", FloatArray, float)
 
 # Column permutations between the two component orders the API speaks.
 _XYZW_TO_WXYZ = [3, 0, 1, 2]
@@ -72,20 +74,31 @@ def multiply(a: FloatArray, b: FloatArray) -> FloatArray:
     (w1, v1)·(w2, v2) = (w1 w2 − v1·v2, w1 v2 + w2 v1 + v1 × v2). Not commutative: i·j = k,
     j·i = −k. Defined for any quaternions, not only unit ones.
     """
+    if len(a) == 1 and len(b) == 1:
+        # One pair, the common request: the same formula on Python floats, whose arithmetic
+        # is IEEE double like NumPy's (an overflow is inf, inf − inf NaN, never an error), so
+        # the result is the same to the bit, without 28 NumPy calls on arrays of one item.
+        return np.array([_hamilton(*a[0].tolist(), *b[0].tolist())])
     return blockwise(_multiply, a, b)
 
 
+def _hamilton(w1: T, x1: T, y1: T, z1: T, w2: T, x2: T, y2: T, z2: T) -> tuple[T, T, T, T]:
+    """The four components of (w1, x1, y1, z1)·(w2, x2, y2, z2), on component rows or on
+    Python floats alike."""
+    return (
+        w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
+        w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
+        w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2,
+        w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2,
+    )
+
+
 def _multiply(a: FloatArray, b: FloatArray) -> FloatArray:
-    w1, x1, y1, z1 = components(a)
-    w2, x2, y2, z2 = components(b)
     n = 0 if 0 in (len(a), len(b)) else max(len(a), len(b))
     out = np.empty((4, n))
     # Products of huge finite inputs may overflow; callers check the result for finiteness.
     with np.errstate(over="ignore", invalid="ignore"):
-        out[0] = w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2
-        out[1] = w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2
-        out[2] = w1 * y2 - x1 * z2 + y1 * w2 + z1 * x2
-        out[3] = w1 * z2 + x1 * y2 - y1 * x2 + z1 * w2
+        out[0], out[1], out[2], out[3] = _hamilton(*components(a), *components(b))
     return items(out)
 
 

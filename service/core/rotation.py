@@ -8,7 +8,15 @@ arrays; q and −q are the same rotation.
 import numpy as np
 import numpy.typing as npt
 
-from service.core.quaternion import FloatArray, blockwise, components, items, norm, normalize
+from service.core.quaternion import (
+    FloatArray,
+    T,
+    blockwise,
+    components,
+    items,
+    norm,
+    normalize,
+)
 
 # A matrix whose smallest singular value is below this fraction of its largest has no
 # well-defined nearest rotation in float64: it is treated as singular.
@@ -17,12 +25,25 @@ SINGULAR_RATIO = 1e-12
 
 def to_matrix(q: FloatArray) -> FloatArray:
     """The (N, 3, 3) rotation matrices R_q of unit quaternions q, p' = R p (the lecture's)."""
+    if len(q) == 1:
+        # One quaternion, the common request: the same formula on Python floats, whose
+        # arithmetic is IEEE double like NumPy's, so the matrix is the same to the bit.
+        try:
+            return np.array(_matrix_entries(*q[0].tolist())).reshape(1, 3, 3)
+        except ZeroDivisionError:  # a zero quaternion: NumPy's inf and NaN, as in a batch
+            pass
     return blockwise(lambda block: items(_matrix_components(block)), q).reshape(-1, 3, 3)
 
 
 def _matrix_components(q: FloatArray) -> FloatArray:
     """R_q as (9, N) components, row-major: R[0, 0], R[0, 1], ..., R[2, 2]."""
-    w, x, y, z = components(q)
+    m = np.empty((9, len(q)))
+    m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8] = _matrix_entries(*components(q))
+    return m
+
+
+def _matrix_entries(w: T, x: T, y: T, z: T) -> tuple[T, T, T, T, T, T, T, T, T]:
+    """The nine entries of R_q, row-major, on component rows or on Python floats alike."""
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     # The lecture's first, homogeneous form (w² + x² − y² − z², 2(xy − wz), ...), divided by
     # ‖q‖²: a unit quaternion rounded to float64 is off unit by an ulp or so, and dividing
@@ -32,17 +53,17 @@ def _matrix_components(q: FloatArray) -> FloatArray:
     twice = 2 * inverse
     xy, xz, yz = x * y, x * z, y * z
     wx, wy, wz = w * x, w * y, w * z
-    m = np.empty((9, len(w)))
-    m[0] = (w2_x2 - y2_z2) * inverse
-    m[1] = (xy - wz) * twice
-    m[2] = (xz + wy) * twice
-    m[3] = (xy + wz) * twice
-    m[4] = ((ww + yy) - (xx + zz)) * inverse
-    m[5] = (yz - wx) * twice
-    m[6] = (xz - wy) * twice
-    m[7] = (yz + wx) * twice
-    m[8] = ((ww + zz) - (xx + yy)) * inverse
-    return m
+    return (
+        (w2_x2 - y2_z2) * inverse,
+        (xy - wz) * twice,
+        (xz + wy) * twice,
+        (xy + wz) * twice,
+        ((ww + yy) - (xx + zz)) * inverse,
+        (yz - wx) * twice,
+        (xz - wy) * twice,
+        (yz + wx) * twice,
+        ((ww + zz) - (xx + yy)) * inverse,
+    )
 
 
 def canonical(q: FloatArray) -> FloatArray:
