@@ -13,9 +13,10 @@ import orjson
 
 ACCESS_LOGGER = "versor.access"
 
-# No line shows a record's thread or process names, which every record would otherwise look
-# up (the logging documentation's "Optimization" advice).
+# No line shows a record's thread or process, which every record would otherwise look up, the
+# process id with a system call (the logging documentation's "Optimization" advice).
 logging.logThreads = False
+logging.logProcesses = False
 logging.logMultiprocessing = False
 
 
