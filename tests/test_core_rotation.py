@@ -29,11 +29,13 @@ from service.core.rotation import (
 )
 from tests.strategies import (
     CORE_SETTINGS,
+    MAX_FLOAT,
     SMALLEST_NORMAL,
     SMALLEST_SUBNORMAL,
     TINY,
     FloatArray,
     angle_arrays,
+    any_magnitude_floats,
     any_magnitude_quaternions,
     axes,
     batch_sizes,
@@ -612,3 +614,31 @@ def test_one_quaternion_matrix_is_the_batch_kernel_to_the_bit(q: FloatArray) -> 
     nan = np.isnan(single[0])
     assert np.array_equal(nan, np.isnan(batch[0]))
     assert np.array_equal(single[0][~nan].view(np.uint64), batch[0][~nan].view(np.uint64))
+
+
+@CORE_SETTINGS
+@given(
+    st.one_of(unit_quaternions(size=1), half_turn_quaternions(size=1)),
+    st.one_of(
+        points(min_size=0),
+        finite_arrays(3, min_size=0),  # any magnitude: products may overflow to inf
+        finite_arrays(3, min_size=0, elements=any_magnitude_floats()),
+    ),
+)
+@example(np.array([[0.0, 0.0, 0.0, 1.0]]), np.array([[MAX_FLOAT, -MAX_FLOAT, 0.0]]))
+@example(np.array([[0.5, 0.5, 0.5, 0.5]]), np.array([[MAX_FLOAT, MAX_FLOAT, MAX_FLOAT]]))
+def test_one_quaternion_rotates_by_the_matrix_product_einsum_computes(
+    q: FloatArray, p: FloatArray
+) -> None:
+    # rotate() multiplies by the matrix with matmul; einsum's planned contraction is the
+    # formulation it replaced, and the results are the same to the bit.
+    with np.errstate(over="ignore", invalid="ignore"):
+        planned = np.einsum("nj,ij->ni", p, to_matrix(q)[0], optimize=True)
+        rotated = rotate(q, p)
+    assert rotated.shape == planned.shape
+    # the same product, laid out alike
+    assert rotated.flags.c_contiguous == planned.flags.c_contiguous
+    assert rotated.flags.f_contiguous == planned.flags.f_contiguous
+    nan = np.isnan(rotated)
+    assert np.array_equal(nan, np.isnan(planned))
+    assert np.array_equal(rotated[~nan].view(np.uint64), planned[~nan].view(np.uint64))

@@ -118,8 +118,11 @@ def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
     if len(q) == 1:
         # Points near the float64 maximum may rotate out of range: that result is inf,
         # which callers check for, rather than a warning.
+        # p' = R p for every point, as one (3, 3) × (3, N) product: the very matmul that
+        # einsum("nj,ij->ni", optimize=True) plans and calls, called directly (that einsum
+        # spends ~10 µs planning it, a request's worth for one point).
         with np.errstate(over="ignore", invalid="ignore"):
-            rotated: FloatArray = np.einsum("nj,ij->ni", points, to_matrix(q)[0], optimize=True)
+            rotated: FloatArray = (to_matrix(q)[0] @ points.T).T
         return rotated
     return blockwise(_rotate_pairs, q, points)
 
