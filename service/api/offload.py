@@ -25,7 +25,7 @@ INLINE_BODY_BYTES = 256 * 1024
 
 def item_count(model: BaseModel) -> int:
     """Items in a request: its longest batch (or list) field."""
-    lengths = [len(v) for v in vars(model).values() if isinstance(v, Batch | list)]
+    lengths = [len(v) for v in vars(model).values() if isinstance(v, (Batch, list))]
     return max(lengths, default=1)
 
 

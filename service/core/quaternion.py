@@ -133,7 +133,7 @@ def norm(q: FloatArray) -> FloatArray:
 
 def _norm(q: FloatArray) -> FloatArray:
     squares = np.einsum("ij,ij->i", q, q)
-    if np.all((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])):
+    if ((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])).all():
         plain: FloatArray = np.sqrt(squares)
         return plain
     r, exponent = _scaled(q)
@@ -152,7 +152,7 @@ def normalize(q: FloatArray) -> FloatArray:
 
 def _normalize(q: FloatArray) -> FloatArray:
     squares = np.einsum("ij,ij->i", q, q)
-    if np.all((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])):
+    if ((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])).all():
         unit: FloatArray = q / np.sqrt(squares)[:, np.newaxis]
         return unit
     r, _ = _scaled(q)
