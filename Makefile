@@ -5,23 +5,35 @@ PYTHON ?= python3
 VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
+RUNTIME_STAMP := $(VENV)/.installed-runtime
+PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
-	container-test fuzz bench bench-smoke load load-smoke
+	container-test fuzz bench bench-smoke load load-smoke browser-test screenshots vendor-web \
+	scale-test client-check attack attack-smoke
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
 
-$(STAMP): requirements/dev.lock pyproject.toml
+# What the server needs, and nothing else: the runtime lock, then versor itself (built with
+# the setuptools pinned in the dev lock). `make run` stops here.
+$(RUNTIME_STAMP): requirements/runtime.lock requirements/dev.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --require-hashes -r requirements/dev.lock
-	$(BIN)/python -m pip install --quiet --disable-pip-version-check --no-deps --no-build-isolation -e .
+	awk '/^setuptools==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/build.lock
+	$(PIP) --require-hashes -r requirements/runtime.lock -r $(VENV)/build.lock
+	$(PIP) --no-deps --no-build-isolation -e .
 	@touch $@
 
-install: $(STAMP)  ## Create .venv from the lock file (done by every other target)
+# The development tools on top, and the Python client (clients/python) from the source tree.
+$(STAMP): $(RUNTIME_STAMP) requirements/dev.lock clients/python/pyproject.toml
+	$(PIP) --require-hashes -r requirements/dev.lock
+	$(PIP) --no-deps --no-build-isolation -e ./clients/python
+	@touch $@
 
-run: $(STAMP)  ## Start the server (VERSOR_HOST, VERSOR_PORT, ... are honoured)
+install: $(STAMP)  ## Create .venv from the lock files, dev tools included (done by other targets)
+
+run: $(RUNTIME_STAMP)  ## Start the server (VERSOR_HOST, VERSOR_PORT, ... are honoured)
 	$(BIN)/python -m service
 
 test: lint typecheck unit k8s-validate  ## Lint, type-check, the whole test suite, the manifests
@@ -33,8 +45,8 @@ lint: $(STAMP)  ## ruff check and ruff format --check
 typecheck: $(STAMP)  ## mypy --strict
 	$(BIN)/mypy
 
-unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz)
-	$(BIN)/pytest
+unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz); fails if a process it started outlives it
+	$(BIN)/python -m scripts.leftovers $(BIN)/pytest -m "not browser"
 
 fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
 	$(BIN)/python -m scripts.fuzz --max-examples 500
@@ -51,6 +63,15 @@ load: $(STAMP)  ## Load run: 60 s, 2 workers, 64 connections of mixed requests (
 load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped connection
 	$(BIN)/python -m load.run --short
 
+client-check: $(STAMP)  ## pip install ./clients/python into a fresh venv; its README example vs a server
+	$(BIN)/python -m scripts.client_check
+
+attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, about a minute (attack/run.py)
+	$(BIN)/python -m attack.run
+
+attack-smoke: $(STAMP)  ## The attack run in its short form (~30 s), as CI runs it
+	$(BIN)/python -m attack.run --short
+
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app
 	$(BIN)/python -m scripts.export_openapi
 
@@ -61,6 +82,9 @@ lock: $(STAMP)  ## Re-resolve requirements/*.lock from pyproject.toml
 container-test: $(STAMP)  ## Build the image with podman and test it (as root; installs podman if missing)
 	bash scripts/container/test.sh
 
+scale-test: $(STAMP)  ## deploy/compose.yaml: 3 replicas behind HAProxy, replicas killed under load (as root; ~3 min)
+	bash scripts/container/scale-test.sh
+
 K8S_VERSIONS ?= 1.29.0 1.33.0 1.37.0
 k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kubernetes schemas, offline
 	@for v in $(K8S_VERSIONS); do \
@@ -68,6 +92,16 @@ k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kuberne
 		echo "deploy/kubernetes: valid for Kubernetes $$v (strict)"; \
 	done
 	$(BIN)/python scripts/check_kubernetes.py
+
+browser-test: $(STAMP)  ## The playground and docs pages in headless Chromium (installs Debian's chromium if missing)
+	$(BIN)/python -m scripts.browser --install
+	$(BIN)/pytest -m browser tests/test_browser_pages.py
+
+screenshots: $(STAMP)  ## Regenerate docs/playground.png, the README's picture (headless Chromium)
+	$(BIN)/python -m scripts.browser --install --screenshot docs/playground.png
+
+vendor-web: $(STAMP)  ## Re-vendor Swagger UI and ReDoc from the npm registry (needs npm)
+	$(BIN)/python -m scripts.vendor_web_assets
 
 clean:  ## Remove .venv and caches
 	rm -rf $(VENV) .mypy_cache .pytest_cache .ruff_cache .hypothesis

@@ -9,14 +9,24 @@ import numpy as np
 from fastapi import FastAPI
 
 from service import __version__
+from service.api import offload
 from service.api.docs import build_openapi
 from service.api.fast_path import DirectRoutes
 from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.api.problems import install_problem_handlers
-from service.api.routes import operations, quaternions, rotations
+from service.api.routes import (
+    interpolation,
+    operations,
+    quaternions,
+    representations,
+    rotations,
+    sampling,
+    statistics,
+)
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
+from service.web.pages import install_pages
 
 DESCRIPTION = """\
 Unit quaternions and 3D rotations, exact to rounding.
@@ -27,7 +37,15 @@ angles are radians. Fields take one item or a list of items. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
-ROUTERS = (quaternions.router, rotations.router, operations.router)
+ROUTERS = (
+    quaternions.router,
+    rotations.router,
+    operations.router,
+    representations.router,
+    interpolation.router,
+    statistics.router,
+    sampling.router,
+)
 
 
 @asynccontextmanager
@@ -54,13 +72,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
         openapi_tags=[
             {"name": "quaternions", "description": "The algebra of quaternions, unit or not."},
             {"name": "rotations", "description": "Unit quaternions as 3D rotations."},
+            {
+                "name": "representations",
+                "description": "Euler and Davenport angles, rotation vectors and MRPs.",
+            },
             {"name": "operations", "description": "Probes and metrics."},
         ],
         lifespan=_lifespan,
+        # Served by service.web from the service itself, not from a CDN.
+        docs_url=None,
+        redoc_url=None,
+        # A trailing slash is a 404 problem: Starlette's redirect would build its Location
+        # from the client's Host header.
+        redirect_slashes=False,
     )
     app.state.settings = settings
     app.state.ready = False
     app.state.metrics = Metrics()
+    offload.set_heavy_threads(settings.heavy_threads, settings.workers)
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
     # Innermost: the routes whose parameters are all request-level dependencies are served
@@ -77,6 +106,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     app.add_middleware(RequestContextMiddleware, metrics=app.state.metrics)
     for router in ROUTERS:
         app.include_router(router)
+    install_pages(app)
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:

@@ -14,9 +14,10 @@ from typing import Any
 import httpx
 import pytest
 import uvicorn
-from fastapi import FastAPI
+from starlette.types import ASGIApp
 
 from service.app import create_app
+from service.protocol import protocol_for
 from service.settings import Settings
 from tests.formats import FORMATS, BatchOk, result
 
@@ -34,9 +35,20 @@ class _ThreadServer(uvicorn.Server):
 
 
 @contextmanager
-def serve(app: FastAPI) -> Iterator[str]:
-    """Serve ``app`` with uvicorn on an ephemeral loopback port; yield its base URL."""
-    config = uvicorn.Config(app, host="127.0.0.1", port=0, log_level="warning", lifespan="on")
+def serve(app: ASGIApp) -> Iterator[str]:
+    """Serve ``app`` (any ASGI app) with uvicorn on an ephemeral loopback port; yield its
+    base URL."""
+    # The protocol `python -m service` serves with, with the app's own limits.
+    protocol = protocol_for(getattr(getattr(app, "state", None), "settings", None) or Settings())
+    config = uvicorn.Config(
+        app,
+        host="127.0.0.1",
+        port=0,
+        log_level="warning",
+        lifespan="on",
+        http=protocol,
+        ws="none",
+    )
     server = _ThreadServer(config)
     thread = threading.Thread(target=server.run, name="uvicorn", daemon=True)
     thread.start()

@@ -29,13 +29,11 @@ from service.core.rotation import (
 )
 from tests.strategies import (
     CORE_SETTINGS,
-    MAX_FLOAT,
     SMALLEST_NORMAL,
     SMALLEST_SUBNORMAL,
     TINY,
     FloatArray,
     angle_arrays,
-    any_magnitude_floats,
     any_magnitude_quaternions,
     axes,
     batch_sizes,
@@ -621,12 +619,12 @@ def test_one_quaternion_matrix_is_the_batch_kernel_to_the_bit(q: FloatArray) -> 
     st.one_of(unit_quaternions(size=1), half_turn_quaternions(size=1)),
     st.one_of(
         points(min_size=0),
-        finite_arrays(3, min_size=0),  # any magnitude: products may overflow to inf
-        finite_arrays(3, min_size=0, elements=any_magnitude_floats()),
+        # large, subnormal and zero coordinates, short of overflowing (which rotate redoes
+        # scaled, beyond the plain product)
+        finite_arrays(3, min_size=0, elements=finite_floats(-1e300, 1e300)),
     ),
 )
-@example(np.array([[0.0, 0.0, 0.0, 1.0]]), np.array([[MAX_FLOAT, -MAX_FLOAT, 0.0]]))
-@example(np.array([[0.5, 0.5, 0.5, 0.5]]), np.array([[MAX_FLOAT, MAX_FLOAT, MAX_FLOAT]]))
+@example(np.array([[0.0, 0.0, 0.0, 1.0]]), np.array([[1e300, -1e300, 5e-324]]))
 def test_one_quaternion_rotates_by_the_matrix_product_einsum_computes(
     q: FloatArray, p: FloatArray
 ) -> None:

@@ -11,6 +11,7 @@ from service.api.docs import documented_examples
 from service.app import ROUTERS, create_app
 from service.metrics import CONTENT_TYPE as METRICS_TYPE
 from service.settings import Settings
+from tests.conftest import ServerFactory
 from tests.support import ok
 
 JSON_ROUTES = documented_examples(ROUTERS)
@@ -47,6 +48,28 @@ def test_spec_is_openapi_3_1_with_every_endpoint_of_the_contract(served_spec: An
             "rotate",
             "from-axis-angle",
             "to-axis-angle",
+            "from-euler",
+            "to-euler",
+            "from-davenport",
+            "to-davenport",
+            "from-rotation-vector",
+            "to-rotation-vector",
+            "from-mrp",
+            "to-mrp",
+        )
+    }
+    expected |= {
+        f"/v1/rotations/{n}"
+        for n in (
+            "slerp",
+            "interpolate",
+            "power",
+            "mean",
+            "angle-between",
+            "align-vectors",
+            "random",
+            "group",
+            "canonical",
         )
     }
     assert set(served_spec["paths"]) == expected | {"/health", "/ready", "/metrics"}
@@ -88,12 +111,22 @@ def test_documented_example_gets_the_documented_response(
 
 
 @pytest.mark.contract
-def test_health_reports_ok_and_the_package_version(client: httpx.Client) -> None:
+def test_health_reports_ok_the_package_version_and_the_limits(client: httpx.Client) -> None:
     from service import __version__
 
     response = client.get("/health")
     assert response.status_code == 200
-    assert response.json() == {"status": "ok", "version": __version__}
+    defaults = Settings()
+    assert response.json() == {
+        "status": "ok",
+        "version": __version__,
+        "limits": {"max_items": defaults.max_items, "max_body_bytes": defaults.max_body_bytes},
+    }
+
+
+def test_health_reports_the_limits_the_server_runs_with(client_with: ServerFactory) -> None:
+    http = client_with(max_items=7, max_body_bytes=12345)
+    assert http.get("/health").json()["limits"] == {"max_items": 7, "max_body_bytes": 12345}
 
 
 @pytest.mark.contract

@@ -5,14 +5,18 @@ q·(0, p)·q̄. Every function here that takes quaternions expects *unit* (N, 4)
 arrays; q and −q are the same rotation.
 """
 
+from collections.abc import Callable
+
 import numpy as np
 import numpy.typing as npt
 
 from service.core.quaternion import (
     FloatArray,
     T,
+    _scaled,
     blockwise,
     components,
+    conjugate,
     items,
     norm,
     normalize,
@@ -109,25 +113,73 @@ def _from_matrix(m: FloatArray) -> FloatArray:
     return items(np.stack([w * scale, x * scale, y * scale, z * scale]))
 
 
-def rotate(q: FloatArray, points: FloatArray) -> FloatArray:
-    """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis.
+def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> FloatArray:
+    """Rotate (N, 3) points by unit quaternions: q·(0, p)·q̄, broadcasting the leading axis;
+    with ``inverse``, by R⁻¹ (q̄·(0, p)·q, SciPy's ``apply(..., inverse=True)``).
 
     One quaternion and many points goes through its matrix (one product for all points);
-    pairs use p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded.
+    pairs use p' = p + 2w (v × p) + 2 v × (v × p), the same rotation expanded. Either is
+    correct to a few ulps (of the point's largest component) at every magnitude: an item
+    whose intermediate overflows while its result is in range is redone with its point
+    scaled by a power of two. A result beyond the float64 range is ``inf``.
     """
+    if inverse:
+        q = conjugate(q)
     if len(q) == 1:
-        # Points near the float64 maximum may rotate out of range: that result is inf,
-        # which callers check for, rather than a warning.
-        # p' = R p for every point, as one (3, 3) × (3, N) product: the very matmul that
-        # einsum("nj,ij->ni", optimize=True) plans and calls, called directly (that einsum
-        # spends ~10 µs planning it, a request's worth for one point).
-        with np.errstate(over="ignore", invalid="ignore"):
-            rotated: FloatArray = (to_matrix(q)[0] @ points.T).T
-        return rotated
+        matrix = to_matrix(q)[0]
+        return _redo_overflowed(
+            _rotate_by_matrix(matrix, points),
+            lambda bad, scaled: _rotate_by_matrix(matrix, scaled),
+            points,
+        )
     return blockwise(_rotate_pairs, q, points)
 
 
+def _rotate_by_matrix(matrix: FloatArray, points: FloatArray) -> FloatArray:
+    # p' = R p for every point, as one (3, 3) × (3, N) product: the very matmul that
+    # einsum("nj,ij->ni", optimize=True) plans and calls, called directly (that einsum
+    # spends ~10 µs planning it, a request's worth for one point). Points near the float64
+    # maximum may rotate out of range: that result is inf, which callers check for.
+    with np.errstate(over="ignore", invalid="ignore"):
+        rotated: FloatArray = (matrix @ points.T).T
+    return rotated
+
+
 def _rotate_pairs(q: FloatArray, points: FloatArray) -> FloatArray:
+    return _redo_overflowed(
+        _pair_formula(q, points),
+        lambda bad, scaled: _pair_formula(q if len(q) == 1 else q[bad], scaled),
+        points,
+    )
+
+
+def _redo_overflowed(
+    rotated: FloatArray,
+    kernel: Callable[[npt.NDArray[np.intp], FloatArray], FloatArray],
+    points: FloatArray,
+) -> FloatArray:
+    """``rotated`` with each non-finite item recomputed as ``kernel(items, scaled points)``
+    on its point scaled to a largest component in [0.5, 1), then scaled back (exact, being
+    powers of two).
+
+    A partial sum can overflow where the rotated point is in range (partial sums reach
+    ‖p‖, up to √3 times the largest component). One sum of the result tells whether any
+    item needs redoing; an overflowing sum only costs the exact check.
+    """
+    with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
+        if np.isfinite(np.sum(rotated)):
+            return rotated
+    bad = np.flatnonzero(~np.isfinite(rotated).all(axis=1))
+    if bad.size:
+        p = np.broadcast_to(points, (len(rotated), 3))[bad]
+        _, exponent = np.frexp(np.max(np.abs(p), axis=1))
+        with np.errstate(over="ignore"):
+            redone = kernel(bad, np.ldexp(p, -exponent[:, np.newaxis]))
+            rotated[bad] = np.ldexp(redone, exponent[:, np.newaxis])
+    return rotated
+
+
+def _pair_formula(q: FloatArray, points: FloatArray) -> FloatArray:
     w, vx, vy, vz = components(q)
     px, py, pz = components(points)
     out = np.empty((3, 0 if 0 in (len(q), len(points)) else max(len(q), len(points))))
@@ -152,24 +204,32 @@ def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatAr
 
 
 def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:
-    """Unit axes (N, 3) and angles (N,) in [0, π] of unit quaternions.
+    """Unit axes (N, 3) and angles (N,) in [0, π] of non-zero (N, 4) quaternions.
 
-    The angle is 2·atan2(‖v‖, |w|), exact for tiny angles where acos(w) is not. q is taken
-    with its canonical sign (see ``canonical``), so q and −q, the same rotation, get the same
-    axis, half turns included; the identity (and a rotation too small to resolve) gets the
-    x axis.
+    Neither depends on the norm, so q need not be unit: give the quaternion as it came, and
+    a tiny vector part (a rotation by 1e-300 rad, or a quaternion whose components span 600
+    orders of magnitude) keeps every digit of its direction, which normalizing q first
+    would flush to zero. The angle is 2·atan2(‖v‖, |w|), exact for tiny angles where
+    acos(w) is not, computed on q scaled by a power of two so that ‖v‖ cannot overflow; the
+    axis is v scaled by its own largest component, then normalized. q is taken with its
+    canonical sign (see ``canonical``), so q and −q, the same rotation, get the same axis,
+    half turns included; the identity gets the x axis.
     """
-    v = canonical(q)[:, 1:]
-    v_as_quaternion = np.concatenate([np.zeros((len(v), 1)), v], axis=1)
-    # The scaled norm: a plain sum of squares underflows to 0 for |v| below ~1e-154, which
-    # would turn a tiny rotation (e.g. by 1e-200 rad) into the identity.
-    v_norm = norm(v_as_quaternion)
-    angle = 2 * np.arctan2(v_norm, np.abs(q[:, 0]))
+    q = canonical(q)
+    r, _ = _scaled(q)
+    # norm() is the scaled, overflow- and underflow-safe norm.
+    angle = 2 * np.arctan2(norm(_as_quaternions(r[:, 1:])), np.abs(r[:, 0]))
+    v = q[:, 1:]
     axis = np.zeros_like(v)
     axis[:, 0] = 1.0
-    resolved = v_norm > 0
-    axis[resolved] = normalize(v_as_quaternion[resolved])[:, 1:]
+    resolved = v.any(axis=1)
+    axis[resolved] = normalize(_as_quaternions(v[resolved]))[:, 1:]
     return axis, angle
+
+
+def _as_quaternions(v: FloatArray) -> FloatArray:
+    """(N, 3) vectors as the pure quaternions (0, v), for the (N, 4) kernels."""
+    return np.concatenate([np.zeros((len(v), 1)), v], axis=1)
 
 
 def orthonormality_error(m: FloatArray) -> npt.NDArray[np.float64]:

@@ -1,42 +1,55 @@
 """Operations: liveness (/health), readiness (/ready) and Prometheus metrics (/metrics)."""
 
+from typing import Any
+
 from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from service import __version__
+from service.api.dependencies import SettingsDep
 from service.api.problems import NOT_READY, ProblemError, problem_responses
-from service.api.schemas import HealthResponse, ReadyResponse
+from service.api.schemas import HealthResponse, Limits, ReadyResponse
 from service.metrics import CONTENT_TYPE
 
 router = APIRouter(tags=["operations"])
 PROBE_PATHS = frozenset(("/health", "/ready", "/metrics"))
+HEALTH_EXAMPLE = {
+    "status": "ok",
+    "version": __version__,
+    "limits": {"max_items": 1_000_000, "max_body_bytes": 67_108_864},
+}
 
 
-@router.get(
-    "/health",
-    summary="Liveness",
-    description="200 while the process serves requests, with the service version. For a "
-    "liveness probe: it checks nothing else, so a busy server is not restarted.",
-    responses={
-        200: {
-            "content": {"application/json": {"example": {"status": "ok", "version": __version__}}}
-        }
-    },
-)
-async def health() -> HealthResponse:
-    return HealthResponse(status="ok", version=__version__)
-
-
-@router.get(
-    "/ready",
-    summary="Readiness",
-    description="200 once the app has started and checked its numerical core, 503 while it "
-    "starts or shuts down. For a readiness probe: traffic goes elsewhere meanwhile.",
-    responses={
+HEALTH: dict[str, Any] = {
+    "summary": "Liveness",
+    "description": "200 while the process serves requests, with the service version and its "
+    "request limits (VERSOR_MAX_ITEMS, VERSOR_MAX_BODY_BYTES), which clients read to split "
+    "larger batches. For a liveness probe: it checks nothing else, so a busy server is not "
+    "restarted. HEAD answers the same status and headers without the body.",
+    "responses": {200: {"content": {"application/json": {"example": HEALTH_EXAMPLE}}}},
+}
+READY: dict[str, Any] = {
+    "summary": "Readiness",
+    "description": "200 once the app has started and checked its numerical core, 503 while it "
+    "starts or shuts down. For a readiness probe: traffic goes elsewhere meanwhile. HEAD "
+    "answers the same status and headers without the body.",
+    "responses": {
         200: {"content": {"application/json": {"example": {"status": "ready"}}}},
         **problem_responses(NOT_READY),
     },
-)
+}
+
+
+# GET and HEAD as two routes (not one with two methods), so each gets its own operation id.
+@router.get("/health", **HEALTH)
+@router.head("/health", **HEALTH)
+async def health(settings: SettingsDep) -> HealthResponse:
+    limits = Limits(max_items=settings.max_items, max_body_bytes=settings.max_body_bytes)
+    return HealthResponse(status="ok", version=__version__, limits=limits)
+
+
+@router.get("/ready", **READY)
+@router.head("/ready", **READY)
 async def ready(request: Request) -> ReadyResponse:
     if not getattr(request.app.state, "ready", False):
         raise ProblemError(NOT_READY, "The service is starting or shutting down.")
