@@ -12,6 +12,8 @@ from datetime import UTC, datetime
 from types import TracebackType
 from typing import Any
 
+import orjson
+
 ACCESS_LOGGER = "versor.access"
 # Set on an exception the service has logged itself (api/problems.py), so that the server's
 # second report of it, when it reaches uvicorn, is dropped: one log entry per bug.
@@ -53,6 +55,13 @@ class DropReported(logging.Filter):
         return not (getattr(exc, LOGGED_MARK, False) or isinstance(exc, asyncio.CancelledError))
 
 
+# No line shows a record's thread or process, which every record would otherwise look up, the
+# process id with a system call (the logging documentation's "Optimization" advice).
+logging.logThreads = False
+logging.logProcesses = False
+logging.logMultiprocessing = False
+
+
 class JsonFormatter(logging.Formatter):
     """Format a record as one JSON line: time, level, logger, message and its fields."""
 
@@ -66,7 +75,10 @@ class JsonFormatter(logging.Formatter):
         entry.update(getattr(record, "fields", {}))
         if record.exc_info and record.exc_info[1] is not None:
             entry.update(exception_fields(record.exc_info))
-        return json.dumps(entry, default=str)
+        try:  # orjson: a tenth of json's time, for the line written for every request
+            return orjson.dumps(entry, default=str).decode()
+        except TypeError:  # a key that is not a string, an integer beyond 64 bits
+            return json.dumps(entry, default=str)
 
 
 def log_config(level: str) -> dict[str, Any]:

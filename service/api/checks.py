@@ -111,6 +111,8 @@ def unit_quaternions(
 def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
     """``result`` if every item is finite; else a 422 pointing at the inputs of each bad item,
     each input item once (one item paired with many is named once, not for every pair)."""
+    if np.isfinite(result).all():  # the common case, in one reduction
+        return result
     bad = ~np.isfinite(result).all(axis=tuple(range(1, result.ndim)))
     if bad.any():
         raise _reject(

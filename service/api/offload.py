@@ -105,7 +105,7 @@ async def run_heavy(function: Callable[..., R], *args: Any) -> R:
 
 def item_count(model: BaseModel) -> int:
     """Items in a request: its longest batch (or list) field."""
-    lengths = [len(v) for v in vars(model).values() if isinstance(v, Batch | list)]
+    lengths = [len(v) for v in vars(model).values() if isinstance(v, (Batch, list))]
     return max(lengths, default=1)
 
 

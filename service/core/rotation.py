@@ -12,6 +12,7 @@ import numpy.typing as npt
 
 from service.core.quaternion import (
     FloatArray,
+    T,
     _scaled,
     blockwise,
     components,
@@ -28,12 +29,25 @@ SINGULAR_RATIO = 1e-12
 
 def to_matrix(q: FloatArray) -> FloatArray:
     """The (N, 3, 3) rotation matrices R_q of unit quaternions q, p' = R p (the lecture's)."""
+    if len(q) == 1:
+        # One quaternion, the common request: the same formula on Python floats, whose
+        # arithmetic is IEEE double like NumPy's, so the matrix is the same to the bit.
+        try:
+            return np.array(_matrix_entries(*q[0].tolist())).reshape(1, 3, 3)
+        except ZeroDivisionError:  # a zero quaternion: NumPy's inf and NaN, as in a batch
+            pass
     return blockwise(lambda block: items(_matrix_components(block)), q).reshape(-1, 3, 3)
 
 
 def _matrix_components(q: FloatArray) -> FloatArray:
     """R_q as (9, N) components, row-major: R[0, 0], R[0, 1], ..., R[2, 2]."""
-    w, x, y, z = components(q)
+    m = np.empty((9, len(q)))
+    m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8] = _matrix_entries(*components(q))
+    return m
+
+
+def _matrix_entries(w: T, x: T, y: T, z: T) -> tuple[T, T, T, T, T, T, T, T, T]:
+    """The nine entries of R_q, row-major, on component rows or on Python floats alike."""
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     # The lecture's first, homogeneous form (w² + x² − y² − z², 2(xy − wz), ...), divided by
     # ‖q‖²: a unit quaternion rounded to float64 is off unit by an ulp or so, and dividing
@@ -43,17 +57,17 @@ def _matrix_components(q: FloatArray) -> FloatArray:
     twice = 2 * inverse
     xy, xz, yz = x * y, x * z, y * z
     wx, wy, wz = w * x, w * y, w * z
-    m = np.empty((9, len(w)))
-    m[0] = (w2_x2 - y2_z2) * inverse
-    m[1] = (xy - wz) * twice
-    m[2] = (xz + wy) * twice
-    m[3] = (xy + wz) * twice
-    m[4] = ((ww + yy) - (xx + zz)) * inverse
-    m[5] = (yz - wx) * twice
-    m[6] = (xz - wy) * twice
-    m[7] = (yz + wx) * twice
-    m[8] = ((ww + zz) - (xx + yy)) * inverse
-    return m
+    return (
+        (w2_x2 - y2_z2) * inverse,
+        (xy - wz) * twice,
+        (xz + wy) * twice,
+        (xy + wz) * twice,
+        ((ww + yy) - (xx + zz)) * inverse,
+        (yz - wx) * twice,
+        (xz - wy) * twice,
+        (yz + wx) * twice,
+        ((ww + zz) - (xx + yy)) * inverse,
+    )
 
 
 def canonical(q: FloatArray) -> FloatArray:
@@ -122,10 +136,12 @@ def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> Float
 
 
 def _rotate_by_matrix(matrix: FloatArray, points: FloatArray) -> FloatArray:
-    # Points near the float64 maximum may rotate out of range: that result is inf,
-    # which callers check for, rather than a warning.
+    # p' = R p for every point, as one (3, 3) × (3, N) product: the very matmul that
+    # einsum("nj,ij->ni", optimize=True) plans and calls, called directly (that einsum
+    # spends ~10 µs planning it, a request's worth for one point). Points near the float64
+    # maximum may rotate out of range: that result is inf, which callers check for.
     with np.errstate(over="ignore", invalid="ignore"):
-        rotated: FloatArray = np.einsum("nj,ij->ni", points, matrix, optimize=True)
+        rotated: FloatArray = (matrix @ points.T).T
     return rotated
 
 
