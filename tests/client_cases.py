@@ -1,6 +1,7 @@
 """What the client tests share: every method's arguments for a batch, the core's answer for
 them, and ASGI stubs to put in front of a real server (a flaky one answering 503 first)."""
 
+import dataclasses
 import json
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -10,10 +11,24 @@ import numpy as np
 import numpy.typing as npt
 from starlette.types import ASGIApp, Receive, Scope, Send
 
-from service.core import quaternion, rotation
+from service.core import (
+    euler,
+    geodesic,
+    groups,
+    interpolation,
+    quaternion,
+    representations,
+    rotation,
+    sampling,
+    statistics,
+)
 from tests.support import unit_quaternions
 
 FloatArray = npt.NDArray[np.float64]
+# A result field: an array, or a number, flag or absent field of a result with several.
+Expected = FloatArray | npt.NDArray[np.bool_] | float | bool | None
+# cos(π/4) = sin(π/4): the quaternion of a quarter turn.
+C = 0.7071067811865476
 
 
 @dataclass(frozen=True)
@@ -24,7 +39,10 @@ class Case:
     method: str
     args: tuple[FloatArray, ...]
     options: dict[str, Any]
-    expected: Callable[[], FloatArray | tuple[FloatArray, ...]]
+    expected: Callable[[], FloatArray | tuple[Expected, ...]]
+    # How many leading arguments are plain lists (compose's rotations, keyframes), which
+    # stay lists in the one-item call.
+    lists: int = 0
 
     @property
     def id(self) -> str:
@@ -47,7 +65,13 @@ def cases(n: int, seed: int = 0) -> list[Case]:
         Case("norm", (anything,), {}, lambda: quaternion.norm(anything)),
         Case("inverse", (anything,), {}, lambda: quaternion.inverse(anything)),
         Case("normalize", (anything,), {}, lambda: unit(anything)),
-        Case("compose", (q,), {}, lambda: unit(quaternion.compose(unit(q))[np.newaxis])[0]),
+        Case(
+            "compose",
+            (q,),
+            {},
+            lambda: unit(quaternion.compose(unit(q))[np.newaxis])[0],
+            lists=1,
+        ),
         Case("to_matrix", (q,), {}, lambda: rotation.to_matrix(unit(q))),
         Case(
             "to_matrix",
@@ -59,34 +83,244 @@ def cases(n: int, seed: int = 0) -> list[Case]:
         Case("rotate", (q, points), {}, lambda: rotation.rotate(unit(q), points)),
         Case("from_axis_angle", (axes, angles), {}, lambda: rotation.from_axis_angle(axes, angles)),
         Case("to_axis_angle", (q,), {}, lambda: rotation.to_axis_angle(unit(q))),
+        Case(
+            "rotate",
+            (q, points),
+            {"inverse": True},
+            lambda: rotation.rotate(unit(q), points, inverse=True),
+        ),
+        *representation_cases(n, rng, q),
+        *path_cases(n, rng, q, r),
+        *statistics_cases(n, rng, q, r, points),
+        *set_cases(n, anything),
+    ]
+
+
+def representation_cases(n: int, rng: np.random.Generator, q: FloatArray) -> list[Case]:
+    unit = quaternion.normalize
+    angles = rng.uniform(-3, 3, size=(n, 3))
+    # Every third item at gimbal lock for "xyz": a quarter turn about y.
+    locked = q.copy()
+    locked[::3] = [C, 0, C, 0]
+    vectors = rng.normal(size=(n, 3))
+    mrp = rng.normal(size=(n, 3))  # some beyond the unit ball: read as their shadows
+    # Davenport axes, not normalized, the middle one orthogonal to the others.
+    axes = np.array([[1.0, 1.0, 0.0], [0.0, 0.0, 2.0], [1.0, 0.0, 0.0]])
+    unit_axes = axes / np.linalg.norm(axes, axis=1, keepdims=True)
+    return [
+        Case(
+            "from_euler",
+            (angles,),
+            {"sequence": "ZXZ"},
+            lambda: euler.from_euler("ZXZ", angles),
+        ),
+        Case(
+            "from_euler",
+            (angles[:, :2],),
+            {"sequence": "xy", "degrees": True},
+            lambda: euler.from_euler("xy", np.deg2rad(angles[:, :2])),
+        ),
+        Case(
+            "to_euler", (locked,), {"sequence": "xyz"}, lambda: euler.to_euler(unit(locked), "xyz")
+        ),
+        Case(
+            "to_euler",
+            (q,),
+            {"sequence": "YXY", "degrees": True},
+            lambda: _degrees(euler.to_euler(unit(q), "YXY")),
+        ),
+        Case(
+            "from_rotation_vector",
+            (vectors,),
+            {},
+            lambda: representations.from_rotation_vector(vectors),
+        ),
+        Case(
+            "from_rotation_vector",
+            (vectors * 40,),
+            {"degrees": True},
+            lambda: representations.from_rotation_vector(np.deg2rad(vectors * 40)),
+        ),
+        Case(
+            "to_rotation_vector",
+            (q,),
+            {"degrees": True},
+            lambda: np.rad2deg(representations.to_rotation_vector(unit(q))),
+        ),
+        Case("from_mrp", (mrp,), {}, lambda: representations.from_mrp(mrp)),
+        Case("to_mrp", (q,), {}, lambda: representations.to_mrp(unit(q))),
+        Case(
+            "from_davenport",
+            (angles,),
+            {"axes": axes, "kind": "intrinsic"},
+            lambda: euler.from_davenport(unit_axes, angles, extrinsic=False),
+        ),
+        Case(
+            "to_davenport",
+            (q,),
+            {"axes": axes, "kind": "extrinsic"},
+            lambda: euler.to_davenport(unit(q), unit_axes, extrinsic=True),
+        ),
+    ]
+
+
+def _degrees(result: tuple[FloatArray, npt.NDArray[np.bool_]]) -> tuple[Expected, ...]:
+    angles, locked = result
+    return np.rad2deg(angles), locked
+
+
+def path_cases(n: int, rng: np.random.Generator, q: FloatArray, r: FloatArray) -> list[Case]:
+    unit = quaternion.normalize
+    t = rng.uniform(0, 1, size=n)
+    exponents = rng.uniform(-2, 2, size=n)
+    # Keyframes a modest turn apart, so that the cubic spline's rates settle.
+    times = np.array([0.0, 1.0, 2.5, 3.0, 4.5, 6.0])
+    steps = np.arange(6)[:, np.newaxis] * [0.4, -0.3, 0.2] + rng.normal(size=(6, 3)) * 0.1
+    keyframes = representations.from_rotation_vector(steps)
+    at = rng.uniform(0, 6, size=n)
+
+    def interpolated(method: str, derivatives: int) -> tuple[Expected, ...]:
+        if method == "slerp":
+            result = interpolation.slerp_keyframes(times, keyframes, at)
+        else:
+            result = interpolation.evaluate_spline(interpolation.cubic_spline(times, keyframes), at)
+        rates = (result.angular_velocity, result.angular_acceleration)
+        return (result.quaternion, *(r if derivatives > i else None for i, r in enumerate(rates)))
+
+    return [
+        Case("slerp", (q, r, t), {}, lambda: geodesic.slerp(unit(q), unit(r), t)),
+        Case(
+            "interpolate",
+            (times, keyframes, at),
+            {"method": "slerp"},
+            lambda: interpolated("slerp", 0),
+            lists=2,
+        ),
+        Case(
+            "interpolate",
+            (times, keyframes, at),
+            {"method": "slerp", "derivatives": 1},
+            lambda: interpolated("slerp", 1),
+            lists=2,
+        ),
+        Case(
+            "interpolate",
+            (times, keyframes, at),
+            {"method": "cubic", "derivatives": 2},
+            lambda: interpolated("cubic", 2),
+            lists=2,
+        ),
+        Case("power", (q, exponents), {}, lambda: geodesic.power(unit(q), exponents)),
+    ]
+
+
+def statistics_cases(
+    n: int, rng: np.random.Generator, q: FloatArray, r: FloatArray, points: FloatArray
+) -> list[Case]:
+    unit = quaternion.normalize
+    weights = rng.uniform(0.5, 2, size=n)
+    # b: the points turned away by one rotation, with noise; a: the points.
+    turned = rotation.rotate(unit(q[:1]), points, inverse=True) + rng.normal(size=(n, 3)) * 0.01
+
+    def aligned(w: FloatArray | None, *, primary: bool = False) -> tuple[Expected, ...]:
+        result = statistics.align_vectors(points, turned, w, primary=primary)
+        # A Python number and flag; the sensitivity only when asked for.
+        return result.quaternion, float(result.rssd), bool(result.well_defined), None
+
+    cases = [
+        Case("mean", (q,), {}, lambda: statistics.mean(unit(q)), lists=1),
+        Case("mean", (q, weights), {}, lambda: statistics.mean(unit(q), weights), lists=2),
+        Case("angle_between", (q, r), {}, lambda: geodesic.angle_between(unit(q), unit(r))),
+        Case("align_vectors", (points, turned), {}, lambda: aligned(None), lists=2),
+        Case(
+            "align_vectors",
+            (points, turned, weights),
+            {"primary": True},
+            lambda: aligned(weights, primary=True),
+            lists=3,
+        ),
+    ]
+    if n >= 3:  # the sensitivity is not defined for one pair
+        full = aligned(None)
+        sensitivity = statistics.align_vectors(points, turned).sensitivity
+        cases.append(
+            Case(
+                "align_vectors",
+                (points, turned),
+                {"sensitivity": True},
+                lambda: (*full[:3], sensitivity),
+                lists=2,
+            )
+        )
+    return cases
+
+
+def set_cases(n: int, anything: FloatArray) -> list[Case]:
+    signs = quaternion.normalize(anything)
+    return [
+        Case("random", (), {"count": n, "seed": 42}, lambda: sampling.random(n, 42)),
+        Case("group", (), {"group": "D5", "axis": "x"}, lambda: groups.dihedral(5, 0)),
+        Case("group", (), {"group": "I"}, groups.icosahedral),
+        Case("canonical", (signs,), {}, lambda: rotation.canonical(signs) + 0.0),
     ]
 
 
 def one_of(case: Case) -> Case:
     """A case of ``cases(1)`` called with one item for every argument instead of a list of
-    one (compose, which takes a list, stays as it is)."""
-    if case.method == "compose":
+    one; arguments that are plain lists (compose's rotations, keyframes) stay as they are,
+    and so does a case that has only those (its result is one item already)."""
+    if case.lists == len(case.args):
         return case
     full = case.expected
 
-    def first() -> FloatArray | tuple[FloatArray, ...]:
+    def first() -> FloatArray | tuple[Expected, ...]:
         result = full()
-        return tuple(r[0] for r in result) if isinstance(result, tuple) else result[0]
+        if isinstance(result, tuple):
+            return tuple(None if r is None else np.asarray(r)[0] for r in result)
+        return result[0]
 
-    return Case(case.method, tuple(a[0] for a in case.args), case.options, first)
+    args = case.args[: case.lists] + tuple(a[0] for a in case.args[case.lists :])
+    return Case(case.method, args, case.options, first, case.lists)
 
 
-def assert_close(got: Any, expected: FloatArray | tuple[FloatArray, ...]) -> None:
-    """Results as the core gives them, to 1e-12, shape included."""
+def fields_of(result: Any) -> tuple[Any, ...]:
+    """The fields of a result with several (a tuple or a dataclass), or the one result."""
+    if dataclasses.is_dataclass(result) and not isinstance(result, type):
+        return tuple(getattr(result, f.name) for f in dataclasses.fields(result))
+    return tuple(result) if isinstance(result, tuple) else (result,)
+
+
+def assert_close(got: Any, expected: FloatArray | tuple[Expected, ...]) -> None:
+    """Results as the core gives them, to 1e-12, shape and kind included."""
     if isinstance(expected, tuple):
-        assert isinstance(got, tuple)
+        got = fields_of(got)
         assert len(got) == len(expected)
         for g, e in zip(got, expected, strict=True):
-            assert_close(g, e)
+            _assert_field(g, e)
         return
+    _assert_field(got, expected)
+
+
+def _assert_field(got: Any, expected: Expected) -> None:
+    if expected is None:  # a field not asked for
+        assert got is None
+        return
+    if type(expected) is bool:  # a Python flag: of a result that is one item whatever
+        assert type(got) is bool
+        assert got == expected
+        return
+    if type(expected) is float:  # a Python number: of a result that is one item whatever
+        assert type(got) is float
+        assert abs(got - expected) <= 1e-12
+        return
+    expected = np.asarray(expected)  # one item of the core's batch: a 0-d array from the client
     assert isinstance(got, np.ndarray)
-    assert got.dtype == np.float64
     assert got.shape == np.shape(expected)
+    if expected.dtype == np.bool_:
+        assert got.dtype == np.bool_
+        assert np.array_equal(got, expected)
+        return
+    assert got.dtype == np.float64
     np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)
 
 

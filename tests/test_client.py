@@ -19,7 +19,7 @@ from scripts.processes import free_port
 from service.app import create_app
 from service.core import quaternion, rotation
 from service.settings import Settings
-from tests.client_cases import Case, Flaky, assert_close, cases, one_of
+from tests.client_cases import Case, Flaky, assert_close, cases, fields_of, one_of
 from tests.conftest import ServerFactory, serve
 from tests.support import unit_quaternions
 
@@ -84,8 +84,9 @@ def test_every_method_on_one_item_gives_one_item(base_url: str, case: Case, wire
 def test_json_and_npy_give_identical_results(base_url: str, case: Case) -> None:
     with vc.Client(base_url, wire="json") as j, vc.Client(base_url, wire="npy") as n:
         got_json, got_npy = call(j, case), call(n, case)
-    for a, b in zip(np.atleast_1d(*got_json), np.atleast_1d(*got_npy), strict=True):
-        assert np.array_equal(a, b)
+    for a, b in zip(fields_of(got_json), fields_of(got_npy), strict=True):
+        assert type(a) is type(b)
+        assert np.array_equal(a, b) if a is not None else b is None
 
 
 @pytest.mark.contract

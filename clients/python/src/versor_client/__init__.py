@@ -24,20 +24,24 @@ from versor_client._errors import (
     UnsupportedMediaType,
     VersorError,
 )
-from versor_client._methods import AxisAngle, Order
+from versor_client._methods import Alignment, AxisAngle, EulerAngles, Interpolation, Kind, Order
 from versor_client._wire import NPY_MIN_ITEMS, Limits, Wire
 
 __version__ = "0.1.0"
 
 __all__ = [
     "NPY_MIN_ITEMS",
+    "Alignment",
     "AsyncClient",
     "AxisAngle",
     "BadRequest",
     "Client",
     "ClientError",
     "ErrorItem",
+    "EulerAngles",
+    "Interpolation",
     "InvalidInput",
+    "Kind",
     "Limits",
     "MethodNotAllowed",
     "NotAcceptable",

@@ -27,16 +27,22 @@ class Array:
 
 @dataclass(frozen=True, slots=True)
 class Npy:
-    """How an endpoint takes a ``.npy`` body (and answers with one, holding its one result).
+    """How an endpoint takes a ``.npy`` body, and answers it.
 
     ``columns``: the array fields that make up each row of the body, in order; one field
     keeps its item shape ((N, 3, 3) matrices), several are laid side by side ((N, 7) rows
     of a quaternion then a point). ``query``: fields that travel as a ``?name=w,x,y,z`` query
     parameter instead when they hold one item and another field remains in the body.
+    ``answer``: the result fields side by side in each row of the .npy answer (to-euler's
+    (N, 4): the three angles, then 1.0 or 0.0 for the gimbal-lock flag); empty for the
+    endpoint's one result in its own shape. ``answers_npy``: False where the answer to a
+    .npy body is JSON all the same (several fields of several kinds).
     """
 
     columns: tuple[str, ...]
     query: tuple[str, ...] = ()
+    answer: tuple[str, ...] = ()
+    answers_npy: bool = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -105,7 +111,7 @@ FROM_MATRIX = Endpoint(
 ROTATE = Endpoint(
     "/v1/rotations/rotate",
     (Array("quaternion", Q), Array("points", V)),
-    ("order", "normalize"),
+    ("order", "normalize", "inverse"),
     (Array("points", V),),
     Npy(("quaternion", "points"), query=("quaternion",)),
 )
@@ -122,6 +128,139 @@ TO_AXIS_ANGLE = Endpoint(
     (Array("axis", V), Array("angle", SCALAR)),
 )
 
+
+# Representations. The item length of Euler angles is that of the sequence: the wrapper
+# replaces ``angles`` by an Array of that length.
+FROM_EULER = Endpoint(
+    "/v1/rotations/from-euler",
+    (Array("angles", V),),
+    ("sequence", "degrees", "order"),
+    (Array("quaternion", Q),),
+    Npy(("angles",)),
+)
+TO_EULER = Endpoint(
+    "/v1/rotations/to-euler",
+    (Array("quaternion", Q),),
+    ("sequence", "degrees", "order", "normalize"),
+    (Array("angles", V), Array("gimbal_lock", SCALAR, dtype="bool")),
+    Npy(("quaternion",), answer=("angles", "gimbal_lock")),
+)
+FROM_ROTATION_VECTOR = Endpoint(
+    "/v1/rotations/from-rotation-vector",
+    (Array("rotation_vector", V),),
+    ("degrees", "order"),
+    (Array("quaternion", Q),),
+    Npy(("rotation_vector",)),
+)
+TO_ROTATION_VECTOR = Endpoint(
+    "/v1/rotations/to-rotation-vector",
+    (Array("quaternion", Q),),
+    ("degrees", "order", "normalize"),
+    (Array("rotation_vector", V),),
+    Npy(("quaternion",)),
+)
+FROM_MRP = Endpoint(
+    "/v1/rotations/from-mrp", (Array("mrp", V),), ("order",), (Array("quaternion", Q),)
+)
+TO_MRP = Endpoint(
+    "/v1/rotations/to-mrp", (Array("quaternion", Q),), ("order", "normalize"), (Array("mrp", V),)
+)
+FROM_DAVENPORT = Endpoint(
+    "/v1/rotations/from-davenport",
+    (Array("angles", V),),
+    ("axes", "kind", "degrees", "order"),
+    (Array("quaternion", Q),),
+)
+TO_DAVENPORT = Endpoint(
+    "/v1/rotations/to-davenport",
+    (Array("quaternion", Q),),
+    ("axes", "kind", "degrees", "order", "normalize"),
+    (Array("angles", V), Array("gimbal_lock", SCALAR, dtype="bool")),
+)
+
+# Paths between rotations.
+SLERP = Endpoint(
+    "/v1/rotations/slerp",
+    (Array("start", Q), Array("end", Q), Array("t", SCALAR)),
+    ("order", "normalize"),
+    (Array("quaternion", Q),),
+    Npy(("start", "end", "t"), query=("t",)),
+)
+INTERPOLATE = Endpoint(
+    "/v1/rotations/interpolate",
+    (
+        Array("times", SCALAR, many_only=True),
+        Array("rotations", Q, many_only=True),
+        Array("at", SCALAR),
+    ),
+    ("method", "derivatives", "order", "normalize"),
+    (Array("quaternion", Q), Array("angular_velocity", V), Array("angular_acceleration", V)),
+    split="none",
+)
+POWER = Endpoint(
+    "/v1/rotations/power",
+    (Array("quaternion", Q), Array("exponent", SCALAR)),
+    ("order", "normalize"),
+    (Array("quaternion", Q),),
+)
+
+# Statistics: a mean and an alignment are of the whole set, not to be cut in parts.
+MEAN = Endpoint(
+    "/v1/rotations/mean",
+    (Array("rotations", Q, many_only=True), Array("weights", SCALAR, many_only=True)),
+    ("order", "normalize"),
+    (Array("quaternion", Q),),
+    Npy(("rotations",)),
+    split="none",
+)
+ANGLE_BETWEEN = Endpoint(
+    "/v1/rotations/angle-between",
+    (Array("a", Q), Array("b", Q)),
+    ("order", "normalize"),
+    (Array("angle", SCALAR),),
+    Npy(("a", "b")),
+)
+ALIGN_VECTORS = Endpoint(
+    "/v1/rotations/align-vectors",
+    (
+        Array("a", V, many_only=True),
+        Array("b", V, many_only=True),
+        Array("weights", SCALAR, many_only=True),
+    ),
+    ("primary", "sensitivity", "order"),
+    (
+        Array("quaternion", Q),
+        Array("rssd", SCALAR),
+        Array("well_defined", SCALAR, dtype="bool"),
+        Array("sensitivity", M),
+    ),
+    Npy(("a", "b"), answers_npy=False),
+    split="none",
+)
+
+# Sets of rotations: their size is an option, not a batch sent.
+RANDOM = Endpoint(
+    "/v1/rotations/random",
+    (),
+    ("count", "seed", "order"),
+    (Array("quaternion", Q, many_only=True),),
+    split="none",
+)
+GROUP = Endpoint(
+    "/v1/rotations/group",
+    (),
+    ("group", "axis", "order"),
+    (Array("quaternion", Q, many_only=True),),
+    split="none",
+)
+CANONICAL = Endpoint(
+    "/v1/rotations/canonical",
+    (Array("quaternion", Q),),
+    ("order", "normalize"),
+    (Array("quaternion", Q),),
+    Npy(("quaternion",)),
+)
+
 ENDPOINTS = (
     MULTIPLY,
     ADD,
@@ -135,4 +274,21 @@ ENDPOINTS = (
     ROTATE,
     FROM_AXIS_ANGLE,
     TO_AXIS_ANGLE,
+    FROM_EULER,
+    TO_EULER,
+    FROM_ROTATION_VECTOR,
+    TO_ROTATION_VECTOR,
+    FROM_MRP,
+    TO_MRP,
+    FROM_DAVENPORT,
+    TO_DAVENPORT,
+    SLERP,
+    INTERPOLATE,
+    POWER,
+    MEAN,
+    ANGLE_BETWEEN,
+    ALIGN_VECTORS,
+    RANDOM,
+    GROUP,
+    CANONICAL,
 )

@@ -10,16 +10,21 @@ two arguments pair up like NumPy broadcasting; the result is one item when every
 was one item, else a batch.
 """
 
+import dataclasses
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Literal, NamedTuple
 
+import numpy as np
 import numpy.typing as npt
 
 from versor_client import _endpoints as e
-from versor_client._wire import Call, FloatArray, Results
+from versor_client._wire import Call, FloatArray, Option, Results, read_array
 
 Order = Literal["wxyz", "xyzw"]
+Kind = Literal["extrinsic", "intrinsic"]
 ArrayLike = npt.ArrayLike
+BoolArray = npt.NDArray[np.bool_]
 
 
 class AxisAngle(NamedTuple):
@@ -27,6 +32,39 @@ class AxisAngle(NamedTuple):
 
     axis: FloatArray
     angle: FloatArray
+
+
+@dataclass(frozen=True, slots=True)
+class EulerAngles:
+    """Euler (or Davenport) angles, (N, 3) or (3,), in radians (degrees with
+    ``degrees=True``), and per item whether it is at gimbal lock ((N,) or 0-d bool): there the
+    third angle is 0 and the first carries the whole rotation."""
+
+    angles: FloatArray
+    gimbal_lock: BoolArray
+
+
+@dataclass(frozen=True, slots=True)
+class Interpolation:
+    """Rotations at the requested times, (N, 4) or (4,), and, if asked for with
+    ``derivatives``, the angular velocity and acceleration in the body frame, (N, 3) or (3,),
+    in rad per unit of time (squared); None where not asked for."""
+
+    quaternion: FloatArray
+    angular_velocity: FloatArray | None = None
+    angular_acceleration: FloatArray | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Alignment:
+    """The rotation best aligning two sets of vectors, (4,); ``rssd``, the root of the
+    weighted sum of squared residuals; ``well_defined``, False where the rotation is not
+    unique; ``sensitivity``, the (3, 3) sensitivity matrix if asked for, else None."""
+
+    quaternion: FloatArray
+    rssd: float
+    well_defined: bool
+    sensitivity: FloatArray | None = None
 
 
 def _one(name: str) -> Callable[[Results], FloatArray]:
@@ -95,12 +133,18 @@ def from_matrix(
 
 
 def rotate(
-    quaternion: ArrayLike, points: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    quaternion: ArrayLike,
+    points: ArrayLike,
+    *,
+    order: Order = "wxyz",
+    normalize: bool = False,
+    inverse: bool = False,
 ) -> Call[FloatArray]:
-    """Points rotated by unit quaternions, q·(0, p)·q̄: (N, 3) or (3,).
+    """Points rotated by unit quaternions, q·(0, p)·q̄ (with ``inverse=True`` by the inverse
+    rotation, q̄·(0, p)·q): (N, 3) or (3,).
 
     One quaternion with many points, many with one, or N with N."""
-    options = {"order": order, "normalize": normalize}
+    options = {"order": order, "normalize": normalize, "inverse": inverse}
     return Call(e.ROTATE, {"quaternion": quaternion, "points": points}, options, _one("points"))
 
 
@@ -126,3 +170,295 @@ def to_axis_angle(
         options,
         lambda results: AxisAngle(results["axis"], results["angle"]),
     )
+
+
+# --- representations ---------------------------------------------------------------------------
+
+
+def from_euler(
+    angles: ArrayLike, *, sequence: str, degrees: bool = False, order: Order = "wxyz"
+) -> Call[FloatArray]:
+    """The unit quaternions of Euler angles, (N, k) or (k,) for a sequence of k letters (1 to
+    3): (N, 4) or (4,).
+
+    ``sequence``: x, y, z letters for extrinsic rotations (about the fixed axes, in the written
+    order: "xyz" with [a, b, c] is R_z(c) R_y(b) R_x(a)), X, Y, Z for intrinsic ones (about
+    the moving body's axes: "XYZ" is R_X(a) R_Y(b) R_Z(c)), no letter repeated consecutively.
+    Angles are radians, or degrees with ``degrees=True``."""
+    # One item of angles holds one angle per letter of the sequence.
+    endpoint = dataclasses.replace(e.FROM_EULER, arrays=(e.Array("angles", (len(sequence),)),))
+    options: dict[str, Option] = {"sequence": sequence, "degrees": degrees, "order": order}
+    return Call(endpoint, {"angles": angles}, options, _one("quaternion"))
+
+
+def to_euler(
+    quaternion: ArrayLike,
+    *,
+    sequence: str,
+    degrees: bool = False,
+    order: Order = "wxyz",
+    normalize: bool = False,
+) -> Call[EulerAngles]:
+    """The Euler angles about the axes of a 3-letter ``sequence`` (see ``from_euler``) that
+    give unit quaternions, as SciPy's ``as_euler``: ``EulerAngles(angles, gimbal_lock)``.
+
+    First and third angles are in [−π, π], the second in [0, π] for proper Euler sequences
+    (first letter = third) and in [−π/2, π/2] for Tait-Bryan ones. At gimbal lock the third
+    angle is 0 and that item's ``gimbal_lock`` is True."""
+    options: dict[str, Option] = {
+        "sequence": sequence,
+        "degrees": degrees,
+        "order": order,
+        "normalize": normalize,
+    }
+    return Call(e.TO_EULER, {"quaternion": quaternion}, options, _euler_angles)
+
+
+def _euler_angles(results: Results) -> EulerAngles:
+    return EulerAngles(results["angles"], results["gimbal_lock"])
+
+
+def _axes(axes: ArrayLike) -> list[list[float]]:
+    """Three Davenport axes as a (3, 3) list (checked here: they are not a batch)."""
+    rows = read_array(e.Array("axes", e.V, many_only=True), axes)
+    if len(rows) != 3:
+        raise ValueError(f"axes: expected shape (3, 3), got {rows.shape}")
+    values: list[list[float]] = rows.tolist()
+    return values
+
+
+def from_davenport(
+    angles: ArrayLike,
+    *,
+    axes: ArrayLike,
+    kind: Kind,
+    degrees: bool = False,
+    order: Order = "wxyz",
+) -> Call[FloatArray]:
+    """The unit quaternions of three angles, (N, 3) or (3,), about three ``axes`` (a (3, 3)
+    array of non-zero vectors, normalized by the service, the middle one orthogonal to the
+    others): (N, 4) or (4,). ``kind="extrinsic"`` rotates about the fixed axes in order
+    (R = R_3 R_2 R_1), ``"intrinsic"`` about the moving body's (R = R_1 R_2 R_3). Angles are
+    radians, or degrees with ``degrees=True``."""
+    options: dict[str, Option] = {
+        "axes": _axes(axes),
+        "kind": kind,
+        "degrees": degrees,
+        "order": order,
+    }
+    return Call(e.FROM_DAVENPORT, {"angles": angles}, options, _one("quaternion"))
+
+
+def to_davenport(
+    quaternion: ArrayLike,
+    *,
+    axes: ArrayLike,
+    kind: Kind,
+    degrees: bool = False,
+    order: Order = "wxyz",
+    normalize: bool = False,
+) -> Call[EulerAngles]:
+    """The three angles about ``axes`` (see ``from_davenport``) that give unit quaternions,
+    as SciPy's ``as_davenport``: ``EulerAngles(angles, gimbal_lock)``, (N, 3) and (N,)."""
+    options: dict[str, Option] = {
+        "axes": _axes(axes),
+        "kind": kind,
+        "degrees": degrees,
+        "order": order,
+        "normalize": normalize,
+    }
+    return Call(e.TO_DAVENPORT, {"quaternion": quaternion}, options, _euler_angles)
+
+
+def from_rotation_vector(
+    rotation_vector: ArrayLike, *, degrees: bool = False, order: Order = "wxyz"
+) -> Call[FloatArray]:
+    """The unit quaternions of rotation vectors (axis times angle, radians or degrees with
+    ``degrees=True``; the zero vector is the identity): (N, 4) or (4,)."""
+    options = {"degrees": degrees, "order": order}
+    return Call(
+        e.FROM_ROTATION_VECTOR, {"rotation_vector": rotation_vector}, options, _one("quaternion")
+    )
+
+
+def to_rotation_vector(
+    quaternion: ArrayLike, *, degrees: bool = False, order: Order = "wxyz", normalize: bool = False
+) -> Call[FloatArray]:
+    """The rotation vectors (unit axis times the angle in [0, π]; the same for q and −q) of
+    unit quaternions: (N, 3) or (3,), radians or degrees with ``degrees=True``."""
+    options = {"degrees": degrees, "order": order, "normalize": normalize}
+    return Call(e.TO_ROTATION_VECTOR, {"quaternion": quaternion}, options, _one("rotation_vector"))
+
+
+def from_mrp(mrp: ArrayLike, *, order: Order = "wxyz") -> Call[FloatArray]:
+    """The unit quaternions (w ≥ 0) of modified Rodrigues parameters, the rotation by
+    4·atan(‖p‖) about p: (N, 4) or (4,)."""
+    return Call(e.FROM_MRP, {"mrp": mrp}, {"order": order}, _one("quaternion"))
+
+
+def to_mrp(
+    quaternion: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+) -> Call[FloatArray]:
+    """The modified Rodrigues parameters (‖p‖ ≤ 1: tan(θ/4) times the unit axis) of unit
+    quaternions: (N, 3) or (3,)."""
+    options = {"order": order, "normalize": normalize}
+    return Call(e.TO_MRP, {"quaternion": quaternion}, options, _one("mrp"))
+
+
+# --- paths between rotations -------------------------------------------------------------------
+
+
+def slerp(
+    start: ArrayLike,
+    end: ArrayLike,
+    t: ArrayLike,
+    *,
+    order: Order = "wxyz",
+    normalize: bool = False,
+) -> Call[FloatArray]:
+    """The rotations at fractions ``t`` in [0, 1] of the shortest arcs from ``start`` to
+    ``end`` (unit quaternions), at constant angular velocity: (N, 4) or (4,). start, end
+    and t pair up like NumPy broadcasting."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"start": start, "end": end, "t": t}
+    return Call(e.SLERP, arrays, options, _one("quaternion"))
+
+
+def interpolate(
+    times: ArrayLike,
+    rotations: ArrayLike,
+    at: ArrayLike,
+    *,
+    method: Literal["slerp", "cubic"],
+    derivatives: Literal[0, 1, 2] = 0,
+    order: Order = "wxyz",
+    normalize: bool = False,
+) -> Call[Interpolation]:
+    """The rotations at the times ``at`` (each within [times[0], times[-1]]) of a path
+    through the keyframe ``rotations`` ((K, 4)) at strictly increasing ``times`` ((K,),
+    K ≥ 2): ``Interpolation(quaternion, angular_velocity, angular_acceleration)``.
+
+    ``method="slerp"``: piecewise slerp (SciPy's Slerp); ``"cubic"``: the C² spline of
+    SciPy's RotationSpline. ``derivatives`` 1 adds the angular velocity, 2 also the
+    acceleration. Sent as one request whatever its size: a call over the server's item or
+    body limit raises the server's InvalidInput or PayloadTooLarge."""
+    options = {
+        "method": method,
+        "derivatives": derivatives,
+        "order": order,
+        "normalize": normalize,
+    }
+    arrays = {"times": times, "rotations": rotations, "at": at}
+    return Call(
+        e.INTERPOLATE,
+        arrays,
+        options,
+        lambda results: Interpolation(
+            results["quaternion"],
+            results.get("angular_velocity"),
+            results.get("angular_acceleration"),
+        ),
+    )
+
+
+def power(
+    quaternion: ArrayLike, exponent: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+) -> Call[FloatArray]:
+    """q^p, the rotation by p times the angle of q (taken in [0, π]) about the same axis
+    (SciPy's ``Rotation.__pow__``): (N, 4) or (4,). quaternion and exponent pair up like
+    NumPy broadcasting."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"quaternion": quaternion, "exponent": exponent}
+    return Call(e.POWER, arrays, options, _one("quaternion"))
+
+
+# --- statistics --------------------------------------------------------------------------------
+
+
+def mean(
+    rotations: ArrayLike,
+    weights: ArrayLike | None = None,
+    *,
+    order: Order = "wxyz",
+    normalize: bool = False,
+) -> Call[FloatArray]:
+    """The weighted chordal L2 mean of unit quaternions ((N, 4), N ≥ 1; ``weights`` (N,),
+    ≥ 0 and not all 0, default all 1), as SciPy's ``Rotation.mean``: a (4,) unit quaternion
+    with the canonical sign. Sent as one request whatever its size (a mean is of the whole
+    set): over the server's item or body limit it raises the server's InvalidInput or
+    PayloadTooLarge."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"rotations": rotations, "weights": weights}
+    return Call(e.MEAN, arrays, options, _one("quaternion"))
+
+
+def angle_between(
+    a: ArrayLike, b: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+) -> Call[FloatArray]:
+    """The angle in [0, π] of the rotation taking unit quaternion a to b (the same for q and
+    −q): (N,) or a 0-d array. a and b pair up like NumPy broadcasting."""
+    options = {"order": order, "normalize": normalize}
+    return Call(e.ANGLE_BETWEEN, {"a": a, "b": b}, options, _one("angle"))
+
+
+def align_vectors(
+    a: ArrayLike,
+    b: ArrayLike,
+    weights: ArrayLike | None = None,
+    *,
+    primary: bool = False,
+    sensitivity: bool = False,
+    order: Order = "wxyz",
+) -> Call[Alignment]:
+    """The rotation C minimizing ½ Σ wᵢ ‖aᵢ − C bᵢ‖² over pairs of non-zero vectors a and
+    b ((N, 3) each, N ≥ 1; ``weights`` (N,), default all 1), as SciPy's
+    ``Rotation.align_vectors(a, b)``: ``Alignment(quaternion, rssd, well_defined,
+    sensitivity)``.
+
+    ``primary=True`` aligns the first pair exactly; ``sensitivity=True`` adds the sensitivity
+    matrix (only for a unique answer without a primary pair). Sent as one request whatever
+    its size: over the server's item or body limit it raises the server's InvalidInput or
+    PayloadTooLarge."""
+    options = {"primary": primary, "sensitivity": sensitivity, "order": order}
+    arrays = {"a": a, "b": b, "weights": weights}
+    return Call(e.ALIGN_VECTORS, arrays, options, _alignment)
+
+
+def _alignment(results: Results) -> Alignment:
+    return Alignment(
+        results["quaternion"],
+        float(results["rssd"]),
+        bool(results["well_defined"]),
+        results.get("sensitivity"),
+    )
+
+
+# --- sets of rotations -------------------------------------------------------------------------
+
+
+def random(count: int, *, seed: int | None = None, order: Order = "wxyz") -> Call[FloatArray]:
+    """``count`` rotations drawn uniformly (SciPy's ``Rotation.random(count,
+    rng=numpy.random.default_rng(seed))``, canonical sign): (count, 4). A seed (an integer
+    in [0, 2^53 − 1]) gives the same rotations every time, no seed fresh ones. One request:
+    a count over the server's item limit raises the server's InvalidInput."""
+    options = {"count": count, "seed": seed, "order": order}
+    return Call(e.RANDOM, {}, options, _one("quaternion"))
+
+
+def group(
+    group: str, *, axis: Literal["x", "y", "z"] | None = None, order: Order = "wxyz"
+) -> Call[FloatArray]:
+    """The rotations of a finite rotation group (SciPy's ``Rotation.create_group``), each
+    once, canonical: (M, 4). ``group``: "I" (60), "O" (24), "T" (12), "Cn" (n) or "Dn"
+    (2n); ``axis`` (x, y or z, default z) only with Cn and Dn. One request: a group larger
+    than the server's item limit raises the server's InvalidInput."""
+    return Call(e.GROUP, {}, {"group": group, "axis": axis, "order": order}, _one("quaternion"))
+
+
+def canonical(
+    quaternion: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+) -> Call[FloatArray]:
+    """q or −q, whichever has w > 0 (where w = 0: the first non-zero of x, y, z positive), of
+    unit quaternions: (N, 4) or (4,)."""
+    options = {"order": order, "normalize": normalize}
+    return Call(e.CANONICAL, {"quaternion": quaternion}, options, _one("quaternion"))

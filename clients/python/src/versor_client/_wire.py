@@ -177,6 +177,11 @@ def exchange(call: Call[T], session: Session) -> Generator[Request, Answer, T]:
     )
 
 
+def read_array(spec: Array, value: Any) -> FloatArray:
+    """An argument as float64 (n, *item), checked as a request's array fields are."""
+    return _read(spec, value).values
+
+
 def _read(spec: Array, value: Any) -> _Field:
     """An argument as float64 (n, *item); one item unless the endpoint wants a list."""
     try:
@@ -203,18 +208,18 @@ def _results(
     fields: list[_Field],
     options: Mapping[str, Option],
     session: Session,
-) -> Generator[Request, Answer, dict[str, FloatArray]]:
+) -> Generator[Request, Answer, Results]:
     lengths = {len(f.values) for f in fields}
     n = max(lengths, default=1)
     paired = lengths <= {1, n}  # else the server explains which lengths do not pair
-    if n > 1 and session.limits is None:
+    if n > 1 and endpoint.split != "none" and session.limits is None:
         session.limits = _limits((yield HEALTH))
     limits = session.limits or Limits()
     layout = _layout(endpoint, fields, n, paired, session.wire)
     size = _chunk_size(layout, fields, options, n, limits) if paired else n
     if endpoint.split == "none":
         size = n
-    chunks: list[dict[str, FloatArray]] = []
+    chunks: list[Results] = []
     for start in range(0, max(n, 1), max(size, 1)):
         stop = min(start + size, n)
         request = layout.request(endpoint, fields, options, start, stop, n)
@@ -287,7 +292,8 @@ class _Layout:
             )
         pieces = npy_pieces(array)
         length = str(sum(len(piece) for piece in pieces))
-        headers = {"content-type": NPY, "accept": NPY, "content-length": length}
+        accept = NPY if endpoint.npy is None or endpoint.npy.answers_npy else JSON
+        headers = {"content-type": NPY, "accept": accept, "content-length": length}
         return Request("POST", endpoint.path, headers, pieces, params)
 
 
@@ -388,11 +394,26 @@ def load_npy(content: bytes | bytearray) -> FloatArray:
     return values
 
 
-def _decode(endpoint: Endpoint, response: Answer) -> dict[str, FloatArray]:
+def _decode(endpoint: Endpoint, response: Answer) -> Results:
     """The result fields of a 2xx answer, each as (n, *item)."""
     if response.headers.get("content-type", "").startswith(NPY):
-        (result,) = endpoint.results  # a .npy answer holds the endpoint's one result
-        return {result.name: load_npy(response.body).reshape((-1, *result.item))}
+        array = load_npy(response.body)
+        names = endpoint.npy.answer if endpoint.npy is not None else ()
+        if not names:  # the endpoint's one result, in its own shape (no copy)
+            (result,) = endpoint.results
+            return {result.name: array.reshape((-1, *result.item))}
+        # Several fields side by side in each row, flags as 1.0 or 0.0.
+        specs = {r.name: r for r in endpoint.results}
+        widths = [math.prod(specs[name].item) for name in names]
+        rows = array.reshape(-1, sum(widths))
+        results: Results = {}
+        at = 0
+        for name, width in zip(names, widths, strict=True):
+            spec, column = specs[name], rows[:, at : at + width]
+            at += width
+            values = column != 0 if spec.dtype == "bool" else np.ascontiguousarray(column)
+            results[name] = values.reshape((-1, *spec.item))
+        return results
     document = json.loads(response.body)
     return {
         r.name: np.asarray(document[r.name], dtype=r.dtype).reshape((-1, *r.item))
