@@ -17,7 +17,7 @@ import versor_client as vc
 
 from scripts.processes import free_port
 from service.app import create_app
-from service.core import quaternion, rotation
+from service.core import euler, geodesic, quaternion, rotation
 from service.settings import Settings
 from tests.client_cases import Case, Flaky, assert_close, cases, fields_of, one_of
 from tests.conftest import ServerFactory, serve
@@ -26,7 +26,8 @@ from tests.support import unit_quaternions
 WIRES: tuple[vc.Wire, ...] = ("json", "npy")
 BATCH = cases(150)  # over NPY_MIN_ITEMS, so that "auto" sends .npy where it can
 ONE = [one_of(case) for case in cases(1)]
-QUARTER_Z = [0.7071067811865476, 0, 0, 0.7071067811865476]
+C = 0.7071067811865476  # cos(π/4)
+QUARTER_Z = [C, 0, 0, C]
 
 
 def call(client: vc.Client, case: Case) -> Any:
@@ -505,3 +506,111 @@ def test_a_server_that_reports_no_limits_gets_one_request(client_with: ServerFac
             assert client.rotate(QUARTER_Z, np.zeros((5000, 3))).shape == (5000, 3)
             assert client.limits == vc.Limits(None, None)
     assert len(recorder.posts()) == 1
+
+
+# -- the endpoints added to the table ----------------------------------------------------------
+
+# The methods whose endpoint takes a .npy body (mean and align-vectors without weights).
+NPY_BODIES = {
+    "multiply",
+    "to_matrix",
+    "from_matrix",
+    "rotate",
+    "from_euler",
+    "to_euler",
+    "from_rotation_vector",
+    "to_rotation_vector",
+    "slerp",
+    "mean",
+    "angle_between",
+    "align_vectors",
+    "canonical",
+}
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("case", BATCH, ids=[c.id for c in BATCH])
+def test_auto_sends_a_batch_as_npy_exactly_where_the_endpoint_takes_it(
+    base_url: str, case: Case
+) -> None:
+    weighted = (case.method, len(case.args)) in {("mean", 2), ("align_vectors", 3)}
+    client, recorder = recording(base_url)
+    with client:
+        call(client, case)
+    (post,) = recorder.posts()
+    npy = case.method in NPY_BODIES and not weighted
+    assert post[2] == ("application/x-npy" if npy else "application/json")
+
+
+@pytest.mark.contract
+def test_to_euler_reads_the_gimbal_lock_column_of_a_npy_answer(base_url: str) -> None:
+    q = unit_quaternions(100, 12)
+    q[::4] = [C, 0, C, 0]  # a quarter turn about y: gimbal lock for "xyz"
+    with vc.Client(base_url, wire="npy") as client:
+        got = client.to_euler(q, sequence="xyz")
+    assert got.gimbal_lock.dtype == np.bool_
+    assert got.gimbal_lock.tolist() == [i % 4 == 0 for i in range(100)]
+    assert_close(got.angles, euler.to_euler(q, "xyz")[0])
+    assert got.angles.flags.c_contiguous
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", WIRES)
+def test_slerp_pairs_one_fraction_or_one_end_with_many(base_url: str, wire: vc.Wire) -> None:
+    q, r = unit_quaternions(100, 13), unit_quaternions(100, 14)
+    t = np.linspace(0, 1, 100)
+    with vc.Client(base_url, wire=wire) as client:
+        assert_close(client.slerp(q, r, 0.25), geodesic.slerp(q, r, np.array([0.25])))
+        assert_close(client.slerp(q[0], r, t), geodesic.slerp(q[:1], r, t))
+        assert_close(client.slerp(q, r[0], 0.5), geodesic.slerp(q, r[:1], np.array([0.5])))
+        assert_close(client.angle_between(q[0], r), geodesic.angle_between(q[:1], r))
+
+
+@pytest.mark.contract
+def test_representation_arguments_of_the_wrong_shape_raise_before_sending() -> None:
+    client, recorder = recording(f"http://127.0.0.1:{free_port()}")  # nothing listens there
+    with client:
+        with pytest.raises(ValueError, match=r"angles: expected shape \(N, 2\) or \(2,\)"):
+            client.from_euler([0.1, 0.2, 0.3], sequence="xy")
+        with pytest.raises(ValueError, match=r"axes: expected shape \(3, 3\), got \(2, 3\)"):
+            client.from_davenport([0, 0, 0], axes=np.eye(3)[:2], kind="extrinsic")
+    assert recorder.requests == []
+
+
+@pytest.mark.parametrize("wire", WIRES)
+def test_new_batches_over_the_item_limit_are_split_and_joined_in_order(
+    client_with: ServerFactory, wire: vc.Wire
+) -> None:
+    url = url_of(client_with(max_items=100))
+    q, r = unit_quaternions(450, 15), unit_quaternions(450, 16)
+    angles = np.random.default_rng(15).uniform(-3, 3, size=(450, 3))
+    client, recorder = recording(url, wire=wire)
+    with client:
+        euler_angles = client.to_euler(q, sequence="ZYZ")
+        assert_close(euler_angles, euler.to_euler(q, "ZYZ"))
+        assert_close(client.from_euler(angles, sequence="XYZ"), euler.from_euler("XYZ", angles))
+        assert_close(client.slerp(q, r, 0.5), geodesic.slerp(q, r, np.array([0.5])))
+        assert_close(client.power(q, 0.3), geodesic.power(q, np.array([0.3])))
+    assert len(recorder.posts()) == 4 * 5
+
+
+@pytest.mark.parametrize("wire", WIRES)
+def test_calls_that_are_not_split_over_the_item_limit_raise_the_servers_error(
+    client_with: ServerFactory, wire: vc.Wire
+) -> None:
+    url = url_of(client_with(max_items=100))
+    q = unit_quaternions(150, 17)
+    points = np.random.default_rng(17).normal(size=(150, 3))
+    client, recorder = recording(url, wire=wire)
+    with client:
+        with pytest.raises(vc.PayloadTooLarge):
+            client.mean(q)
+        with pytest.raises(vc.PayloadTooLarge):
+            client.align_vectors(points, points)
+        with pytest.raises(vc.PayloadTooLarge):
+            client.interpolate([0, 1], q[:2], np.linspace(0, 1, 150), method="slerp")
+        with pytest.raises(vc.InvalidInput, match="At most 100 rotations"):
+            client.random(150)
+        with pytest.raises(vc.InvalidInput, match="over the limit of 100"):
+            client.group("D75")
+    assert len(recorder.posts()) == 5  # one request each, not split

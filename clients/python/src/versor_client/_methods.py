@@ -340,8 +340,9 @@ def interpolate(
 
     ``method="slerp"``: piecewise slerp (SciPy's Slerp); ``"cubic"``: the C² spline of
     SciPy's RotationSpline. ``derivatives`` 1 adds the angular velocity, 2 also the
-    acceleration. Sent as one request whatever its size: a call over the server's item or
-    body limit raises the server's InvalidInput or PayloadTooLarge."""
+    acceleration. Sent as one request whatever its size (the path is of all the
+    keyframes): ``at`` or keyframes over the server's item or body limit raise
+    PayloadTooLarge (413)."""
     options = {
         "method": method,
         "derivatives": derivatives,
@@ -385,8 +386,8 @@ def mean(
     """The weighted chordal L2 mean of unit quaternions ((N, 4), N ≥ 1; ``weights`` (N,),
     ≥ 0 and not all 0, default all 1), as SciPy's ``Rotation.mean``: a (4,) unit quaternion
     with the canonical sign. Sent as one request whatever its size (a mean is of the whole
-    set): over the server's item or body limit it raises the server's InvalidInput or
-    PayloadTooLarge."""
+    set, not of parts): over the server's item or body limit it raises PayloadTooLarge
+    (413)."""
     options = {"order": order, "normalize": normalize}
     arrays = {"rotations": rotations, "weights": weights}
     return Call(e.MEAN, arrays, options, _one("quaternion"))
@@ -417,8 +418,8 @@ def align_vectors(
 
     ``primary=True`` aligns the first pair exactly; ``sensitivity=True`` adds the sensitivity
     matrix (only for a unique answer without a primary pair). Sent as one request whatever
-    its size: over the server's item or body limit it raises the server's InvalidInput or
-    PayloadTooLarge."""
+    its size (the alignment is of the whole set): over the server's item or body limit it
+    raises PayloadTooLarge (413)."""
     options = {"primary": primary, "sensitivity": sensitivity, "order": order}
     arrays = {"a": a, "b": b, "weights": weights}
     return Call(e.ALIGN_VECTORS, arrays, options, _alignment)
@@ -440,7 +441,7 @@ def random(count: int, *, seed: int | None = None, order: Order = "wxyz") -> Cal
     """``count`` rotations drawn uniformly (SciPy's ``Rotation.random(count,
     rng=numpy.random.default_rng(seed))``, canonical sign): (count, 4). A seed (an integer
     in [0, 2^53 − 1]) gives the same rotations every time, no seed fresh ones. One request:
-    a count over the server's item limit raises the server's InvalidInput."""
+    a count over the server's item limit raises InvalidInput (422)."""
     options = {"count": count, "seed": seed, "order": order}
     return Call(e.RANDOM, {}, options, _one("quaternion"))
 
@@ -451,7 +452,7 @@ def group(
     """The rotations of a finite rotation group (SciPy's ``Rotation.create_group``), each
     once, canonical: (M, 4). ``group``: "I" (60), "O" (24), "T" (12), "Cn" (n) or "Dn"
     (2n); ``axis`` (x, y or z, default z) only with Cn and Dn. One request: a group larger
-    than the server's item limit raises the server's InvalidInput."""
+    than the server's item limit raises InvalidInput (422)."""
     return Call(e.GROUP, {}, {"group": group, "axis": axis, "order": order}, _one("quaternion"))
 
 
