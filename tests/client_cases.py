@@ -277,7 +277,8 @@ def one_of(case: Case) -> Case:
         result = full()
         if isinstance(result, tuple):
             return tuple(None if r is None else np.asarray(r)[0] for r in result)
-        return result[0]
+        item: FloatArray = result[0]
+        return item
 
     args = case.args[: case.lists] + tuple(a[0] for a in case.args[case.lists :])
     return Case(case.method, args, case.options, first, case.lists)
