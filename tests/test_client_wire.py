@@ -11,7 +11,17 @@ import httpx
 import numpy as np
 import pytest
 from versor_client._endpoints import Array, Endpoint, Npy
-from versor_client._wire import Answer, Call, Limits, Request, Results, Session, exchange, load_npy
+from versor_client._wire import (
+    Answer,
+    Call,
+    Limits,
+    Request,
+    Results,
+    Session,
+    exchange,
+    load_npy,
+    npy_bytes,
+)
 
 UNLIMITED = Limits()
 
@@ -142,3 +152,43 @@ def test_an_option_given_as_none_is_left_out_and_a_field_without_a_npy_place_goe
     (request,), _ = drive(without, [answer], limits=UNLIMITED, wire="npy")
     assert request.headers["content-type"] == "application/x-npy"
     assert request.params == {"order": "xyzw"}
+
+
+def test_a_npy_answer_with_several_fields_is_split_into_them_in_order() -> None:
+    to_euler = Endpoint(
+        "/v1/x/to-euler",
+        (Array("quaternion", (4,)),),
+        (),
+        (Array("angles", (3,)), Array("gimbal_lock", (), dtype="bool")),
+        Npy(("quaternion",), answer=("angles", "gimbal_lock")),
+    )
+    rows = np.array([[0.1, 0.2, 0.3, 0.0], [0.4, 0.5, 0.0, 1.0]])
+    answer = httpx.Response(
+        200, content=npy_bytes(rows), headers={"content-type": "application/x-npy"}
+    )
+    call = Call(to_euler, {"quaternion": [[1, 0, 0, 0]] * 2}, {}, everything)
+    (request,), result = drive(call, [answer], limits=UNLIMITED, wire="npy")
+    assert request.headers["accept"] == "application/x-npy"
+    assert np.array_equal(result["angles"], rows[:, :3])
+    assert result["gimbal_lock"].dtype == np.bool_
+    assert result["gimbal_lock"].tolist() == [False, True]
+
+
+def test_an_endpoint_answering_a_npy_body_in_json_is_asked_for_json() -> None:
+    align = Endpoint(
+        "/v1/x/align",
+        (Array("a", (3,), many_only=True), Array("b", (3,), many_only=True)),
+        (),
+        (Array("quaternion", (4,)), Array("rssd", ())),
+        Npy(("a", "b"), answers_npy=False),
+        split="none",
+    )
+    vectors = np.eye(3)
+    call = Call(align, {"a": vectors, "b": vectors}, {}, everything)
+    answer = httpx.Response(200, json={"quaternion": [1.0, 0.0, 0.0, 0.0], "rssd": 0.0})
+    (request,), result = drive(call, [answer], wire="npy")  # no limits asked for: one request
+    assert request.headers["content-type"] == "application/x-npy"
+    assert request.headers["accept"] == "application/json"
+    assert np.array_equal(load_npy(body(request)), np.hstack([vectors, vectors]))
+    assert result["quaternion"].shape == (4,)
+    assert result["rssd"].shape == ()
