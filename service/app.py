@@ -29,11 +29,12 @@ from service.settings import Settings
 from service.web.pages import install_pages
 
 DESCRIPTION = """\
-Unit quaternions and 3D rotations, exact to rounding.
+Exact to rounding (SciPy's `Rotation` is the reference), and batches at NumPy speed.
 
 Conventions: a quaternion is `[w, x, y, z]` (scalar first; send `"order": "xyzw"` for
 scalar last); a rotation matrix is 3 rows of 3 numbers acting on column vectors (p' = R p);
-angles are radians. Fields take one item or a list of items. Every error is an
+angles are radians unless a request says `"degrees": true`. Fields take one item or a list
+of items; batch routes also take and answer `.npy` files. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
