@@ -7,6 +7,7 @@ the same format as the service's one line per request (see api/middleware.py).
 import asyncio
 import json
 import logging
+import os
 import traceback
 from datetime import UTC, datetime
 from types import TracebackType
@@ -81,9 +82,68 @@ class JsonFormatter(logging.Formatter):
             return json.dumps(entry, default=str)
 
 
+# How long a line logged on the event loop may wait to be written with the next ones.
+FLUSH_AFTER = 0.05
+
+
+class BufferedStreamHandler(logging.StreamHandler):  # type: ignore[type-arg]
+    """A StreamHandler that writes the access log's lines together, at most FLUSH_AFTER
+    seconds after the first, instead of with a system call each.
+
+    Any other line (uvicorn's start, stop and errors, the service's warnings), an access
+    line logged outside the event loop, and ``flush()`` write everything pending at once, in
+    order. uvicorn logs its shutdown before the last request is answered and after, so a
+    server that stops loses no line, even though it ends by re-raising the signal that
+    stopped it rather than by exiting (which would flush the handlers): only a server killed
+    outright loses its last FLUSH_AFTER seconds of access lines.
+    """
+
+    def __init__(self, stream: Any = None) -> None:
+        super().__init__(stream)
+        self.pending: list[str] = []
+        self.timer: asyncio.TimerHandle | None = None
+        # A forked worker must not write its parent's pending lines again.
+        os.register_at_fork(after_in_child=self.pending.clear)
+
+    def emit(self, record: logging.LogRecord) -> None:
+        # Called by Handler.handle with the handler's lock held.
+        try:
+            self.pending.append(self.format(record) + self.terminator)
+            loop = asyncio._get_running_loop()
+            if record.name != ACCESS_LOGGER or loop is None:
+                self._write()
+            elif self.timer is None:
+                self.timer = loop.call_later(FLUSH_AFTER, self._write_pending)
+        except RecursionError:
+            raise
+        except Exception:
+            self.handleError(record)
+
+    def _write_pending(self) -> None:
+        with self.lock:  # type: ignore[union-attr]
+            self._write()
+
+    def _write(self) -> None:
+        self.timer = None
+        if self.pending:
+            text = "".join(self.pending)
+            self.pending.clear()
+            self.stream.write(text)
+            self.stream.flush()
+
+    def flush(self) -> None:
+        with self.lock:  # type: ignore[union-attr]
+            self._write()
+            super().flush()
+
+
 def log_config(level: str) -> dict[str, Any]:
     """A logging.config dictionary for uvicorn and the service, at ``level``."""
-    handler = {"class": "logging.StreamHandler", "formatter": "json", "stream": "ext://sys.stderr"}
+    handler = {
+        "class": "service.logs.BufferedStreamHandler",
+        "formatter": "json",
+        "stream": "ext://sys.stderr",
+    }
     return {
         "version": 1,
         "disable_existing_loggers": False,

@@ -11,12 +11,13 @@ through ``request_body``, which enforces, in this order:
 """
 
 import asyncio
-from collections.abc import Callable, Coroutine
-from typing import Any, TypeVar
+from collections.abc import Callable, Coroutine, Generator
+from typing import Any, TypeVar, cast
 
 from fastapi import Request
 from pydantic import BaseModel
 from starlette.requests import ClientDisconnect
+from starlette.types import Message, Receive
 
 from service.api import json_body, npy, offload
 from service.api.dependencies import settings_of
@@ -41,6 +42,47 @@ def _too_large(limit: int) -> ProblemError:
     return ProblemError(TOO_LARGE, f"The request body is larger than the limit of {limit} bytes.")
 
 
+class _Pending:
+    """The rest of a ``receive()`` already stepped once: awaiting it resumes it where it
+    stopped (as ``yield from`` would), so its first step need not wait under a timer."""
+
+    def __init__(self, steps: Generator[Any, Any, Message], yielded: Any) -> None:
+        self.steps = steps
+        self.yielded = yielded
+
+    def __await__(self) -> Generator[Any, Any, Message]:
+        yielded = self.yielded
+        while True:
+            try:
+                sent = yield yielded
+            except BaseException as exc:  # a cancellation (the timeout's) goes on inside
+                try:
+                    yielded = self.steps.throw(exc)
+                except StopIteration as done:
+                    return cast(Message, done.value)
+            else:
+                try:
+                    yielded = self.steps.send(sent)
+                except StopIteration as done:
+                    return cast(Message, done.value)
+
+
+def _first_message(receive: Receive) -> Message | _Pending:
+    """The first message if it is there already, else what to await for it.
+
+    A small body usually arrives with the head, so uvicorn's receive returns it without
+    suspending: then no timeout is armed at all (a timer per request, and the clock reads
+    of asyncio.timeout, cost more than reading such a body). The timeout only matters
+    while waiting for bytes, and it is armed before the first wait.
+    """
+    steps = receive().__await__()
+    try:
+        yielded = steps.send(None)
+    except StopIteration as done:
+        return cast(Message, done.value)
+    return _Pending(steps, yielded)
+
+
 async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
     """The whole body, refusing one over ``limit`` bytes without buffering it, or one that
     takes over ``timeout`` seconds to arrive (a stalled client holds nothing for longer).
@@ -53,12 +95,27 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
     if declared is not None and declared.isdigit() and int(declared) > limit:
         raise _too_large(limit)
     body = bytearray()
+
+    def add(message: Message) -> bool:
+        """Take one message's bytes; whether the body is complete."""
+        if message["type"] == "http.disconnect":
+            raise ClientDisconnect()
+        if message["type"] != "http.request":
+            return False
+        chunk = message.get("body", b"")
+        if len(body) + len(chunk) > limit:
+            raise _too_large(limit)
+        body.extend(chunk)
+        return not message.get("more_body", False)
+
     try:
-        async with asyncio.timeout(timeout):
-            async for chunk in request.stream():
-                if len(body) + len(chunk) > limit:
-                    raise _too_large(limit)
-                body += chunk
+        first = _first_message(request.receive)
+        complete = isinstance(first, dict) and add(first)
+        if not complete:
+            async with asyncio.timeout(timeout):
+                complete = isinstance(first, _Pending) and add(await first)
+                while not complete:
+                    complete = add(await request.receive())
     except TimeoutError:
         raise ProblemError(
             REQUEST_TIMEOUT, f"The request body did not arrive within {timeout:g} seconds."
@@ -68,6 +125,8 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
         raise ProblemError(
             CLIENT_DISCONNECTED, f"The client disconnected after {len(body)} bytes of its body."
         ) from None
+    finally:
+        request._stream_consumed = True  # as Request.stream() leaves it: read once
     return body
 
 

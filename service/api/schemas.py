@@ -5,6 +5,7 @@ field validates into a ``Batch``: a float64 array of shape (N, *item shape) plus
 JSON held a single item, so responses can answer in kind.
 """
 
+import functools
 import math
 from collections.abc import Callable
 from dataclasses import dataclass
@@ -157,6 +158,12 @@ class OneOrMany:
         return MANY if depth > self.depth else ONE
 
 
+# Cached per model (a model's fields are fixed once it is built): every request reads them
+# to apply its limits, and collecting them anew cost more than the validation of one pair.
+# The dictionaries are shared: read them, never change them.
+
+
+@functools.cache
 def batch_fields(model: type[BaseModel]) -> dict[str, OneOrMany]:
     """The one-or-many fields of a request model, with their item specs."""
     return {
@@ -175,6 +182,7 @@ class ListOf:
     item_shape: tuple[int, ...]
 
 
+@functools.cache
 def item_fields(model: type[BaseModel]) -> dict[str, tuple[tuple[int, ...], OneOrMany | None]]:
     """The fields of a request model that hold items: the shape of one item, and the
     one-or-many spec where the field may also hold one item rather than a list."""
