@@ -467,3 +467,30 @@ def test_sum_is_componentwise_and_broadcasts(one: FloatArray, many: FloatArray) 
     for column in range(4):
         np.testing.assert_array_equal(total[:, column], one[0, column] + many[:, column])
     np.testing.assert_array_equal(add(many, one), total)
+
+
+@CORE_SETTINGS
+@given(
+    st.one_of(
+        quaternions(size=1),
+        unit_quaternions(size=1),
+        # subnormal to the float64 maximum: the sums of squares leave the safe range
+        any_magnitude_quaternions(size=1),
+        any_magnitude_quaternions(size=1, nonzero=True),
+    )
+)
+@example(np.array([[0.0, 0.0, 0.0, 0.0]]))
+@example(np.array([[MAX_FLOAT, MAX_FLOAT, -MAX_FLOAT, MAX_FLOAT]]))
+@example(np.array([[1e-145, 0.0, 0.0, 0.0]]))  # a square just outside the safe range
+def test_one_quaternion_norm_and_normalize_are_the_batch_kernels_to_the_bit(
+    q: FloatArray,
+) -> None:
+    # One quaternion compares its sum of squares as a Python float; twice over, as an array.
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+        norms = norm(np.repeat(q, 2, axis=0))
+        units = normalize(np.repeat(q, 2, axis=0))
+        single_norm, single_unit = norm(q), normalize(q)
+    assert single_norm.shape == (1,)
+    assert single_unit.shape == (1, 4)
+    assert same_bits(single_norm, norms[:1])
+    assert same_bits(single_unit[0], units[0])

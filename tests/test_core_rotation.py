@@ -14,6 +14,7 @@ import pytest
 from hypothesis import example, given
 from hypothesis import strategies as st
 
+from service.core import rotation as rotation_module
 from service.core.quaternion import compose, conjugate, multiply
 from service.core.rotation import (
     SINGULAR_RATIO,
@@ -29,6 +30,7 @@ from service.core.rotation import (
 )
 from tests.strategies import (
     CORE_SETTINGS,
+    MAX_FLOAT,
     SMALLEST_NORMAL,
     SMALLEST_SUBNORMAL,
     TINY,
@@ -640,3 +642,37 @@ def test_one_quaternion_rotates_by_the_matrix_product_einsum_computes(
     nan = np.isnan(rotated)
     assert np.array_equal(nan, np.isnan(planned))
     assert np.array_equal(rotated[~nan].view(np.uint64), planned[~nan].view(np.uint64))
+
+
+@CORE_SETTINGS
+@given(
+    st.one_of(unit_quaternions(size=1), half_turn_quaternions(size=1)),
+    st.one_of(
+        points(size=1),
+        # up to the float64 maximum: partial sums overflow where the result may not
+        finite_arrays(3, size=1, elements=finite_floats(-MAX_FLOAT, MAX_FLOAT)),
+    ),
+)
+@example(np.array([[0.5, 0.5, 0.5, 0.5]]), np.array([[MAX_FLOAT, MAX_FLOAT, 1.0]]))
+@example(np.array([[0.0, 0.0, 0.0, 1.0]]), np.array([[MAX_FLOAT, -MAX_FLOAT, 5e-324]]))
+def test_one_item_is_checked_for_overflow_and_redone_as_in_a_batch_to_the_bit(
+    q: FloatArray, p: FloatArray
+) -> None:
+    # One item is filtered for overflow with a Python sum, a batch with NumPy's; either way
+    # the items that overflowed are redone scaled. (With the pair formula, elementwise, so
+    # that one item and two compute alike; a matrix product may not round alike for one
+    # column and for two.)
+    def redone(q: FloatArray, p: FloatArray) -> FloatArray:
+        return rotation_module._redo_overflowed(
+            rotation_module._pair_formula(q, p),
+            lambda bad, scaled: rotation_module._pair_formula(q, scaled),
+            p,
+        )
+
+    with np.errstate(over="ignore", invalid="ignore"):
+        single = redone(q, p)
+        batch = redone(q, np.repeat(p, 2, axis=0))
+    assert single.shape == (1, 3)
+    nan = np.isnan(single[0])
+    assert np.array_equal(nan, np.isnan(batch[0]))
+    assert np.array_equal(single[0][~nan].view(np.uint64), batch[0][~nan].view(np.uint64))

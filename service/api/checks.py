@@ -78,6 +78,12 @@ def unit_quaternions(
     """
     q = quaternion.from_order(batch.values, order)
     norms = quaternion.norm(q)
+    if len(q) == 1 and not normalize:
+        # One quaternion, the common request: the check and the division below on Python
+        # floats, whose arithmetic is IEEE double like NumPy's, so the same to the bit.
+        norm = float(norms[0])
+        if abs(norm - 1) <= tolerance:
+            return np.array([[component / norm for component in q[0].tolist()]])
     if normalize:
         bad = norms == 0
         detail = "A zero quaternion cannot be normalized."

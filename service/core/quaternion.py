@@ -153,9 +153,17 @@ def norm(q: FloatArray) -> FloatArray:
     return blockwise(_norm, q)
 
 
+def _safe(squares: FloatArray) -> bool:
+    """Whether every sum of squares lies in _SAFE_SQUARES (one is compared as a Python float:
+    the same comparison, without three NumPy calls on one item)."""
+    if len(squares) == 1:
+        return _SAFE_SQUARES[0] < float(squares[0]) < _SAFE_SQUARES[1]
+    return bool(((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])).all())
+
+
 def _norm(q: FloatArray) -> FloatArray:
     squares = np.einsum("ij,ij->i", q, q)
-    if ((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])).all():
+    if _safe(squares):
         plain: FloatArray = np.sqrt(squares)
         return plain
     r, exponent = _scaled(q)
@@ -174,7 +182,7 @@ def normalize(q: FloatArray) -> FloatArray:
 
 def _normalize(q: FloatArray) -> FloatArray:
     squares = np.einsum("ij,ij->i", q, q)
-    if ((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])).all():
+    if _safe(squares):
         unit: FloatArray = q / np.sqrt(squares)[:, np.newaxis]
         return unit
     r, _ = _scaled(q)

@@ -166,9 +166,15 @@ def _redo_overflowed(
     ‖p‖, up to √3 times the largest component). One sum of the result tells whether any
     item needs redoing; an overflowing sum only costs the exact check.
     """
-    with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
-        if np.isfinite(np.sum(rotated)):
+    if len(rotated) == 1:
+        # One item: the same filter on Python floats (which overflow to inf silently), without
+        # the NumPy calls. The sum only decides whether to look closer; the check below decides.
+        if np.isfinite(sum(rotated[0].tolist())):
             return rotated
+    else:
+        with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
+            if np.isfinite(np.sum(rotated)):
+                return rotated
     bad = np.flatnonzero(~np.isfinite(rotated).all(axis=1))
     if bad.size:
         p = np.broadcast_to(points, (len(rotated), 3))[bad]
