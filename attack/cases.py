@@ -481,6 +481,16 @@ def item_limit_on_the_fast_path(target: Target, out: Outcome) -> None:
     out.judge(f"compose of {n} rotations", answer, {413})
 
 
+def warm_up(target: Target) -> None:
+    """One heavy request before the idle reading: a server's idle level is that of a server
+    that has served (its worker threads started, its first-use caches filled)."""
+    points = np.zeros((target.scale.burst_points, 3))
+    document = {"quaternion": [1.0, 0.0, 0.0, 0.0], "points": points.tolist()}
+    answer = _exchange(target.base_url, _post(ROTATE, json.dumps(document).encode()), timeout=120)
+    if answer is None or answer.status != 200:
+        raise RuntimeError(f"the warm-up request failed: {answer}")
+
+
 def heavy_burst(target: Target, out: Outcome) -> None:
     """Honest heavy load: parallel JSON rotations of 100 000 points, all right."""
     rng = np.random.default_rng(8)

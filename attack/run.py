@@ -12,7 +12,7 @@ thread samples the resident memory of the server's processes every 0.05 s.
 Goals: no 5xx and no wrong 200 in any case (every refusal a problem document); the server's
 memory (all its processes together) never above ``RSS_LIMIT_MIB`` (512 MiB short, 768 full);
 every probe answered 200 within ``PROBE_LIMIT_MS``; after the heavy burst, memory back within
-20 % of its idle level.
+20 % of its idle level (read after one warm-up request, as a serving server idles).
 Prints a table and the goals; exits 1 when a goal is not met, 2 when the run could not be
 carried out. ``--short`` (for CI) uses fewer connections and a smaller burst: about 30 s; the
 full run takes about a minute (at most a few on a busy machine).
@@ -27,7 +27,7 @@ import time
 import traceback
 from dataclasses import dataclass, field
 
-from attack.cases import CASES, FULL, SHORT, Case, Outcome, Target
+from attack.cases import CASES, FULL, SHORT, Case, Outcome, Target, warm_up
 from load.procs import LoadError, Server, descendants, rss_kib, server_env
 
 WORKERS = 2
@@ -186,7 +186,8 @@ def main(argv: list[str] | None = None) -> int:
             max_items=int(ATTACK_SETTINGS["VERSOR_MAX_ITEMS"]),
             scale=scale,
         )
-        time.sleep(1.0)
+        warm_up(target)
+        time.sleep(1.5)  # past the heap trim that follows heavy work (service/api/offload.py)
         idle = sampler.now()
         sampler.start()
         probes.start()
