@@ -494,3 +494,16 @@ def test_one_quaternion_norm_and_normalize_are_the_batch_kernels_to_the_bit(
     assert single_unit.shape == (1, 4)
     assert same_bits(single_norm, norms[:1])
     assert same_bits(single_unit[0], units[0])
+
+
+@given(unit_quaternions(size=3), st.booleans())
+def test_the_component_order_does_not_change_a_single_bit(q: FloatArray, normalized: bool) -> None:
+    # Found by hypothesis: "xyzw" once gave Fortran-ordered copies, which einsum sums in
+    # another order than C-ordered rows, so norms (and everything after) differed in the
+    # last bit between the two orders and between one item and several.
+    given_as_xyzw = from_order(to_order(q, "xyzw"), "xyzw")
+    assert given_as_xyzw.flags.c_contiguous
+    assert np.array_equal(given_as_xyzw, q)
+    kernel = normalize if normalized else norm
+    assert np.array_equal(kernel(given_as_xyzw).view(np.uint64), kernel(q).view(np.uint64))
+    assert np.array_equal(kernel(q[:1]).view(np.uint64), kernel(q)[:1].view(np.uint64))

@@ -22,12 +22,19 @@ _WXYZ_TO_XYZW = [1, 2, 3, 0]
 
 def from_order(q: FloatArray, order: Order) -> FloatArray:
     """Return (N, 4) quaternions given in ``order`` as ``[w, x, y, z]``."""
-    return q if order == "wxyz" else q[:, _XYZW_TO_WXYZ]
+    return q if order == "wxyz" else _reordered(q, _XYZW_TO_WXYZ)
 
 
 def to_order(q: FloatArray, order: Order) -> FloatArray:
     """Return (N, 4) ``[w, x, y, z]`` quaternions in ``order``."""
-    return q if order == "wxyz" else q[:, _WXYZ_TO_XYZW]
+    return q if order == "wxyz" else _reordered(q, _WXYZ_TO_XYZW)
+
+
+def _reordered(q: FloatArray, columns: list[int]) -> FloatArray:
+    # C order, as the kernels' other inputs: NumPy lays out a column-indexed copy of several
+    # rows in Fortran order, and a reduction such as einsum then sums the components in
+    # another order, so the same quaternion would round differently in "xyzw" than in "wxyz".
+    return np.ascontiguousarray(q[:, columns])
 
 
 # Items per block in ``blockwise``: small enough that a block's temporaries stay in the CPU's
