@@ -187,7 +187,9 @@ def main(argv: list[str] | None = None) -> int:
             scale=scale,
         )
         warm_up(target)
-        time.sleep(1.5)  # past the heap trim that follows heavy work (service/api/offload.py)
+        time.sleep(
+            1.5
+        )  # past the heap trim that follows heavy work (service/api/serving/offload.py)
         idle = sampler.now()
         sampler.start()
         probes.start()

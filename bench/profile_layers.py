@@ -38,7 +38,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
         "FastAPI telemetry and body-limit wrappers",
         ("fastapi/telemetry/", "fastapi/_body_limit.py", "trace/", "metrics/", "logs/", "context/"),
     ),
-    ("request ids and concurrency limit", ("service/api/middleware.py",)),
+    ("request ids and concurrency limit", ("service/api/serving/middleware.py",)),
     (
         "routing, request handler, exception wrappers",
         (
@@ -50,22 +50,35 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
             "starlette/middleware/",
             "starlette/_exception_handler.py",
             "starlette/datastructures.py",
-            "service/api/fast_route.py",
+            "service/api/serving/fast_path.py",
         ),
     ),
     (
         "body reading (content type, limit, timeout)",
-        ("service/api/body.py", "service/api/media.py", "starlette/requests.py"),
+        ("service/api/wire/body.py", "service/api/wire/media.py", "starlette/requests.py"),
     ),
     (
         "decoding and validation",
-        ("service/api/json_body.py", "service/api/schemas.py", "pydantic", "simdjson"),
+        (
+            "service/api/wire/json_body.py",
+            "service/api/contract/schemas.py",
+            "pydantic",
+            "simdjson",
+        ),
     ),
     (
         "NumPy: checks and math",
-        ("service/core/", "service/api/checks.py", "service/api/routes/", "service/api/offload.py"),
+        (
+            "service/core/",
+            "service/api/contract/checks.py",
+            "service/api/routes/",
+            "service/api/serving/offload.py",
+        ),
     ),
-    ("reply (orjson, Response)", ("service/api/replies.py", "starlette/responses.py", "orjson")),
+    (
+        "reply (orjson, Response)",
+        ("service/api/wire/replies.py", "starlette/responses.py", "orjson"),
+    ),
     ("uvicorn and the event loop", ("uvicorn/", "uvloop", "httptools")),
 )
 OTHER = "other"

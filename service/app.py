@@ -9,11 +9,8 @@ import numpy as np
 from fastapi import FastAPI
 
 from service import __version__
-from service.api import offload
-from service.api.docs import build_openapi
-from service.api.fast_path import DirectRoutes
-from service.api.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
-from service.api.problems import install_problem_handlers
+from service.api.contract.docs import build_openapi
+from service.api.contract.problems import install_problem_handlers
 from service.api.routes import (
     interpolation,
     operations,
@@ -23,6 +20,9 @@ from service.api.routes import (
     sampling,
     statistics,
 )
+from service.api.serving import offload
+from service.api.serving.fast_path import DirectRoutes
+from service.api.serving.middleware import ConcurrencyLimitMiddleware, RequestContextMiddleware
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
@@ -94,7 +94,7 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
     # Innermost: the routes whose parameters are all request-level dependencies are served
-    # without FastAPI's routing and dependency solving (see api/fast_path.py).
+    # without FastAPI's routing and dependency solving (see api/serving/fast_path.py).
     app.add_middleware(
         DirectRoutes, fastapi=app, routes=[route for router in ROUTERS for route in router.routes]
     )

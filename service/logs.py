@@ -1,7 +1,7 @@
 """Structured logs: one JSON object per line, on standard error.
 
 ``log_config`` is handed to uvicorn, so its own messages (start, stop, errors) come out in
-the same format as the service's one line per request (see api/middleware.py).
+the same format as the service's one line per request (see api/serving/middleware.py).
 """
 
 import asyncio
@@ -16,7 +16,7 @@ from typing import Any
 import orjson
 
 ACCESS_LOGGER = "versor.access"
-# Set on an exception the service has logged itself (api/problems.py), so that the server's
+# Set on an exception the service has logged itself (api/contract/problems.py), so that the server's
 # second report of it, when it reaches uvicorn, is dropped: one log entry per bug.
 LOGGED_MARK = "_versor_logged"
 

@@ -38,7 +38,7 @@ from uvicorn.protocols.http.httptools_impl import (
 )
 from uvicorn.server import ServerState
 
-from service.api.problems import (
+from service.api.contract.problems import (
     BAD_REQUEST,
     HEADERS_TOO_LARGE,
     INTERNAL,

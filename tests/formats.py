@@ -16,7 +16,7 @@ import numpy as np
 import numpy.typing as npt
 import orjson
 
-from service.api.json_body import FAST_PATH_MIN_BYTES
+from service.api.wire.json_body import FAST_PATH_MIN_BYTES
 
 FloatArray = npt.NDArray[np.float64]
 NPY = "application/x-npy"

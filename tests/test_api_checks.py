@@ -1,12 +1,13 @@
-"""The request checks of api/checks.py: one item gives what it gives in a batch, to the bit."""
+"""The request checks of api/contract/checks.py: one item gives what it gives in a batch, to
+the bit."""
 
 import numpy as np
 from hypothesis import example, given
 from hypothesis import strategies as st
 
-from service.api.checks import unit_quaternions as checked_unit_quaternions
-from service.api.problems import ProblemError
-from service.api.schemas import Batch
+from service.api.contract.checks import unit_quaternions as checked_unit_quaternions
+from service.api.contract.problems import ProblemError
+from service.api.contract.schemas import Batch
 from tests.strategies import (
     CORE_SETTINGS,
     FloatArray,

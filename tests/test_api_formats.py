@@ -18,9 +18,9 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from service.api import json_body
-from service.api.problems import ProblemError
-from service.api.schemas import FromMatrixRequest, QuaternionPair, RotateRequest
+from service.api.contract.problems import ProblemError
+from service.api.contract.schemas import FromMatrixRequest, QuaternionPair, RotateRequest
+from service.api.wire import json_body
 from tests.conftest import ServerFactory
 from tests.formats import NPY, npy_bytes, read_npy
 from tests.support import ok, problem

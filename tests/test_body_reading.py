@@ -9,8 +9,13 @@ import pytest
 from starlette.requests import Request
 from starlette.types import Message
 
-from service.api.body import read_body
-from service.api.problems import CLIENT_DISCONNECTED, REQUEST_TIMEOUT, TOO_LARGE, ProblemError
+from service.api.contract.problems import (
+    CLIENT_DISCONNECTED,
+    REQUEST_TIMEOUT,
+    TOO_LARGE,
+    ProblemError,
+)
+from service.api.wire.body import read_body
 
 Receive = Callable[[], Awaitable[Message]]
 

@@ -10,9 +10,9 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from pydantic import BaseModel
 
-from service.api import json_body
-from service.api.problems import ProblemError
-from service.api.schemas import ComposeRequest, FromAxisAngleRequest, QuaternionPair
+from service.api.contract.problems import ProblemError
+from service.api.contract.schemas import ComposeRequest, FromAxisAngleRequest, QuaternionPair
+from service.api.wire import json_body
 from tests.formats import post
 
 NUMBERS = st.one_of(

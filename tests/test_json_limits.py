@@ -10,9 +10,8 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from pydantic import ValidationError
 
-from service.api import json_body
-from service.api.problems import MAX_LISTED_ERRORS, ProblemError
-from service.api.schemas import (
+from service.api.contract.problems import MAX_LISTED_ERRORS, ProblemError
+from service.api.contract.schemas import (
     ComposeRequest,
     FromEulerRequest,
     FromMatrixRequest,
@@ -20,6 +19,7 @@ from service.api.schemas import (
     QuaternionInput,
     QuaternionPair,
 )
+from service.api.wire import json_body
 from tests.conftest import ServerFactory
 from tests.support import problem
 

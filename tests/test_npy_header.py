@@ -11,7 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from service.api.npy_header import MAX_HEADER_BYTES, HeaderError, read_header
+from service.api.wire.npy_header import MAX_HEADER_BYTES, HeaderError, read_header
 from tests.formats import NPY, npy_bytes
 from tests.support import problem
 

@@ -7,7 +7,7 @@ import httpx
 import pytest
 
 from scripts.export_openapi import SPEC_PATH, render
-from service.api.docs import documented_examples
+from service.api.contract.docs import documented_examples
 from service.app import ROUTERS, create_app
 from service.metrics import CONTENT_TYPE as METRICS_TYPE
 from service.settings import Settings

@@ -7,7 +7,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from service.api.docs import documented_examples
+from service.api.contract.docs import documented_examples
 from service.app import ROUTERS
 
 README = Path(__file__).resolve().parent.parent / "README.md"

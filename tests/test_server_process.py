@@ -20,7 +20,7 @@ from fastapi import FastAPI, Request
 
 from scripts.processes import HOST, ServerProcess, free_port
 from scripts.raw_http import connect, parse, read_until_closed
-from service.api import offload
+from service.api.serving import offload
 from service.app import create_app
 from service.logs import DropReported, JsonFormatter, log_config
 from service.settings import Settings

@@ -10,16 +10,10 @@ import numpy as np
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api.body import request_body
-from service.api.checks import broadcast, finite, increasing, unit_quaternions, within
-from service.api.dependencies import SettingsDep
-from service.api.docs import operation
-from service.api.npy import Layout, Query
-from service.api.offload import offloaded
-from service.api.problems import INVALID, ProblemError
-from service.api.replies import JsonOrNpyReply, JsonReply
-from service.api.routes.rotations import NORMALIZE, ORDER, UNIT, C
-from service.api.schemas import (
+from service.api.contract.checks import broadcast, finite, increasing, unit_quaternions, within
+from service.api.contract.docs import operation
+from service.api.contract.problems import INVALID, ProblemError
+from service.api.contract.schemas import (
     Batch,
     InterpolateRequest,
     InterpolateResponse,
@@ -27,6 +21,12 @@ from service.api.schemas import (
     QuaternionResponse,
     SlerpRequest,
 )
+from service.api.routes.rotations import NORMALIZE, ORDER, UNIT, C
+from service.api.serving.dependencies import SettingsDep
+from service.api.serving.offload import offloaded
+from service.api.wire.body import request_body
+from service.api.wire.npy import Layout, Query
+from service.api.wire.replies import JsonOrNpyReply, JsonReply
 from service.core import geodesic, interpolation
 from service.core.quaternion import FloatArray, to_order
 

@@ -6,9 +6,9 @@ from fastapi import APIRouter, Request
 from starlette.responses import Response
 
 from service import __version__
-from service.api.dependencies import SettingsDep
-from service.api.problems import NOT_READY, ProblemError, problem_responses
-from service.api.schemas import HealthResponse, Limits, ReadyResponse
+from service.api.contract.problems import NOT_READY, ProblemError, problem_responses
+from service.api.contract.schemas import HealthResponse, Limits, ReadyResponse
+from service.api.serving.dependencies import SettingsDep
 from service.metrics import CONTENT_TYPE
 
 router = APIRouter(tags=["operations"])

@@ -5,13 +5,9 @@ from typing import Annotated
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api.body import request_body
-from service.api.checks import broadcast, finite, nonzero_quaternions
-from service.api.docs import operation
-from service.api.npy import Layout, Query
-from service.api.offload import offloaded
-from service.api.replies import JsonOrNpyReply, JsonReply
-from service.api.schemas import (
+from service.api.contract.checks import broadcast, finite, nonzero_quaternions
+from service.api.contract.docs import operation
+from service.api.contract.schemas import (
     Batch,
     ConjugateResponse,
     InverseResponse,
@@ -22,6 +18,10 @@ from service.api.schemas import (
     QuaternionResponse,
     SumResponse,
 )
+from service.api.serving.offload import offloaded
+from service.api.wire.body import request_body
+from service.api.wire.npy import Layout, Query
+from service.api.wire.replies import JsonOrNpyReply, JsonReply
 from service.core import quaternion
 from service.core.quaternion import FloatArray, from_order, to_order
 

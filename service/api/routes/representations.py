@@ -13,16 +13,10 @@ import numpy as np
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api.body import request_body
-from service.api.checks import davenport_axes, finite, unit_quaternions
-from service.api.dependencies import SettingsDep
-from service.api.docs import operation
-from service.api.npy import Layout, Query
-from service.api.offload import offloaded
-from service.api.problems import INVALID, ErrorItem, ProblemError
-from service.api.replies import JsonOrNpyReply, JsonReply
-from service.api.routes.rotations import NORMALIZE, ORDER, UNIT
-from service.api.schemas import (
+from service.api.contract.checks import davenport_axes, finite, unit_quaternions
+from service.api.contract.docs import operation
+from service.api.contract.problems import INVALID, ErrorItem, ProblemError
+from service.api.contract.schemas import (
     AnglesResponse,
     Batch,
     FromDavenportRequest,
@@ -38,6 +32,12 @@ from service.api.schemas import (
     UnitQuaternionInput,
     sequence_problem,
 )
+from service.api.routes.rotations import NORMALIZE, ORDER, UNIT
+from service.api.serving.dependencies import SettingsDep
+from service.api.serving.offload import offloaded
+from service.api.wire.body import request_body
+from service.api.wire.npy import Layout, Query
+from service.api.wire.replies import JsonOrNpyReply, JsonReply
 from service.core import euler, representations
 from service.core.euler import GIMBAL_LOCK_TOLERANCE
 from service.core.quaternion import FloatArray, to_order

@@ -10,20 +10,15 @@ import numpy as np
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api.body import request_body
-from service.api.checks import (
+from service.api.contract.checks import (
     broadcast,
     finite,
     nonzero_axes,
     rotation_matrices,
     unit_quaternions,
 )
-from service.api.dependencies import SettingsDep
-from service.api.docs import operation
-from service.api.npy import Layout, Query
-from service.api.offload import offloaded
-from service.api.replies import JsonOrNpyReply, JsonReply
-from service.api.schemas import (
+from service.api.contract.docs import operation
+from service.api.contract.schemas import (
     AxisAngleResponse,
     Batch,
     ComposeRequest,
@@ -36,6 +31,11 @@ from service.api.schemas import (
     RotateRequest,
     UnitQuaternionInput,
 )
+from service.api.serving.dependencies import SettingsDep
+from service.api.serving.offload import offloaded
+from service.api.wire.body import request_body
+from service.api.wire.npy import Layout, Query
+from service.api.wire.replies import JsonOrNpyReply, JsonReply
 from service.core import quaternion, rotation
 from service.core.quaternion import FloatArray, from_order, to_order
 

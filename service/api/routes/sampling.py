@@ -7,23 +7,23 @@ from typing import Annotated, Any
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api import offload
-from service.api.body import request_body
-from service.api.checks import unit_quaternions
-from service.api.dependencies import SettingsDep
-from service.api.docs import NPY_SCHEMA, operation
-from service.api.media import NPY
-from service.api.offload import offloaded
-from service.api.problems import INVALID, ErrorItem, ProblemError
-from service.api.replies import JsonOrNpyReply, JsonReply
-from service.api.routes.rotations import TO_MATRIX_NPY, UNIT, C
-from service.api.schemas import (
+from service.api.contract.checks import unit_quaternions
+from service.api.contract.docs import NPY_SCHEMA, operation
+from service.api.contract.problems import INVALID, ErrorItem, ProblemError
+from service.api.contract.schemas import (
     GroupRequest,
     QuaternionListResponse,
     QuaternionResponse,
     RandomRequest,
     UnitQuaternionInput,
 )
+from service.api.routes.rotations import TO_MATRIX_NPY, UNIT, C
+from service.api.serving import offload
+from service.api.serving.dependencies import SettingsDep
+from service.api.serving.offload import offloaded
+from service.api.wire.body import request_body
+from service.api.wire.media import NPY
+from service.api.wire.replies import JsonOrNpyReply, JsonReply
 from service.core import groups, sampling
 from service.core.quaternion import FloatArray, to_order
 from service.core.rotation import canonical as canonical_sign

@@ -8,17 +8,10 @@ import orjson
 from fastapi import APIRouter, Depends
 from starlette.responses import Response
 
-from service.api.body import request_body
-from service.api.checks import broadcast, nonzero_vectors, unit_quaternions, weights
-from service.api.dependencies import SettingsDep
-from service.api.docs import operation
-from service.api.media import JSON
-from service.api.npy import Layout, Query
-from service.api.offload import offloaded
-from service.api.problems import INVALID, ErrorItem, ProblemError
-from service.api.replies import JsonOrNpyReply, JsonReply
-from service.api.routes.rotations import NORMALIZE, ORDER, UNIT, C
-from service.api.schemas import (
+from service.api.contract.checks import broadcast, nonzero_vectors, unit_quaternions, weights
+from service.api.contract.docs import operation
+from service.api.contract.problems import INVALID, ErrorItem, ProblemError
+from service.api.contract.schemas import (
     AlignVectorsRequest,
     AlignVectorsResponse,
     AngleBetweenRequest,
@@ -27,6 +20,13 @@ from service.api.schemas import (
     MeanRequest,
     OneQuaternionResponse,
 )
+from service.api.routes.rotations import NORMALIZE, ORDER, UNIT, C
+from service.api.serving.dependencies import SettingsDep
+from service.api.serving.offload import offloaded
+from service.api.wire.body import request_body
+from service.api.wire.media import JSON
+from service.api.wire.npy import Layout, Query
+from service.api.wire.replies import JsonOrNpyReply, JsonReply
 from service.core import geodesic, statistics
 from service.core.quaternion import FloatArray, to_order
 

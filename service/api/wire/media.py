@@ -6,7 +6,7 @@ the request's own format unless ``Accept`` prefers another that the route offers
 
 from fastapi import Request
 
-from service.api.problems import NOT_ACCEPTABLE, UNSUPPORTED_MEDIA_TYPE, ProblemError
+from service.api.contract.problems import NOT_ACCEPTABLE, UNSUPPORTED_MEDIA_TYPE, ProblemError
 
 JSON = "application/json"
 NPY = "application/x-npy"

@@ -19,9 +19,9 @@ import numpy.typing as npt
 from pydantic import BaseModel
 from starlette.datastructures import QueryParams
 
-from service.api.npy_header import HeaderError, read_header
-from service.api.problems import INVALID, INVALID_NPY, TOO_LARGE, ErrorItem, ProblemError
-from service.api.schemas import Batch
+from service.api.contract.problems import INVALID, INVALID_NPY, TOO_LARGE, ErrorItem, ProblemError
+from service.api.contract.schemas import Batch
+from service.api.wire.npy_header import HeaderError, read_header
 from service.core.quaternion import Order
 
 FloatArray = npt.NDArray[np.float64]

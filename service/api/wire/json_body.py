@@ -21,8 +21,7 @@ import simdjson
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from service.api import json_locate
-from service.api.problems import (
+from service.api.contract.problems import (
     INVALID,
     INVALID_JSON,
     MAX_LISTED_ERRORS,
@@ -31,7 +30,15 @@ from service.api.problems import (
     ProblemError,
     pointer,
 )
-from service.api.schemas import BATCH_TAGS, MANY, Batch, OneOrMany, batch_fields, item_fields
+from service.api.contract.schemas import (
+    BATCH_TAGS,
+    MANY,
+    Batch,
+    OneOrMany,
+    batch_fields,
+    item_fields,
+)
+from service.api.wire import json_locate
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 

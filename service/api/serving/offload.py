@@ -24,7 +24,7 @@ import anyio.to_thread
 from anyio import CapacityLimiter
 from pydantic import BaseModel
 
-from service.api.schemas import Batch
+from service.api.contract.schemas import Batch
 
 P = ParamSpec("P")
 R = TypeVar("R")

@@ -9,8 +9,8 @@ from collections.abc import Iterator
 import numpy as np
 import numpy.typing as npt
 
-from service.api.problems import INVALID, ErrorItem, ProblemError
-from service.api.schemas import Batch
+from service.api.contract.problems import INVALID, ErrorItem, ProblemError
+from service.api.contract.schemas import Batch
 from service.core import quaternion, rotation
 from service.core.quaternion import FloatArray, Order
 

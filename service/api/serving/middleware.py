@@ -13,7 +13,7 @@ from typing import Any
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from service.api.problems import OVERLOADED, ProblemError, problem_response
+from service.api.contract.problems import OVERLOADED, ProblemError, problem_response
 from service.logs import ACCESS_LOGGER
 from service.metrics import Metrics
 

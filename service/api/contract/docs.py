@@ -15,10 +15,7 @@ from fastapi.routing import APIRoute
 from pydantic import BaseModel
 from pydantic.json_schema import models_json_schema
 
-from service.api.body import NPY_LAYOUT_ATTRIBUTE, REQUEST_MODEL_ATTRIBUTE
-from service.api.media import JSON, NPY
-from service.api.npy import Layout
-from service.api.problems import (
+from service.api.contract.problems import (
     INTERNAL,
     INVALID,
     INVALID_JSON,
@@ -29,6 +26,9 @@ from service.api.problems import (
     ProblemKind,
     problem_responses,
 )
+from service.api.wire.body import NPY_LAYOUT_ATTRIBUTE, REQUEST_MODEL_ATTRIBUTE
+from service.api.wire.media import JSON, NPY
+from service.api.wire.npy import Layout
 
 JSON_BODY_PROBLEMS: tuple[ProblemKind, ...] = (
     INVALID_JSON,

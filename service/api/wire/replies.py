@@ -15,8 +15,8 @@ import orjson
 from fastapi import Depends, Request
 from starlette.responses import Response
 
-from service.api import npy
-from service.api.media import JSON, NPY, response_media_type
+from service.api.wire import npy
+from service.api.wire.media import JSON, NPY, response_media_type
 
 FloatArray = npt.NDArray[np.float64]
 

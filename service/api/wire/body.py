@@ -19,10 +19,7 @@ from pydantic import BaseModel
 from starlette.requests import ClientDisconnect
 from starlette.types import Message, Receive
 
-from service.api import json_body, npy, offload
-from service.api.dependencies import settings_of
-from service.api.media import JSON, NPY, request_media_type
-from service.api.problems import (
+from service.api.contract.problems import (
     CLIENT_DISCONNECTED,
     INVALID,
     REQUEST_TIMEOUT,
@@ -30,6 +27,10 @@ from service.api.problems import (
     ErrorItem,
     ProblemError,
 )
+from service.api.serving import offload
+from service.api.serving.dependencies import settings_of
+from service.api.wire import json_body, npy
+from service.api.wire.media import JSON, NPY, request_media_type
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 

@@ -162,7 +162,7 @@ def problem_response(error: ProblemError) -> Response:
 
 
 def _answer(request: Request, error: ProblemError) -> Response:
-    # The kind goes to the metrics (api/middleware.py counts failures by kind).
+    # The kind goes to the metrics (api/serving/middleware.py counts failures by kind).
     request.state.problem = error.kind.slug
     return problem_response(error)
 

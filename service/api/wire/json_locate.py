@@ -12,7 +12,7 @@ import re
 
 import numpy as np
 
-from service.api.problems import pointer
+from service.api.contract.problems import pointer
 
 # Deeper than this, a pointer would not help anyone find the error; say none.
 MAX_POINTER_DEPTH = 64

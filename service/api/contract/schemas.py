@@ -26,7 +26,7 @@ from pydantic import (
 )
 from pydantic_core import PydanticCustomError, core_schema
 
-from service.api.problems import ErrorItem
+from service.api.contract.problems import ErrorItem
 from service.core.quaternion import Order
 
 Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]

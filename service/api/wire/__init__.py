@@ -1,0 +1,1 @@
+"""Wire formats: reading request bodies (JSON and .npy), media types, and writing answers."""
