@@ -17,9 +17,13 @@ help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
 
 # What the server needs, and nothing else: the runtime lock, then versor itself (built with
-# the setuptools pinned in the dev lock). `make run` stops here.
+# the setuptools pinned in the dev lock). `make run` stops here. The pip pinned in the dev lock
+# replaces the venv's own first: older pips refuse a locked package asked for with an extra
+# (selenium's urllib3[socks]) in hash-checking mode once a newer release of it is out.
 $(RUNTIME_STAMP): requirements/runtime.lock requirements/dev.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
+	awk '/^pip==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/pip.lock
+	$(PIP) --require-hashes -r $(VENV)/pip.lock
 	awk '/^setuptools==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/build.lock
 	$(PIP) --require-hashes -r requirements/runtime.lock -r $(VENV)/build.lock
 	$(PIP) --no-deps --no-build-isolation -e .
