@@ -7,7 +7,9 @@ the same format as the service's one line per request (see api/serving/middlewar
 import asyncio
 import json
 import logging
+import math
 import os
+import time
 import traceback
 from datetime import UTC, datetime
 from types import TracebackType
@@ -63,23 +65,56 @@ logging.logProcesses = False
 logging.logMultiprocessing = False
 
 
+class _Clock:
+    """Log times: ``datetime.fromtimestamp(t, UTC).isoformat(timespec="milliseconds")``,
+    with the date and the time of day formatted once a second rather than once a line."""
+
+    def __init__(self) -> None:
+        self.second = -1
+        self.prefix = ""
+
+    def iso(self, created: float) -> str:
+        # As datetime does: the fraction rounded half-even to microseconds (which may carry
+        # into the next second), then cut to milliseconds.
+        second = math.floor(created)
+        micro = round((created - second) * 1e6)
+        if micro >= 1_000_000:
+            second, micro = second + 1, micro - 1_000_000
+        if second != self.second:
+            self.prefix = datetime.fromtimestamp(second, UTC).isoformat()[:19]
+            self.second = second
+        return f"{self.prefix}.{micro // 1000:03d}+00:00"
+
+
+_clock = _Clock()
+
+
+def json_line(created: float, level: str, logger: str, message: str, fields: Any) -> str:
+    """One log entry as a JSON line: time (UTC, to the millisecond), level, logger, message,
+    then ``fields``."""
+    entry: dict[str, Any] = {
+        "time": _clock.iso(created),
+        "level": level,
+        "logger": logger,
+        "message": message,
+    }
+    entry.update(fields)
+    try:  # orjson: a tenth of json's time, for the line written for every request
+        return orjson.dumps(entry, default=str).decode()
+    except TypeError:  # a key that is not a string, an integer beyond 64 bits
+        return json.dumps(entry, default=str)
+
+
 class JsonFormatter(logging.Formatter):
     """Format a record as one JSON line: time, level, logger, message and its fields."""
 
     def format(self, record: logging.LogRecord) -> str:
-        entry: dict[str, Any] = {
-            "time": datetime.fromtimestamp(record.created, UTC).isoformat(timespec="milliseconds"),
-            "level": record.levelname.lower(),
-            "logger": record.name,
-            "message": record.getMessage(),
-        }
-        entry.update(getattr(record, "fields", {}))
+        fields = getattr(record, "fields", {})
         if record.exc_info and record.exc_info[1] is not None:
-            entry.update(exception_fields(record.exc_info))
-        try:  # orjson: a tenth of json's time, for the line written for every request
-            return orjson.dumps(entry, default=str).decode()
-        except TypeError:  # a key that is not a string, an integer beyond 64 bits
-            return json.dumps(entry, default=str)
+            fields = {**fields, **exception_fields(record.exc_info)}
+        return json_line(
+            record.created, record.levelname.lower(), record.name, record.getMessage(), fields
+        )
 
 
 # How long a line logged on the event loop may wait to be written with the next ones.
@@ -119,6 +154,19 @@ class BufferedStreamHandler(logging.StreamHandler):  # type: ignore[type-arg]
         except Exception:
             self.handleError(record)
 
+    def add_access_line(self, created: float, fields: dict[str, Any]) -> None:
+        """What ``emit`` does with an access record holding ``fields`` (its message
+        "request", logged at ``created``) when this handler formats with a JsonFormatter,
+        without building the record: see ``log_request``. Called on the event loop."""
+        line = json_line(created, "info", ACCESS_LOGGER, REQUEST_MESSAGE, fields)
+        with self.lock:  # type: ignore[union-attr]
+            self.pending.append(line + self.terminator)
+            loop = asyncio._get_running_loop()
+            if loop is None:
+                self._write()
+            elif self.timer is None:
+                self.timer = loop.call_later(FLUSH_AFTER, self._write_pending)
+
     def _write_pending(self) -> None:
         with self.lock:  # type: ignore[union-attr]
             self._write()
@@ -135,6 +183,65 @@ class BufferedStreamHandler(logging.StreamHandler):  # type: ignore[type-arg]
         with self.lock:  # type: ignore[union-attr]
             self._write()
             super().flush()
+
+
+REQUEST_MESSAGE = "request"
+_access_log = logging.getLogger(ACCESS_LOGGER)
+
+
+def _only_handler() -> BufferedStreamHandler | None:
+    """The one handler an access record would reach, where it is a BufferedStreamHandler
+    formatting with JsonFormatter and nothing (no filter, no other handler) would tell the
+    record from a line added directly; else None."""
+    logger: logging.Logger | None = _access_log
+    if _access_log.disabled or _access_log.filters:
+        return None
+    # Logger.callHandlers: the handlers of the logger and of its parents, up to the first
+    # that does not propagate.
+    while logger is not None and not logger.handlers:
+        logger = logger.parent if logger.propagate else None
+    if logger is None or logger.propagate or len(logger.handlers) != 1:
+        return None
+    handler = logger.handlers[0]
+    if (
+        type(handler) is BufferedStreamHandler
+        and type(handler.formatter) is JsonFormatter
+        and not handler.filters
+        and handler.level <= logging.INFO
+    ):
+        return handler
+    return None
+
+
+def log_request(fields: dict[str, Any]) -> None:
+    """Log the access line of one request, from the event loop: ``fields`` on the access
+    logger at info, message "request".
+
+    With log_config's setup (the logger's one handler a BufferedStreamHandler with the JSON
+    formatter, no filters, not propagated) the line goes straight into the handler's buffer:
+    the same line, at a tenth of the cost of building and dispatching a LogRecord, which is
+    the largest cost of a small request. Any other setup (a handler or filter of one's own,
+    a test capturing logs) gets the record, through logging as usual.
+    """
+    if not _access_log.isEnabledFor(logging.INFO):
+        return
+    handler = _only_handler()
+    if handler is not None:
+        handler.add_access_line(time.time(), fields)
+        return
+    # makeRecord and handle are Logger.info without its search of the stack for the caller's
+    # file and line, which no log line shows.
+    record = _access_log.makeRecord(
+        ACCESS_LOGGER,
+        logging.INFO,
+        __file__,
+        0,
+        REQUEST_MESSAGE,
+        (),
+        None,
+        extra={"fields": fields},
+    )
+    _access_log.handle(record)
 
 
 def log_config(level: str) -> dict[str, Any]:

@@ -9,6 +9,7 @@ from service import __version__
 from service.api.contract.problems import NOT_READY, ProblemError, problem_responses
 from service.api.contract.schemas import HealthResponse, Limits, ReadyResponse
 from service.api.serving.dependencies import SettingsDep
+from service.api.wire.media import JSON
 from service.metrics import CONTENT_TYPE
 
 router = APIRouter(tags=["operations"])
@@ -41,11 +42,14 @@ READY: dict[str, Any] = {
 
 
 # GET and HEAD as two routes (not one with two methods), so each gets its own operation id.
-@router.get("/health", **HEALTH)
-@router.head("/health", **HEALTH)
-async def health(settings: SettingsDep) -> HealthResponse:
+# /health answers a Response (its model documents it), so that the direct path serves it
+# (api/serving/fast_path.py): a liveness probe costs no more than a small request.
+@router.get("/health", response_model=HealthResponse, **HEALTH)
+@router.head("/health", response_model=HealthResponse, **HEALTH)
+async def health(settings: SettingsDep) -> Response:
     limits = Limits(max_items=settings.max_items, max_body_bytes=settings.max_body_bytes)
-    return HealthResponse(status="ok", version=__version__, limits=limits)
+    answer = HealthResponse(status="ok", version=__version__, limits=limits)
+    return Response(answer.model_dump_json(), media_type=JSON)
 
 
 @router.get("/ready", **READY)

@@ -2,22 +2,27 @@
 
 Every v1 route is declared the FastAPI way (``Depends(request_body(...))``, ``JsonReply``,
 ``SettingsDep``), and each of those dependencies is an ``async def`` taking only the Request.
-For such a route FastAPI's generic machinery adds nothing but cost: matching the path against
-every route of every included router, a Request object per layer, two exit stacks, and
-``solve_dependencies``, which for a one-pair multiply costs more than decoding, computing and
-answering it together.
+For such a route FastAPI's generic machinery adds nothing but cost: its telemetry check and
+wrappers, Starlette's error and body-limit middleware, a wrapped ``send`` and ``receive`` per
+middleware, matching the path against every route, a Request object per layer, two exit
+stacks, and ``solve_dependencies``, which for a one-pair multiply costs more than decoding,
+computing and answering it together.
 
-``DirectRoutes`` is a pure ASGI middleware, innermost in the stack (inside the request ids,
-the access log, the metrics and the concurrency limit), that looks up the exact method and
-path of a request in a table of those routes and, on a hit, calls the route's dependencies
-and endpoint itself: the same functions, in the order FastAPI calls them, each dependency once
-per request as FastAPI caches it. Exceptions meet the app's own exception handlers, as in
-Starlette's ExceptionMiddleware; a bug still propagates to the 500 handler. Everything else
-(other routes, other methods, dependency overrides in tests, a request FastAPI's telemetry is
-tracing) takes FastAPI's path unchanged, and the OpenAPI document is FastAPI's as before.
+``DirectRoutes`` serves those routes itself, before FastAPI's middleware stack (the app's
+``__call__`` asks it first, see service/app.py): it looks up the exact method and path in a
+table of them and, on a hit, does what the stack would have done, in the same order, with
+the same objects: the request id (middleware.begin), the concurrency limit
+(middleware.InFlight), the route's dependencies and endpoint (the same functions, in the
+order FastAPI calls them, each dependency once per request as FastAPI caches it), the app's
+exception handlers as Starlette's ExceptionMiddleware finds them, the app's 500 handler for a
+bug (then re-raised to the server, as Starlette's ServerErrorMiddleware does), and the
+metrics and access line (middleware.Recorder). Everything else (other routes, other methods,
+a root path, dependency overrides in tests, an app whose FastAPI telemetry is on) takes
+FastAPI's path unchanged, and the OpenAPI document is FastAPI's as before.
 """
 
 import inspect
+import time
 from collections.abc import Awaitable, Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -29,7 +34,10 @@ from starlette.exceptions import HTTPException
 from starlette.requests import Request
 from starlette.responses import Response
 from starlette.routing import BaseRoute
-from starlette.types import ASGIApp, Message, Receive, Scope, Send
+from starlette.types import Message, Receive, Scope, Send
+
+from service.api.contract.problems import problem_response
+from service.api.serving.middleware import REQUEST_ID_HEADER_BYTES, InFlight, Recorder, begin
 
 Handler = Callable[[Request, Exception], Awaitable[Response]]
 
@@ -41,9 +49,14 @@ class DirectRoute:
     route: APIRoute
     endpoint: Callable[..., Awaitable[Response]]
     parameters: tuple[tuple[str, Callable[[Request], Awaitable[Any]]], ...]
+    distinct: bool  # no dependency serves two parameters: nothing to cache
 
     async def __call__(self, request: Request) -> Response:
         values: dict[str, Any] = {}
+        if self.distinct:
+            for name, dependency in self.parameters:
+                values[name] = await dependency(request)
+            return await self.endpoint(**values)
         solved: dict[Callable[[Request], Awaitable[Any]], Any] = {}
         for name, dependency in self.parameters:
             # FastAPI calls a dependency used twice in one request once (use_cache).
@@ -97,17 +110,28 @@ def direct_route(route: BaseRoute) -> DirectRoute | None:
     if not all(_request_only(sub) for sub in dependant.dependencies):
         return None
     parameters = tuple((str(sub.name), sub.call) for sub in dependant.dependencies)
-    return DirectRoute(route, endpoint, parameters)  # type: ignore[arg-type]
+    distinct = len({call for _, call in parameters}) == len(parameters)
+    return DirectRoute(route, endpoint, parameters, distinct)  # type: ignore[arg-type]
 
 
 class DirectRoutes:
-    """Serves the direct routes among ``routes`` itself (see the module's docstring); passes
-    every other request on to ``app``. ``routes`` are those of routers the app includes as
-    they are (no prefix or dependencies added by ``include_router``)."""
+    """Serves the direct routes among ``routes`` (see the module's docstring). ``routes`` are
+    those of routers the app includes as they are (no prefix or dependencies added by
+    ``include_router``)."""
 
-    def __init__(self, app: ASGIApp, fastapi: FastAPI, routes: Iterable[BaseRoute]) -> None:
-        self.app = app
+    def __init__(
+        self,
+        fastapi: FastAPI,
+        routes: Iterable[BaseRoute],
+        recorder: Recorder,
+        in_flight: InFlight,
+    ) -> None:
         self.fastapi = fastapi
+        self.recorder = recorder
+        self.in_flight = in_flight
+        # Set at startup (service.app): whether FastAPI's own telemetry is on, which only its
+        # path does.
+        self.enabled = True
         self.table: dict[tuple[str, str], DirectRoute] = {}
         for route in routes:
             direct = direct_route(route)
@@ -115,48 +139,92 @@ class DirectRoutes:
                 for method in direct.route.methods or ():
                     self.table[(method, direct.route.path)] = direct
 
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        direct = (
-            self.table.get((scope["method"], scope["path"])) if scope["type"] == "http" else None
-        )
+    def route_for(self, scope: Scope) -> DirectRoute | None:
+        """The direct route serving an HTTP request, or None for FastAPI's path."""
+        direct = self.table.get((scope["method"], scope["path"]))
         if (
             direct is None
+            or not self.enabled
             or scope.get("root_path")
-            or scope.get("fastapi.telemetry") is not None
+            or self.fastapi.root_path
             or self.fastapi.dependency_overrides
         ):
-            await self.app(scope, receive, send)
-            return
+            return None
+        return direct
+
+    async def serve(self, direct: DirectRoute, scope: Scope, receive: Receive, send: Send) -> None:
+        """Answer one request of ``direct``'s route, as the middleware stack would."""
+        request_id = begin(scope)
+        started = time.perf_counter()
         # What routing would have recorded: the metrics and the access log read the route.
+        scope["app"] = self.fastapi
         scope["route"] = direct.route
         scope["endpoint"] = direct.route.endpoint
         scope["path_params"] = {}
-        request = Request(scope, receive, send)
-        started = False
+        id_header = (REQUEST_ID_HEADER_BYTES, request_id.encode("latin-1"))
+        status = 500  # what the client gets if the route raises
+        received = sent = 0
+        response_started = False
+
+        async def counting_receive() -> Message:
+            nonlocal received
+            message = await receive()
+            if message["type"] == "http.request":
+                received += len(message.get("body", b""))
+            return message
 
         async def sender(message: Message) -> None:
-            nonlocal started
-            started = True
+            nonlocal status, sent, response_started
+            if message["type"] == "http.response.start":
+                response_started = True
+                status = message["status"]
+                message["headers"] = [*message.get("headers", ()), id_header]
+            elif message["type"] == "http.response.body":
+                sent += len(message.get("body", b""))
             await send(message)
 
+        in_flight = self.in_flight
+        limited = scope["path"] not in in_flight.exempt
+        request = Request(scope, counting_receive, sender)
         try:
-            response = await direct(request)
+            if limited and in_flight.count >= in_flight.limit:
+                await problem_response(in_flight.overloaded(scope))(scope, receive, sender)
+                return
+            if limited:
+                in_flight.count += 1
+            try:
+                try:
+                    response = await direct(request)
+                except Exception as exc:
+                    handler = self._handler(exc)
+                    if handler is None:
+                        raise  # the 500 handler's, below
+                    response = await handler(request, exc)
+                try:
+                    await response(scope, counting_receive, sender)
+                except Exception as exc:
+                    handler = self._handler(exc)
+                    if handler is None or response_started:
+                        raise
+                    await (await handler(request, exc))(scope, counting_receive, sender)
+            finally:
+                if limited:
+                    in_flight.count -= 1
         except Exception as exc:
-            handler = self._handler(exc)
-            if handler is None:
-                raise  # the 500 handler's, outermost
-            response = await handler(request, exc)
-        try:
-            await response(scope, receive, sender)
-        except Exception as exc:
-            handler = self._handler(exc)
-            if handler is None or started:
-                raise
-            await (await handler(request, exc))(scope, receive, sender)
+            if not response_started:
+                # The 500 handler's answer carries the request id itself (it is also sent
+                # where the middleware adding it to every other answer is not on the path).
+                unexpected: Handler = self.fastapi.exception_handlers[Exception]  # type: ignore[assignment]
+                response = await unexpected(request, exc)
+                status = response.status_code
+                await response(scope, receive, send)
+            raise
+        finally:
+            self.recorder.record(scope, status, started, received, sent)
 
     def _handler(self, exc: Exception) -> Handler | None:
         """The app's handler for ``exc``, as Starlette's ExceptionMiddleware finds it (the
-        handler of Exception itself is the 500 handler, outside this middleware)."""
+        handler of Exception itself is the 500 handler, used by ``serve``)."""
         handlers = self.fastapi.exception_handlers
         if isinstance(exc, HTTPException) and exc.status_code in handlers:
             by_status: Handler = handlers[exc.status_code]  # type: ignore[assignment]

@@ -1,11 +1,13 @@
-"""Pure ASGI middleware: request ids, the access log and metrics, and the concurrency limit.
+"""Request ids, the access log and metrics, and the concurrency limit.
 
+Each is a small object of its own (``begin``, ``Recorder``, ``InFlight``) used in
+two places: by the pure ASGI middleware here, for the requests that take FastAPI's path, and
+by the direct path (fast_path.py), which serves the plain routes before FastAPI's stack.
 Pure ASGI rather than Starlette's BaseHTTPMiddleware, which runs the app in another task and
 breaks context propagation and streaming.
 """
 
 import itertools
-import logging
 import os
 import re
 import time
@@ -14,14 +16,13 @@ from typing import Any
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.api.contract.problems import OVERLOADED, ProblemError, problem_response
-from service.logs import ACCESS_LOGGER
+from service.logs import log_request
 from service.metrics import Metrics
 
 REQUEST_ID_HEADER = "x-request-id"
 REQUEST_ID_HEADER_BYTES = REQUEST_ID_HEADER.encode("latin-1")
 # Taken from the client when it looks like an id, so it cannot inject into logs or headers.
 _WELL_FORMED_ID = re.compile(r"[A-Za-z0-9][A-Za-z0-9._:-]{0,127}")
-_access_log = logging.getLogger(ACCESS_LOGGER)
 
 
 class _RequestIds:
@@ -47,36 +48,86 @@ class _RequestIds:
 _request_ids = _RequestIds()
 
 
-def _client_request_id(scope: Scope) -> str | None:
+def request_id_of(scope: Scope) -> str:
+    """The client's X-Request-ID when well formed, else a new id."""
     for name, value in scope["headers"]:
         if name == b"x-request-id":
-            text = value.decode("latin-1")
-            return text if _WELL_FORMED_ID.fullmatch(text) else None
-    return None
+            text: str = value.decode("latin-1")
+            if _WELL_FORMED_ID.fullmatch(text):
+                return text
+            break
+    return _request_ids.new()
 
 
-def _route_template(scope: Scope) -> str:
+def route_template(scope: Scope) -> str:
     # The template, not the raw path: bounded label values, however clients spell URLs.
     route = scope.get("route")
     return getattr(route, "path", None) or "unmatched"
+
+
+class Recorder:
+    """Records an answered request: its metrics, and one access line (logs.log_request)."""
+
+    def __init__(self, metrics: Metrics) -> None:
+        self.metrics = metrics
+        self._children: dict[tuple[str, str, int], tuple[Any, Any, Any]] = {}
+
+    def record(self, scope: Scope, status: int, started: float, received: int, sent: int) -> None:
+        """``status`` answered to ``scope`` (whose state holds the request id), which began at
+        ``perf_counter()`` ``started``, with ``received`` and ``sent`` body bytes."""
+        duration = time.perf_counter() - started
+        state = scope["state"]
+        route = route_template(scope)
+        method = scope["method"]
+        key = (route, method, status)
+        children = self._children.get(key)
+        if children is None:  # .labels() takes a lock and builds its key on every call
+            children = self._children[key] = (
+                self.metrics.requests.labels(route, method, str(status)),
+                self.metrics.latency.labels(route),
+                self.metrics.items.labels(route),
+            )
+        requests, latency, items = children
+        requests.inc()
+        latency.observe(duration)
+        if status == 200 and "items" in state:
+            items.inc(state["items"])
+        if "problem" in state:
+            self.metrics.failures.labels(state["problem"]).inc()
+        log_request(
+            {
+                "method": method,
+                "path": scope["path"],
+                "route": route,
+                "status": status,
+                "duration_ms": round(duration * 1000, 3),
+                "request_bytes": received,
+                "response_bytes": sent,
+                "request_id": state["request_id"],
+            }
+        )
+
+
+def begin(scope: Scope) -> str:
+    """Give the request its id, in its state; the id."""
+    request_id = request_id_of(scope)
+    scope.setdefault("state", {})["request_id"] = request_id
+    return request_id
 
 
 class RequestContextMiddleware:
     """Gives every request an id (the client's X-Request-ID when well formed, else a new
     one) echoed in the answer; logs one JSON line per request; records the metrics."""
 
-    def __init__(self, app: ASGIApp, metrics: Metrics) -> None:
+    def __init__(self, app: ASGIApp, recorder: Recorder) -> None:
         self.app = app
-        self.metrics = metrics
-        self._children: dict[tuple[str, str, int], tuple[Any, Any, Any]] = {}
+        self.recorder = recorder
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        request_id = _client_request_id(scope) or _request_ids.new()
-        state: dict[str, Any] = scope.setdefault("state", {})
-        state["request_id"] = request_id
+        request_id = begin(scope)
         started = time.perf_counter()
         status = 500  # what the client gets if the app raises (ServerErrorMiddleware)
         received = 0
@@ -102,80 +153,46 @@ class RequestContextMiddleware:
         try:
             await self.app(scope, counting_receive, send_with_id)
         finally:
-            duration = time.perf_counter() - started
-            route = _route_template(scope)
-            self._record(scope, state, route, status, duration)
-            if _access_log.isEnabledFor(logging.INFO):
-                fields = {
-                    "method": scope["method"],
-                    "path": scope["path"],
-                    "route": route,
-                    "status": status,
-                    "duration_ms": round(duration * 1000, 3),
-                    "request_bytes": received,
-                    "response_bytes": sent,
-                    "request_id": request_id,
-                }
-                # makeRecord and handle are Logger.info without its search of the stack for
-                # the caller's file and line, which no log line shows.
-                record = _access_log.makeRecord(
-                    ACCESS_LOGGER,
-                    logging.INFO,
-                    __file__,
-                    0,
-                    "request",
-                    (),
-                    None,
-                    extra={"fields": fields},
-                )
-                _access_log.handle(record)
+            self.recorder.record(scope, status, started, received, sent)
 
-    def _record(
-        self, scope: Scope, state: dict[str, Any], route: str, status: int, duration: float
-    ) -> None:
-        key = (route, scope["method"], status)
-        children = self._children.get(key)
-        if children is None:  # .labels() takes a lock and builds its key on every call
-            children = self._children[key] = (
-                self.metrics.requests.labels(route, scope["method"], str(status)),
-                self.metrics.latency.labels(route),
-                self.metrics.items.labels(route),
-            )
-        requests, latency, items = children
-        requests.inc()
-        latency.observe(duration)
-        if status == 200 and "items" in state:
-            items.inc(state["items"])
-        if "problem" in state:
-            self.metrics.failures.labels(state["problem"]).inc()
+
+class InFlight:
+    """The requests in flight, against the concurrency limit; ``exempt`` paths (the probes
+    and the metrics) are neither limited nor counted."""
+
+    def __init__(self, limit: int, exempt: frozenset[str]) -> None:
+        self.limit = limit
+        self.exempt = exempt
+        self.count = 0
+
+    def overloaded(self, scope: Scope) -> ProblemError:
+        """The 503 of a request beyond the limit (recorded in its state for the metrics)."""
+        scope.setdefault("state", {})["problem"] = OVERLOADED.slug
+        return ProblemError(
+            OVERLOADED,
+            f"The server is handling its limit of {self.limit} requests; retry shortly.",
+            headers={"Retry-After": "1"},
+        )
 
 
 class ConcurrencyLimitMiddleware:
-    """Answers a fast 503 problem with Retry-After once ``limit`` requests are in flight, so
-    overload sheds load instead of piling up timeouts. ``exempt`` paths (the probes and the
-    metrics) are always served."""
+    """Answers a fast 503 problem with Retry-After once the limit of requests is in flight,
+    so overload sheds load instead of piling up timeouts."""
 
-    def __init__(self, app: ASGIApp, limit: int, exempt: frozenset[str]) -> None:
+    def __init__(self, app: ASGIApp, in_flight: InFlight) -> None:
         self.app = app
-        self.limit = limit
-        self.exempt = exempt
-        self.in_flight = 0
+        self.in_flight = in_flight
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http" or scope["path"] in self.exempt:
+        in_flight = self.in_flight
+        if scope["type"] != "http" or scope["path"] in in_flight.exempt:
             await self.app(scope, receive, send)
             return
-        if self.in_flight >= self.limit:
-            scope.setdefault("state", {})["problem"] = OVERLOADED.slug
-            error = ProblemError(
-                OVERLOADED,
-                f"The server is handling its limit of {self.limit} requests; retry shortly.",
-                headers={"Retry-After": "1"},
-            )
-            await problem_response(error)(scope, receive, send)
+        if in_flight.count >= in_flight.limit:
+            await problem_response(in_flight.overloaded(scope))(scope, receive, send)
             return
-        self.in_flight += 1
+        in_flight.count += 1
         try:
             await self.app(scope, receive, send)
         finally:
-            self.in_flight -= 1
+            in_flight.count -= 1

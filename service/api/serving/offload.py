@@ -104,9 +104,12 @@ async def run_heavy(function: Callable[..., R], *args: Any) -> R:
 
 
 def item_count(model: BaseModel) -> int:
-    """Items in a request: its longest batch (or list) field."""
-    lengths = [len(v) for v in vars(model).values() if isinstance(v, (Batch, list))]
-    return max(lengths, default=1)
+    """Items in a request: its longest batch (or list) field, 1 if it has none."""
+    longest = -1
+    for value in model.__dict__.values():
+        if isinstance(value, (Batch, list)) and len(value) > longest:
+            longest = len(value)
+    return 1 if longest < 0 else longest
 
 
 def offloaded(handler: Callable[P, R]) -> Callable[P, Awaitable[R]]:
@@ -115,8 +118,11 @@ def offloaded(handler: Callable[P, R]) -> Callable[P, Awaitable[R]]:
 
     @functools.wraps(handler)
     async def route(*args: P.args, **kwargs: P.kwargs) -> R:
-        models = [v for v in kwargs.values() if isinstance(v, BaseModel)]
-        if sum(item_count(model) for model in models) <= INLINE_ITEMS:
+        items = 0
+        for value in kwargs.values():
+            if isinstance(value, BaseModel):
+                items += item_count(value)
+        if items <= INLINE_ITEMS:
             return handler(*args, **kwargs)
         return await run_heavy(functools.partial(handler, *args, **kwargs))
 

@@ -4,6 +4,8 @@ JSON is ``application/json``; NumPy's file format is ``application/x-npy``. A re
 the request's own format unless ``Accept`` prefers another that the route offers.
 """
 
+import functools
+
 from fastapi import Request
 
 from service.api.contract.problems import NOT_ACCEPTABLE, UNSUPPORTED_MEDIA_TYPE, ProblemError
@@ -15,7 +17,13 @@ _UTF8 = ("charset=utf-8", 'charset="utf-8"')
 
 def request_media_type(request: Request, accepted: tuple[str, ...]) -> str:
     """The media type of the request body, one of ``accepted``; else a 415 problem."""
-    header = request.headers.get("content-type")
+    return _body_media_type(request.headers.get("content-type"), accepted)
+
+
+# Clients send the same few headers again and again: each is parsed once (the last 64 kept,
+# refusals not at all).
+@functools.lru_cache(maxsize=64)
+def _body_media_type(header: str | None, accepted: tuple[str, ...]) -> str:
     offer = " or ".join(accepted)
     if header is None:
         raise ProblemError(
@@ -56,6 +64,11 @@ def response_media_type(request: Request, own: str, offered: tuple[str, ...]) ->
     header = request.headers.get("accept")
     if not header:
         return own
+    return _answer_media_type(header, own, offered)
+
+
+@functools.lru_cache(maxsize=64)
+def _answer_media_type(header: str, own: str, offered: tuple[str, ...]) -> str:
     ranges = [_quality(part) for part in header.split(",") if part.strip()]
 
     def rating(media_type: str) -> float:
