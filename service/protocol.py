@@ -290,10 +290,84 @@ class HttpProtocol(HttpToolsProtocol):
             self.transport.close()  # nothing came: nobody to answer
 
 
+class _HeadFirst:
+    """The connection's transport as one send of a response sees it: the first write goes
+    out with the response head (held back until then) in front of it, as one write."""
+
+    def __init__(self, transport: asyncio.Transport, head: bytes) -> None:
+        self.transport = transport
+        self.head: bytes | None = head
+
+    def write(self, data: bytes) -> None:
+        head, self.head = self.head, None
+        self.transport.write(data if head is None else head + data)
+
+    def flush(self) -> None:
+        """Write the head if no write took it (the body of a HEAD answer is not written)."""
+        if self.head is not None:
+            self.write(b"")
+
+    def close(self) -> None:
+        self.flush()
+        self.transport.close()
+
+    def is_closing(self) -> bool:
+        return self.transport.is_closing()
+
+
+class _Held:
+    """Collects what uvicorn writes for a response head."""
+
+    def __init__(self, transport: asyncio.Transport) -> None:
+        self.transport = transport
+        self.parts: list[bytes] = []
+
+    def write(self, data: bytes) -> None:
+        self.parts.append(data)
+
+    def is_closing(self) -> bool:
+        return self.transport.is_closing()
+
+
 class ProblemCycle(RequestResponseCycle):
     """uvicorn's request-response cycle, answering a problem where uvicorn would answer a
     text/plain 500: when the app sends nothing (it raised before Starlette's error handling),
-    or when the shutdown deadline cancels it (a 503)."""
+    or when the shutdown deadline cancels it (a 503).
+
+    It also writes a response's head together with the first part of its body: uvicorn writes
+    each as the app sends it, two system calls and two packets for every small answer where
+    one does (a fifth of the server's time for a one-pair product, by py-spy).
+    """
+
+    _head: bytes | None = None
+
+    async def send(self, message: Any) -> None:
+        if message["type"] == "http.response.start" and not self.response_started:
+            if self.flow.write_paused and not self.disconnected:
+                await self.flow.drain()  # as uvicorn would, before the transport is swapped
+            transport = self.transport
+            held = _Held(transport)
+            self.transport = held  # type: ignore[assignment]
+            try:
+                await super().send(message)  # the head, checked and built by uvicorn
+            finally:
+                self.transport = transport
+            if held.parts:
+                self._head = b"".join(held.parts)
+            return
+        head = self._head
+        if head is None:
+            await super().send(message)
+            return
+        self._head = None
+        transport = self.transport
+        first = _HeadFirst(transport, head)
+        self.transport = first  # type: ignore[assignment]
+        try:
+            await super().send(message)
+        finally:
+            self.transport = transport
+            first.flush()
 
     async def send_500_response(self) -> None:
         task = asyncio.current_task()
