@@ -4,6 +4,7 @@ Quaternions are arrays of shape (N, 4) in ``[w, x, y, z]`` order. Binary operati
 their leading axis (N with N, 1 with N, N with 1).
 """
 
+import math
 from collections.abc import Callable
 from typing import Literal, TypeVar
 
@@ -34,7 +35,9 @@ def _reordered(q: FloatArray, columns: list[int]) -> FloatArray:
     # C order, as the kernels' other inputs: NumPy lays out a column-indexed copy of several
     # rows in Fortran order, and a reduction such as einsum then sums the components in
     # another order, so the same quaternion would round differently in "xyzw" than in "wxyz".
-    return np.ascontiguousarray(q[:, columns])
+    # take() makes the C-ordered copy directly, in one call instead of two (a third of the
+    # time on one quaternion); a copy, so the values are the same bits.
+    return q.take(columns, axis=1)
 
 
 # Items per block in ``blockwise``: small enough that a block's temporaries stay in the CPU's
@@ -50,9 +53,10 @@ def blockwise(kernel: Callable[..., FloatArray], *arrays: FloatArray) -> FloatAr
     makes the kernels several times faster. Arrays of length 1 broadcast: each block gets
     them whole. The loop is over blocks, never over items.
     """
-    n = max(len(a) for a in arrays) if all(len(a) for a in arrays) else 0
-    if n <= BLOCK:
+    # map(len, ...) rather than generators: this runs on every call, one item included.
+    if max(map(len, arrays)) <= BLOCK or not all(map(len, arrays)):
         return kernel(*arrays)
+    n = max(map(len, arrays))
     first = kernel(*(a[:1] for a in arrays))
     out = np.empty((n, *first.shape[1:]))
     for start in range(0, n, BLOCK):
@@ -86,35 +90,37 @@ def multiply(a: FloatArray, b: FloatArray) -> FloatArray:
         # is IEEE double like NumPy's (an overflow is inf, inf − inf NaN, never an error), so
         # the result is the same to the bit, without dozens of NumPy calls on one item. One
         # that overflowed takes the kernel, which redoes it scaled.
+        # (math.isfinite on the Python sum: NumPy's isfinite would cost a ufunc call.)
         product = _hamilton_components(*a[0].tolist(), *b[0].tolist())
-        if np.isfinite(sum(product)):
+        if math.isfinite(sum(product)):
             return np.array([product])
     return blockwise(_multiply, a, b)
 
 
 def _multiply(a: FloatArray, b: FloatArray) -> FloatArray:
-    product = _hamilton(a, b)
     # A product term or partial sum can overflow where the result is still finite (the
     # terms add up to ‖a‖‖b‖, up to twice the largest component): redo such items scaled.
     # One sum tells whether there is any (an overflowing sum only costs the check below).
-    with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
+    # One errstate around the product and its sum: entering one costs about a microsecond.
+    with np.errstate(over="ignore", invalid="ignore"):  # huge products, inf - inf
+        product = _hamilton(a, b)
         overflowed = not np.isfinite(np.sum(product))
     if overflowed:
         bad = np.flatnonzero(~np.isfinite(product).all(axis=1))
         if bad.size:
             ra, ea = _scaled(a if len(a) == 1 else a[bad])
             rb, eb = _scaled(b if len(b) == 1 else b[bad])
-            with np.errstate(over="ignore"):
+            with np.errstate(over="ignore", invalid="ignore"):
                 product[bad] = np.ldexp(_hamilton(ra, rb), (ea + eb)[:, np.newaxis])
     return product
 
 
 def _hamilton(a: FloatArray, b: FloatArray) -> FloatArray:
+    """The product's (N, 4) array, unchecked. Products of huge finite inputs may overflow:
+    callers compute it under np.errstate(over="ignore", invalid="ignore") and check it."""
     n = 0 if 0 in (len(a), len(b)) else max(len(a), len(b))
     out = np.empty((4, n))
-    # Products of huge finite inputs may overflow; callers check the result for finiteness.
-    with np.errstate(over="ignore", invalid="ignore"):
-        out[0], out[1], out[2], out[3] = _hamilton_components(*components(a), *components(b))
+    out[0], out[1], out[2], out[3] = _hamilton_components(*components(a), *components(b))
     return items(out)
 
 
@@ -157,7 +163,28 @@ def norm(q: FloatArray) -> FloatArray:
     Correct to a few ulps for every finite magnitude, subnormal to near the float64 maximum;
     a norm above the float64 maximum is ``inf``.
     """
+    if len(q) == 1:
+        one = norm_of_one(*q[0].tolist())
+        if one is not None:
+            return np.array([one])
     return blockwise(_norm, q)
+
+
+def norm_of_one(w: float, x: float, y: float, z: float) -> float | None:
+    """‖(w, x, y, z)‖ on Python floats, the same to the bit as ``_norm`` computes it for a row,
+    or None where the row's sum of squares is outside _SAFE_SQUARES (then the kernel's scaled
+    path applies: call the array kernel).
+
+    The squares are summed in einsum's order, (w² + y²) + (x² + z²): its "ij,ij->i" loop is
+    compiled for NumPy's baseline SIMD (two float64 lanes, no FMA), which accumulates w, x
+    in the lanes, adds y, z to them, then adds the two lanes. Python floats are IEEE doubles
+    and math.sqrt is correctly rounded like np.sqrt, so the result is the same bits, which
+    tests/test_one_item_kernels.py checks against the kernel.
+    """
+    squares = (w * w + y * y) + (x * x + z * z)
+    if _SAFE_SQUARES[0] < squares < _SAFE_SQUARES[1]:
+        return math.sqrt(squares)
+    return None
 
 
 def _safe(squares: FloatArray) -> bool:
@@ -184,6 +211,11 @@ def normalize(q: FloatArray) -> FloatArray:
 
     A zero row gives NaN: callers reject zero quaternions first.
     """
+    if len(q) == 1:
+        w, x, y, z = q[0].tolist()
+        one = norm_of_one(w, x, y, z)
+        if one is not None:  # the kernel's plain path, q / ‖q‖, on Python floats
+            return np.array([(w / one, x / one, y / one, z / one)])
     return blockwise(_normalize, q)
 
 

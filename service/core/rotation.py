@@ -5,6 +5,7 @@ q·(0, p)·q̄. Every function here that takes quaternions expects *unit* (N, 4)
 arrays; q and −q are the same rotation.
 """
 
+import math
 from collections.abc import Callable
 
 import numpy as np
@@ -19,6 +20,7 @@ from service.core.quaternion import (
     conjugate,
     items,
     norm,
+    norm_of_one,
     normalize,
 )
 
@@ -123,16 +125,47 @@ def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> Float
     whose intermediate overflows while its result is in range is redone with its point
     scaled by a power of two. A result beyond the float64 range is ``inf``.
     """
-    if inverse:
-        q = conjugate(q)
     if len(q) == 1:
-        matrix = to_matrix(q)[0]
+        # The matrix on Python floats, as to_matrix computes it for one quaternion (and the
+        # conjugate's sign flips, exact, on them too): no NumPy call but the array it fills.
+        w, x, y, z = q[0].tolist()
+        if inverse:
+            x, y, z = -x, -y, -z
+        try:
+            entries = _matrix_entries(w, x, y, z)
+        except ZeroDivisionError:  # a zero quaternion: the kernel's inf and NaN
+            matrix = to_matrix(conjugate(q) if inverse else q)[0]
+        else:
+            matrix = np.array(entries).reshape(3, 3)
+            if len(points) == 1 and math.isfinite(sum(entries)):
+                # One point: R p by np.dot, which calls the very BLAS routine (dgemv, with the
+                # same arguments) that matmul calls below for a (3, 3) × (3, 1) product, so
+                # the same bits, without the gufunc machinery. Where nothing can overflow it
+                # needs neither errstate nor the overflow redo: finite entries are at most
+                # 1 + a few ulps in size (R is orthogonal; where ‖q‖² overflows they are 0,
+                # where it underflows inf or NaN), so with every coordinate below
+                # _NO_OVERFLOW (and not NaN) each partial sum of R p stays below
+                # 3 · 2 · 2**1020, short of the float64 maximum.
+                px, py, pz = points[0].tolist()
+                if (
+                    -_NO_OVERFLOW < px < _NO_OVERFLOW
+                    and -_NO_OVERFLOW < py < _NO_OVERFLOW
+                    and -_NO_OVERFLOW < pz < _NO_OVERFLOW
+                ):
+                    rotated: FloatArray = matrix.dot(points[0])
+                    return rotated[np.newaxis]
         return _redo_overflowed(
             _rotate_by_matrix(matrix, points),
             lambda bad, scaled: _rotate_by_matrix(matrix, scaled),
             points,
         )
+    if inverse:
+        q = conjugate(q)
     return blockwise(_rotate_pairs, q, points)
+
+
+# Coordinates below this in size cannot overflow when rotated by a finite rotation matrix.
+_NO_OVERFLOW = 2.0**1020
 
 
 def _rotate_by_matrix(matrix: FloatArray, points: FloatArray) -> FloatArray:
@@ -169,7 +202,7 @@ def _redo_overflowed(
     if len(rotated) == 1:
         # One item: the same filter on Python floats (which overflow to inf silently), without
         # the NumPy calls. The sum only decides whether to look closer; the check below decides.
-        if np.isfinite(sum(rotated[0].tolist())):
+        if math.isfinite(sum(rotated[0].tolist())):
             return rotated
     else:
         with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
@@ -200,13 +233,26 @@ def _pair_formula(q: FloatArray, points: FloatArray) -> FloatArray:
 def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatArray:
     """Unit quaternions (cos(a/2), sin(a/2)·axis/‖axis‖): the rotation by angle a (radians)
     about each non-zero (N, 3) axis, right-handed. Broadcasts the leading axis."""
-    unit_axis = normalize(np.concatenate([np.zeros((len(axis), 1)), axis], axis=1))[:, 1:]
-    half = angle[:, np.newaxis] / 2
-    vector = np.sin(half) * unit_axis
-    # cos(half) is (len(angle), 1): broadcast it to the rows of `vector` for (N, 3) axes with
-    # one angle, which np.concatenate does not do by itself.
-    scalar = np.broadcast_to(np.cos(half), (len(vector), 1))
-    return np.concatenate([scalar, vector], axis=1)
+    if len(axis) == 1 and len(angle) == 1:
+        # One axis and angle, the common request: the axis normalized on Python floats as
+        # normalize() does it (see norm_of_one), and sin and cos from NumPy's own ufuncs (its
+        # scalar fast path runs the same loop as on an array; math.sin need not round alike).
+        x, y, z = axis[0].tolist()
+        length = norm_of_one(0.0, x, y, z)
+        if length is not None:
+            half_angle = angle.item() / 2
+            s, c = float(np.sin(half_angle)), float(np.cos(half_angle))
+            return np.array([(c, s * (x / length), s * (y / length), s * (z / length))])
+    # normalize() on (0, axis), the axis's norm at every magnitude.
+    padded = np.zeros((len(axis), 4))
+    padded[:, 1:] = axis
+    unit_axis = normalize(padded)[:, 1:]
+    half = angle / 2
+    # Filled in place: no concatenate, and cos(half) broadcasts over the rows by itself.
+    out = np.empty((0 if 0 in (len(axis), len(angle)) else max(len(axis), len(angle)), 4))
+    out[:, 0] = np.cos(half)
+    np.multiply(np.sin(half)[:, np.newaxis], unit_axis, out=out[:, 1:])
+    return out
 
 
 def to_axis_angle(q: FloatArray) -> tuple[FloatArray, npt.NDArray[np.float64]]:

@@ -4,6 +4,7 @@ Each check takes validated ``Batch`` fields, returns the arrays the core needs, 
 422 problem naming every offending item (the problem builder caps the list).
 """
 
+import math
 from collections.abc import Iterator
 
 import numpy as np
@@ -27,6 +28,11 @@ def _flagged(bad: npt.NDArray[np.bool_] | np.bool_) -> Iterator[int]:
 def broadcast(*fields: Batch) -> int:
     """The length of the result of pairing fields like NumPy: equal lengths pair up, a length
     of 1 pairs with any. Raises a 422 pointing at each field whose length does not pair."""
+    distinct = {len(field.values) for field in fields}
+    if len(distinct) == 1 or (len(distinct) == 2 and 1 in distinct):
+        # They pair (the common case, decided on the set of lengths alone): one length, or
+        # one length and single items. Two or more lengths besides 1 fall through and raise.
+        return 0 if 0 in distinct else max(distinct)
     lengths = [len(field) for field in fields]
     many = [field for field in fields if len(field) != 1]
     if len({len(field) for field in many}) > 1:
@@ -47,6 +53,12 @@ def broadcast(*fields: Batch) -> int:
 
 
 def _nonzero(values: FloatArray, batch: Batch, what: str, detail: str) -> FloatArray:
+    if len(values) == 1:
+        # One item: Python's truth of its floats is NumPy's (0.0 and -0.0 false, NaN true).
+        if any(values[0].tolist()):
+            return values
+    elif values.any(axis=1).all():  # every item non-zero: one fewer call than below
+        return values
     zero = ~values.any(axis=1)
     if zero.any():
         raise _reject(
@@ -76,14 +88,18 @@ def unit_quaternions(
     Each must have |‖q‖ − 1| ≤ ``tolerance``, or, with ``normalize``, merely be non-zero.
     Accepted ones are normalized, so every result is an exact rotation.
     """
+    if len(batch.values) == 1:
+        # One quaternion, the common request: reordered, its norm (see norm_of_one), the
+        # check and the division below on Python floats, whose arithmetic is IEEE double
+        # like NumPy's, so the same to the bit. Only an accepted one is decided here; any
+        # other, or one whose norm takes the scaled path, goes through the batch code below.
+        v = batch.values[0].tolist()
+        w, x, y, z = v if order == "wxyz" else (v[3], v[0], v[1], v[2])
+        norm = quaternion.norm_of_one(w, x, y, z)
+        if norm is not None and (normalize or abs(norm - 1) <= tolerance):
+            return np.array([(w / norm, x / norm, y / norm, z / norm)])
     q = quaternion.from_order(batch.values, order)
     norms = quaternion.norm(q)
-    if len(q) == 1 and not normalize:
-        # One quaternion, the common request: the check and the division below on Python
-        # floats, whose arithmetic is IEEE double like NumPy's, so the same to the bit.
-        norm = float(norms[0])
-        if abs(norm - 1) <= tolerance:
-            return np.array([[component / norm for component in q[0].tolist()]])
     if normalize:
         bad = norms == 0
         detail = "A zero quaternion cannot be normalized."
@@ -117,7 +133,12 @@ def unit_quaternions(
 def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
     """``result`` if every item is finite; else a 422 pointing at the inputs of each bad item,
     each input item once (one item paired with many is named once, not for every pair)."""
-    if np.isfinite(result).all():  # the common case, in one reduction
+    if len(result) == 1:
+        # One item: a Python sum is finite only if every value is (inf and NaN propagate);
+        # a sum that overflows merely takes the exact check below.
+        if math.isfinite(sum(result.ravel().tolist())):
+            return result
+    elif np.isfinite(result).all():  # the common case, in one reduction
         return result
     bad = ~np.isfinite(result).all(axis=tuple(range(1, result.ndim)))
     if bad.any():
