@@ -4,7 +4,6 @@ Quaternions are arrays of shape (N, 4) in ``[w, x, y, z]`` order. Binary operati
 their leading axis (N with N, 1 with N, N with 1).
 """
 
-import math
 from collections.abc import Callable
 from typing import Literal, TypeVar
 
@@ -53,10 +52,9 @@ def blockwise(kernel: Callable[..., FloatArray], *arrays: FloatArray) -> FloatAr
     makes the kernels several times faster. Arrays of length 1 broadcast: each block gets
     them whole. The loop is over blocks, never over items.
     """
-    # map(len, ...) rather than generators: this runs on every call, one item included.
-    if max(map(len, arrays)) <= BLOCK or not all(map(len, arrays)):
+    n = max(len(a) for a in arrays) if all(len(a) for a in arrays) else 0
+    if n <= BLOCK:
         return kernel(*arrays)
-    n = max(map(len, arrays))
     first = kernel(*(a[:1] for a in arrays))
     out = np.empty((n, *first.shape[1:]))
     for start in range(0, n, BLOCK):
@@ -90,11 +88,16 @@ def multiply(a: FloatArray, b: FloatArray) -> FloatArray:
         # is IEEE double like NumPy's (an overflow is inf, inf − inf NaN, never an error), so
         # the result is the same to the bit, without dozens of NumPy calls on one item. One
         # that overflowed takes the kernel, which redoes it scaled.
-        # (math.isfinite on the Python sum: NumPy's isfinite would cost a ufunc call.)
         product = _hamilton_components(*a[0].tolist(), *b[0].tolist())
-        if math.isfinite(sum(product)):
+        if finite_float(sum(product)):
             return np.array([product])
     return blockwise(_multiply, a, b)
+
+
+def finite_float(x: float) -> bool:
+    """Whether a Python float is finite, without a NumPy call: x − x is 0 for every finite x
+    and NaN for ±inf and NaN."""
+    return x - x == 0.0
 
 
 def _multiply(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -177,13 +180,13 @@ def norm_of_one(w: float, x: float, y: float, z: float) -> float | None:
 
     The squares are summed in einsum's order, (w² + y²) + (x² + z²): its "ij,ij->i" loop is
     compiled for NumPy's baseline SIMD (two float64 lanes, no FMA), which accumulates w, x
-    in the lanes, adds y, z to them, then adds the two lanes. Python floats are IEEE doubles
-    and math.sqrt is correctly rounded like np.sqrt, so the result is the same bits, which
-    tests/test_one_item_kernels.py checks against the kernel.
+    in the lanes, adds y, z to them, then adds the two lanes. Python floats are IEEE doubles,
+    and np.sqrt of a Python float runs the kernel's own sqrt loop on it, so the result is the
+    same bits, which tests/test_one_item_kernels.py checks against the kernel.
     """
     squares = (w * w + y * y) + (x * x + z * z)
     if _SAFE_SQUARES[0] < squares < _SAFE_SQUARES[1]:
-        return math.sqrt(squares)
+        return float(np.sqrt(squares))
     return None
 
 

@@ -5,7 +5,6 @@ q·(0, p)·q̄. Every function here that takes quaternions expects *unit* (N, 4)
 arrays; q and −q are the same rotation.
 """
 
-import math
 from collections.abc import Callable
 
 import numpy as np
@@ -18,6 +17,7 @@ from service.core.quaternion import (
     blockwise,
     components,
     conjugate,
+    finite_float,
     items,
     norm,
     norm_of_one,
@@ -137,7 +137,7 @@ def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> Float
             matrix = to_matrix(conjugate(q) if inverse else q)[0]
         else:
             matrix = np.array(entries).reshape(3, 3)
-            if len(points) == 1 and math.isfinite(sum(entries)):
+            if len(points) == 1 and finite_float(sum(entries)):
                 # One point: R p by np.dot, which calls the very BLAS routine (dgemv, with the
                 # same arguments) that matmul calls below for a (3, 3) × (3, 1) product, so
                 # the same bits, without the gufunc machinery. Where nothing can overflow it
@@ -202,7 +202,7 @@ def _redo_overflowed(
     if len(rotated) == 1:
         # One item: the same filter on Python floats (which overflow to inf silently), without
         # the NumPy calls. The sum only decides whether to look closer; the check below decides.
-        if math.isfinite(sum(rotated[0].tolist())):
+        if finite_float(sum(rotated[0].tolist())):
             return rotated
     else:
         with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
