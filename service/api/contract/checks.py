@@ -28,6 +28,10 @@ def _flagged(bad: npt.NDArray[np.bool_] | np.bool_) -> Iterator[int]:
 def broadcast(*fields: Batch) -> int:
     """The length of the result of pairing fields like NumPy: equal lengths pair up, a length
     of 1 pairs with any. Raises a 422 pointing at each field whose length does not pair."""
+    if len(fields) == 2:  # most routes pair two fields: the rule below without a set
+        m, n = len(fields[0].values), len(fields[1].values)
+        if m == n or m == 1 or n == 1:
+            return 0 if 0 in (m, n) else max(m, n)
     distinct = {len(field.values) for field in fields}
     if len(distinct) == 1 or (len(distinct) == 2 and 1 in distinct):
         # They pair (the common case, decided on the set of lengths alone): one length, or
