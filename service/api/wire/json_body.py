@@ -6,20 +6,29 @@ to a JSON pointer and a message in JSON's own vocabulary (422).
 
 The strict path builds a Python float per number. For large bodies ``decode`` first tries a
 fast path that parses with simdjson and copies each batch field straight into a NumPy array.
-The fast path only ever *accepts*: whenever it cannot prove the document valid exactly as the
-strict path would judge it, it steps aside and the strict path decides, errors and all.
+For small bodies (one quaternion, one pair) it first tries another: orjson, then the batch
+fields checked and built here from their item shapes, and only the other fields validated by
+pydantic (in Rust: every Python validator of a one-item body is in its batch fields). Both fast paths only ever *accept*: whenever they cannot prove the document valid
+exactly as the strict path would judge it, they step aside and the strict path decides, errors
+and all.
 """
 
+import dataclasses
+import functools
 import itertools
 import json
 import math
 from collections import Counter
-from typing import Any, TypeVar
+from collections.abc import Callable
+from dataclasses import dataclass
+from typing import Any, TypeVar, get_args
 
 import numpy as np
+import numpy.typing as npt
+import orjson
 import simdjson
 from pydantic import BaseModel, ValidationError
-from pydantic_core import ErrorDetails
+from pydantic_core import ErrorDetails, SchemaValidator, core_schema
 
 from service.api.contract.problems import (
     INVALID,
@@ -236,8 +245,10 @@ def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> Mode
     check_number_limit(model, body, max_items)
     if len(body) >= FAST_PATH_MIN_BYTES:
         decoded = _decode_fast(model, body, max_items)
-        if decoded is not None:
-            return decoded
+    else:
+        decoded = _decode_small(model, body, max_items)
+    if decoded is not None:
+        return decoded
     document = parse_json(body)
     check_item_limit(document, max_items)
     return validate(model, document)
@@ -252,11 +263,16 @@ SMALL_FIELD_VALUES = 1024
 def number_limit(model: type[BaseModel], max_items: int) -> int:
     """The most values a body of ``model`` may hold: ``max_items`` items of every field
     that holds items (its numbers per item each), and SMALL_FIELD_VALUES more."""
-    numbers = sum(
+    return max_items * _numbers_per_item(model) + SMALL_FIELD_VALUES
+
+
+@functools.cache
+def _numbers_per_item(model: type[BaseModel]) -> int:
+    # Cached per model: summed anew, it cost as much as parsing a one-item body.
+    return sum(
         spec.numbers_per_item if spec is not None else math.prod(shape)
         for shape, spec in item_fields(model).values()
     )
-    return max_items * numbers + SMALL_FIELD_VALUES
 
 
 def check_number_limit(model: type[BaseModel], body: bytes | bytearray, max_items: int) -> None:
@@ -412,3 +428,230 @@ def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany, max_items: i
     if flat.size != len(value) * size:
         return None
     return Batch(flat.reshape((len(value), *spec.item_shape)), False, key)
+
+
+# --- The small-body fast path ---------------------------------------------------------------
+#
+# For a one-item body the strict path's cost is all overhead: the stdlib decoder's Python
+# hooks, then pydantic's tagged union, whose discriminator and after-validators are Python
+# calls. Here orjson parses, the batch fields with fixed item shapes are checked and built
+# directly, and pydantic validates the rest with the model's own fields schema, in which
+# those batch fields take any value (they are already built).
+#
+# orjson differs from the strict parser in four ways, each closed or stepped aside from:
+# - duplicate keys: orjson keeps the last. A JSON text holds two quote bytes per string (and
+#   one more per escaped quote); if the document orjson returns holds half as many strings as
+#   the body holds quotes, no string was dropped, so no key was duplicated.
+# - integers: orjson gives ints (the strict parser floats), turned into floats here with
+#   float(), which rounds an int as float() rounds its digits; beyond 64 bits orjson gives a
+#   float itself, correctly rounded, and an integer beyond the float64 range is an error.
+# - the integer -0: orjson reads it as 0 where the strict parser keeps the sign as -0.0: a
+#   body whose text holds -0 followed by a delimiter steps aside.
+# - NaN, Infinity, invalid UTF-8, lone surrogates, a BOM, nesting too deep: orjson refuses
+#   them, so the body steps aside and the strict path reports its own 400.
+# Every document orjson accepts the strict parser accepts too (both keep to RFC 8259's
+# grammar and whitespace); the equivalence is checked in tests/test_json_small_path.py.
+
+
+class _NotProvenError(Exception):
+    """The small-body path cannot prove the document valid: the strict path decides."""
+
+
+@dataclass(frozen=True, slots=True)
+class _SmallPlan:
+    """How a model's fields are decoded on the small-body path."""
+
+    batches: dict[str, OneOrMany]  # the one-or-many fields built here
+    nullable: frozenset[str]  # those of them that are ``Batch | None``
+    # The model's own fields schema, validating in Rust every field as the model does, but
+    # taking the batches built here as they are (as its validators' info.data holds them).
+    fields: SchemaValidator
+
+
+@functools.cache
+def _small_plan(model: type[BaseModel]) -> _SmallPlan | None:
+    """The plan for ``model``, or None where its core schema is not the plain model of
+    fields this path knows how to take apart."""
+    schema = model.__pydantic_core_schema__
+    if (
+        schema["type"] != "model"
+        or schema["schema"]["type"] != "model-fields"
+        or schema.get("custom_init")
+        or schema.get("root_model")
+        or schema["schema"].get("computed_fields")
+        or model.__pydantic_post_init__ is not None
+        or model.__private_attributes__
+        or model.model_config.get("extra") != "forbid"
+    ):
+        return None  # pragma: no cover - every request model is one
+    batches = {
+        name: spec
+        for name, (shape, spec) in item_fields(model).items()
+        # (A plain list of items is cheap for pydantic; an item whose length the request
+        # chooses is checked by the item's own validators, against other fields.)
+        if spec is not None and -1 not in shape
+    }
+    fields_schema = dict(schema["schema"])
+    fields = dict(fields_schema["fields"])
+    for name in batches:
+        field = dict(fields[name])
+        inner = field["schema"]
+        # Any value, but a missing field keeps its default (an optional batch's None).
+        if inner["type"] == "default":
+            field["schema"] = {**inner, "schema": core_schema.any_schema()}
+        else:
+            field["schema"] = core_schema.any_schema()
+        fields[name] = field
+    fields_schema["fields"] = fields
+    nullable = frozenset(
+        name for name in batches if type(None) in get_args(model.model_fields[name].annotation)
+    )
+    # A model-fields schema, not a model schema: pydantic-core would reuse the model's own
+    # validator for a model schema of the same class.
+    validator = SchemaValidator(fields_schema, schema.get("config"))
+    return _SmallPlan(batches, nullable, validator)
+
+
+def _normalized(value: Any, strings: list[int]) -> Any:
+    """A small field's value as the strict parser gives it: integers as floats. Counts its
+    strings into ``strings[0]``."""
+    kind = type(value)
+    if kind is int:
+        return float(value)
+    if kind is list:
+        kinds = set(map(type, value))
+        if kinds <= _NUMBER_TYPES:  # a row of numbers (or an empty list): C loops
+            return [float(number) for number in value] if int in kinds else value
+        return [_normalized(item, strings) for item in value]
+    if kind is str:
+        strings[0] += 1
+    elif kind is dict:
+        raise _NotProvenError  # no field is an object; its keys may be duplicated besides
+    return value  # a float, a bool, null or a string
+
+
+_NUMBER_TYPES = frozenset((float, int))
+
+
+def _item(value: Any, shape: tuple[int, ...]) -> Any:
+    """One valid item of ``shape`` as pydantic's strict validation returns it (floats in
+    lists), or _NotProvenError: a number is a finite float or an int (a bool is not one)."""
+    if not shape:
+        kind = type(value)
+        if (kind is float and math.isfinite(value)) or kind is int:
+            return float(value)
+        raise _NotProvenError
+    if type(value) is not list or len(value) != shape[0]:
+        raise _NotProvenError
+    if len(shape) > 1:
+        inner = shape[1:]
+        return [_item(element, inner) for element in value]
+    # A row of numbers, the common case, checked with C loops (map, sum) rather than a call
+    # per number.
+    kinds = set(map(type, value))
+    if not kinds <= _FLOAT:
+        if not kinds <= _NUMBER_TYPES:
+            raise _NotProvenError
+        value = [float(number) for number in value]
+    # A sum is finite only if every term is (an overflow of finite terms steps aside too).
+    if not math.isfinite(sum(value)):
+        raise _NotProvenError
+    return value
+
+
+_FLOAT = frozenset((float,))
+
+
+def _batch(name: str, value: Any, spec: OneOrMany) -> Batch:
+    """A batch field built as OneOrMany's validators build it, from the same lists: the same
+    values, shape and dtype (one item as one array of shape (1, *item shape) at once, rather
+    than an array reshaped)."""
+    shape = spec.item_shape
+    kind = type(value)
+    # The common cases first, inline: one row of numbers (which OneOrMany._tag calls one
+    # item, holding no array), one finite number.
+    if kind is list and len(shape) == 1 and len(value) == shape[0]:
+        kinds = set(map(type, value))
+        if kinds <= _NUMBER_TYPES:
+            if not kinds <= _FLOAT:
+                value = [float(number) for number in value]
+            if not math.isfinite(sum(value)):  # finite only if every term is (or overflow)
+                raise _NotProvenError
+            return _new_batch(np.array([value], dtype=np.float64), True, name)
+    elif kind is float and not shape:
+        if not math.isfinite(value):
+            raise _NotProvenError
+        return _new_batch(np.array([value], dtype=np.float64), True, name)
+    if spec._tag(value) != MANY:
+        return _new_batch(np.array([_item(value, shape)], dtype=np.float64), True, name)
+    items = [_item(item, shape) for item in value]
+    array = np.asarray(items, dtype=np.float64)
+    return _new_batch(array.reshape((len(items), *shape)), False, name)
+
+
+def _batch_setters() -> tuple[Callable[[Batch, Any], None], ...] | None:
+    """The slots' setters of Batch, which set a field in a third of the time its frozen
+    __init__ takes; None (use __init__) should Batch no longer be these four plain fields."""
+    names = ("values", "single", "field", "in_query")
+    if tuple(field.name for field in dataclasses.fields(Batch)) != names or hasattr(
+        Batch, "__post_init__"
+    ):
+        return None  # pragma: no cover - Batch as it is
+    return tuple(getattr(Batch, name).__set__ for name in names)
+
+
+_BATCH_SETTERS = _batch_setters()
+
+
+def _new_batch(values: npt.NDArray[np.float64], single: bool, field: str) -> Batch:
+    if _BATCH_SETTERS is None:  # pragma: no cover - Batch as it is
+        return Batch(values, single, field)
+    batch = object.__new__(Batch)
+    set_values, set_single, set_field, set_in_query = _BATCH_SETTERS
+    set_values(batch, values)
+    set_single(batch, single)
+    set_field(batch, field)
+    set_in_query(batch, False)
+    return batch
+
+
+def _decode_small(model: type[ModelT], body: bytes | bytearray, max_items: int) -> ModelT | None:
+    """``model`` decoded with orjson, or None to let the strict path decide."""
+    plan = _small_plan(model)
+    if plan is None:
+        return None  # pragma: no cover - every request model has a plan
+    try:
+        document = orjson.loads(body)
+    except orjson.JSONDecodeError:
+        return None
+    if type(document) is not dict:
+        return None
+    strings = [len(document)]  # the keys, and the strings of the other fields' values
+    batches = plan.batches
+    try:
+        for key, value in document.items():
+            if type(value) is list and len(value) > max_items:
+                return None  # the strict path's 413
+            spec = batches.get(key)
+            if spec is None:
+                document[key] = _normalized(value, strings)
+            elif value is not None or key not in plan.nullable:
+                document[key] = _batch(key, value, spec)
+    except _NotProvenError:
+        return None
+    if body.count(b'"') != 2 * strings[0]:
+        return None  # a duplicate key orjson dropped, or an escaped quote: not proven
+    if b"-0" in body and _has_integer_minus_zero(body):
+        return None  # an integer -0, read by orjson as 0
+    try:
+        values, extra, fields_set = plan.fields.validate_python(document, strict=True)
+    except ValidationError:
+        return None
+    # What pydantic's model validator does with what its fields schema returns.
+    instance = model.__new__(model)
+    _set = object.__setattr__
+    _set(instance, "__dict__", values)
+    _set(instance, "__pydantic_fields_set__", fields_set)
+    _set(instance, "__pydantic_extra__", extra)
+    _set(instance, "__pydantic_private__", None)
+    return instance
