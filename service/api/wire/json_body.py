@@ -8,9 +8,9 @@ The strict path builds a Python float per number. For large bodies ``decode`` fi
 fast path that parses with simdjson and copies each batch field straight into a NumPy array.
 For small bodies (one quaternion, one pair) it first tries another: orjson, then the batch
 fields checked and built here from their item shapes, and only the other fields validated by
-pydantic (in Rust: every Python validator of a one-item body is in its batch fields). Both fast paths only ever *accept*: whenever they cannot prove the document valid
-exactly as the strict path would judge it, they step aside and the strict path decides, errors
-and all.
+pydantic. Both fast paths only ever *accept*: whenever they cannot prove the document valid
+exactly as the strict path would judge it, they step aside and the strict path decides,
+errors and all.
 """
 
 import dataclasses
@@ -463,9 +463,14 @@ class _SmallPlan:
 
     batches: dict[str, OneOrMany]  # the one-or-many fields built here
     nullable: frozenset[str]  # those of them that are ``Batch | None``
+    required_batches: frozenset[str]  # those of them that a body must hold
     # The model's own fields schema, validating in Rust every field as the model does, but
     # taking the batches built here as they are (as its validators' info.data holds them).
     fields: SchemaValidator
+    # The instance's values for a body of batch fields alone (their places filled in then),
+    # where every other field has an immutable default; else None. Such a body is valid once
+    # its batches are: nothing is left for pydantic to check.
+    defaults: dict[str, Any] | None
 
 
 @functools.cache
@@ -509,7 +514,20 @@ def _small_plan(model: type[BaseModel]) -> _SmallPlan | None:
     # A model-fields schema, not a model schema: pydantic-core would reuse the model's own
     # validator for a model schema of the same class.
     validator = SchemaValidator(fields_schema, schema.get("config"))
-    return _SmallPlan(batches, nullable, validator)
+    defaults: dict[str, Any] | None = {}
+    for name, info in model.model_fields.items():
+        default = None if name in batches else info.get_default(call_default_factory=True)
+        if defaults is not None and (
+            (name not in batches and info.is_required()) or type(default) not in _IMMUTABLE
+        ):
+            defaults = None
+        elif defaults is not None:
+            defaults[name] = default
+    required = frozenset(name for name in batches if model.model_fields[name].is_required())
+    return _SmallPlan(batches, nullable, required, validator, defaults)
+
+
+_IMMUTABLE = frozenset((str, bool, int, float, type(None)))
 
 
 def _normalized(value: Any, strings: list[int]) -> Any:
@@ -560,6 +578,7 @@ def _item(value: Any, shape: tuple[int, ...]) -> Any:
 
 
 _FLOAT = frozenset((float,))
+_F64 = np.dtype(np.float64)
 
 
 def _batch(name: str, value: Any, spec: OneOrMany) -> Batch:
@@ -577,16 +596,33 @@ def _batch(name: str, value: Any, spec: OneOrMany) -> Batch:
                 value = [float(number) for number in value]
             if not math.isfinite(sum(value)):  # finite only if every term is (or overflow)
                 raise _NotProvenError
-            return _new_batch(np.array([value], dtype=np.float64), True, name)
+            return _new_batch(np.array([value], _F64), True, name)
     elif kind is float and not shape:
         if not math.isfinite(value):
             raise _NotProvenError
-        return _new_batch(np.array([value], dtype=np.float64), True, name)
+        return _new_batch(np.array([value], _F64), True, name)
+    elif kind is list and len(shape) == 2 and len(value) == shape[0]:
+        # One matrix: rows of numbers (also one item for OneOrMany._tag).
+        rows = [_row(row, shape[1]) for row in value]
+        if None not in rows:
+            return _new_batch(np.array([rows], _F64), True, name)
     if spec._tag(value) != MANY:
-        return _new_batch(np.array([_item(value, shape)], dtype=np.float64), True, name)
+        return _new_batch(np.array([_item(value, shape)], _F64), True, name)
     items = [_item(item, shape) for item in value]
     array = np.asarray(items, dtype=np.float64)
     return _new_batch(array.reshape((len(items), *shape)), False, name)
+
+
+def _row(value: Any, length: int) -> list[float] | None:
+    """A list of ``length`` finite numbers as floats, or None if ``value`` is not one."""
+    if type(value) is not list or len(value) != length:
+        return None
+    kinds = set(map(type, value))
+    if not kinds <= _FLOAT:
+        if not kinds <= _NUMBER_TYPES:
+            return None
+        value = [float(number) for number in value]
+    return value if math.isfinite(sum(value)) else None  # (see _item)
 
 
 def _batch_setters() -> tuple[Callable[[Batch, Any], None], ...] | None:
@@ -628,30 +664,68 @@ def _decode_small(model: type[ModelT], body: bytes | bytearray, max_items: int) 
         return None
     strings = [len(document)]  # the keys, and the strings of the other fields' values
     batches = plan.batches
+    only_batches = True
     try:
         for key, value in document.items():
-            if type(value) is list and len(value) > max_items:
-                return None  # the strict path's 413
-            spec = batches.get(key)
-            if spec is None:
-                document[key] = _normalized(value, strings)
-            elif value is not None or key not in plan.nullable:
+            if type(value) is list:
+                if len(value) > max_items:
+                    return None  # the strict path's 413
+                spec = batches.get(key)
+                if spec is None:
+                    only_batches = False
+                    document[key] = _normalized(value, strings)
+                    continue
+                # The common case inline: one row of numbers (one item for OneOrMany._tag,
+                # as it holds no array), checked with C loops (map, sum), one array at once
+                # of shape (1, *item shape), as OneOrMany's validator would reshape it.
+                shape = spec.item_shape
+                if len(shape) == 1 and len(value) == shape[0]:
+                    kinds = set(map(type, value))
+                    if kinds <= _NUMBER_TYPES:
+                        if not kinds <= _FLOAT:
+                            value = [float(number) for number in value]
+                        # Finite only if every term is (an overflow steps aside too).
+                        if not math.isfinite(sum(value)):
+                            return None
+                        document[key] = _new_batch(np.array([value], _F64), True, key)
+                        continue
                 document[key] = _batch(key, value, spec)
+            else:
+                spec = batches.get(key)
+                if spec is None:
+                    only_batches = False
+                    document[key] = _normalized(value, strings)
+                elif value is not None or key not in plan.nullable:
+                    document[key] = _batch(key, value, spec)
     except _NotProvenError:
         return None
     if body.count(b'"') != 2 * strings[0]:
         return None  # a duplicate key orjson dropped, or an escaped quote: not proven
-    if b"-0" in body and _has_integer_minus_zero(body):
+    if body.find(b"-0") >= 0 and _has_integer_minus_zero(body):
         return None  # an integer -0, read by orjson as 0
-    try:
-        values, extra, fields_set = plan.fields.validate_python(document, strict=True)
-    except ValidationError:
-        return None
+    fields_set = set(document)
+    if only_batches and plan.defaults is not None:
+        if len(document) != len(batches) and not plan.required_batches <= fields_set:
+            return None  # a required batch field missing
+        values = plan.defaults.copy()
+        values.update(document)
+        extra = None
+    else:
+        try:
+            values, extra, fields_set = plan.fields.validate_python(document, strict=True)
+        except ValidationError:
+            return None
     # What pydantic's model validator does with what its fields schema returns.
     instance = model.__new__(model)
-    _set = object.__setattr__
-    _set(instance, "__dict__", values)
-    _set(instance, "__pydantic_fields_set__", fields_set)
-    _set(instance, "__pydantic_extra__", extra)
-    _set(instance, "__pydantic_private__", None)
+    _set_dict(instance, values)
+    _set_fields_set(instance, fields_set)
+    _set_extra(instance, extra)
+    _set_private(instance, None)
     return instance
+
+
+# The setters of BaseModel's slots: twice as fast as object.__setattr__ by name.
+_set_dict = BaseModel.__dict__["__dict__"].__set__
+_set_fields_set = BaseModel.__dict__["__pydantic_fields_set__"].__set__
+_set_extra = BaseModel.__dict__["__pydantic_extra__"].__set__
+_set_private = BaseModel.__dict__["__pydantic_private__"].__set__
