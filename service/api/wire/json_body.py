@@ -242,7 +242,8 @@ def _too_many_items(key: str, count: int, limit: int) -> ProblemError:
 
 def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> ModelT:
     """The body as an instance of ``model``, or a 400, 413 or 422 problem."""
-    check_number_limit(model, body, max_items)
+    if len(body) // 2 + 1 > SMALL_FIELD_VALUES:  # (else within any limit: see there)
+        check_number_limit(model, body, max_items)
     if len(body) >= FAST_PATH_MIN_BYTES:
         decoded = _decode_fast(model, body, max_items)
     else:
@@ -608,7 +609,18 @@ def _batch(name: str, value: Any, spec: OneOrMany) -> Batch:
             return _new_batch(np.array([rows], _F64), True, name)
     if spec._tag(value) != MANY:
         return _new_batch(np.array([_item(value, shape)], _F64), True, name)
-    items = [_item(item, shape) for item in value]
+    if len(shape) == 1:  # a list of rows, row by row
+        rows = [_row(row, shape[0]) for row in value]
+        if None in rows:
+            raise _NotProvenError
+        items: list[Any] = rows
+    elif not shape:  # a list of numbers, as one row
+        numbers = _row(value, len(value))
+        if numbers is None:
+            raise _NotProvenError
+        items = numbers
+    else:
+        items = [_item(item, shape) for item in value]
     array = np.asarray(items, dtype=np.float64)
     return _new_batch(array.reshape((len(items), *shape)), False, name)
 
