@@ -540,7 +540,18 @@ def _normalized(value: Any, strings: list[int]) -> Any:
     if kind is list:
         kinds = set(map(type, value))
         if kinds <= _NUMBER_TYPES:  # a row of numbers (or an empty list): C loops
-            return [float(number) for number in value] if int in kinds else value
+            return list(map(float, value)) if int in kinds else value
+        if kinds <= _LIST:  # rows (Davenport axes, rotations), without a call per row
+            rows = []
+            for row in value:
+                kinds = set(map(type, row))
+                if kinds <= _FLOAT:
+                    rows.append(row)
+                elif kinds <= _NUMBER_TYPES:
+                    rows.append(list(map(float, row)))
+                else:
+                    rows.append(_normalized(row, strings))
+            return rows
         return [_normalized(item, strings) for item in value]
     if kind is str:
         strings[0] += 1
@@ -571,7 +582,7 @@ def _item(value: Any, shape: tuple[int, ...]) -> Any:
     if not kinds <= _FLOAT:
         if not kinds <= _NUMBER_TYPES:
             raise _NotProvenError
-        value = [float(number) for number in value]
+        value = list(map(float, value))
     # A sum is finite only if every term is (an overflow of finite terms steps aside too).
     if not math.isfinite(sum(value)):
         raise _NotProvenError
@@ -579,6 +590,7 @@ def _item(value: Any, shape: tuple[int, ...]) -> Any:
 
 
 _FLOAT = frozenset((float,))
+_LIST = frozenset((list,))
 _F64 = np.dtype(np.float64)
 
 
@@ -594,7 +606,7 @@ def _batch(name: str, value: Any, spec: OneOrMany) -> Batch:
         kinds = set(map(type, value))
         if kinds <= _NUMBER_TYPES:
             if not kinds <= _FLOAT:
-                value = [float(number) for number in value]
+                value = list(map(float, value))
             if not math.isfinite(sum(value)):  # finite only if every term is (or overflow)
                 raise _NotProvenError
             return _new_batch(np.array([value], _F64), True, name)
@@ -633,7 +645,7 @@ def _row(value: Any, length: int) -> list[float] | None:
     if not kinds <= _FLOAT:
         if not kinds <= _NUMBER_TYPES:
             return None
-        value = [float(number) for number in value]
+        value = list(map(float, value))
     return value if math.isfinite(sum(value)) else None  # (see _item)
 
 
@@ -695,7 +707,7 @@ def _decode_small(model: type[ModelT], body: bytes | bytearray, max_items: int) 
                     kinds = set(map(type, value))
                     if kinds <= _NUMBER_TYPES:
                         if not kinds <= _FLOAT:
-                            value = [float(number) for number in value]
+                            value = list(map(float, value))
                         # Finite only if every term is (an overflow steps aside too).
                         if not math.isfinite(sum(value)):
                             return None
