@@ -727,8 +727,8 @@ def _decode_small(model: type[ModelT], body: bytes | bytearray, max_items: int) 
         return None  # a duplicate key orjson dropped, or an escaped quote: not proven
     if body.find(b"-0") >= 0 and _has_integer_minus_zero(body):
         return None  # an integer -0, read by orjson as 0
-    fields_set = set(document)
     if only_batches and plan.defaults is not None:
+        fields_set = set(document)
         if len(document) != len(batches) and not plan.required_batches <= fields_set:
             return None  # a required batch field missing
         values = plan.defaults.copy()
