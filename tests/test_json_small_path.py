@@ -340,6 +340,11 @@ def test_one_item_bodies_take_the_small_path(model: type[BaseModel]) -> None:
         b'{"a": [1, 0, 0, 0], "b": [1, 0, 0, 0], "order": "xy\\"zw"}',  # an escaped quote
         b'\xef\xbb\xbf{"a": [1, 0, 0, 0], "b": [1, 0, 0, 0]}',  # a BOM
         b'{"a": [1, 0, 0, 0], "b": [true, 0, 0, 0]}',
+        b'{"a": [1, 0, 0, 0], "b": [1, 0, 0, 0], "order": "\xed\xa0\x80"}',  # a surrogate
+        b'{"a": [1, 0, 0, 0], "b": [1, 0, 0, 0], "order": "\xc0\xaf"}',  # an overlong
+        b'{"a": [1, 0, 0, 0], "b": [1, 0, 0, 0], "order": "\\ud800"}',  # a lone \ud800
+        b'{"a": [1, 0, 0, 0], "b": [1, 0, 0, 0]}\x00',
+        b'{"a": [1, 0, 0, 0], "b": {"w": 1}}',
     ],
 )
 def test_the_small_path_steps_aside_where_orjson_differs(body: bytes) -> None:

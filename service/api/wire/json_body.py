@@ -51,7 +51,8 @@ from service.api.wire import json_locate
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
-# Below this size the strict path is as fast as any, and simpler to reason about.
+# From this size on, simdjson's fast path; below it, orjson's small-body path (simdjson's
+# setup costs more than a small body's parsing; a large one is best copied straight to NumPy).
 FAST_PATH_MIN_BYTES = 32 * 1024
 
 
