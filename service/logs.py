@@ -219,9 +219,9 @@ def log_request(fields: dict[str, Any]) -> None:
 
     With log_config's setup (the logger's one handler a BufferedStreamHandler with the JSON
     formatter, no filters, not propagated) the line goes straight into the handler's buffer:
-    the same line, at a tenth of the cost of building and dispatching a LogRecord, which is
-    the largest cost of a small request. Any other setup (a handler or filter of one's own,
-    a test capturing logs) gets the record, through logging as usual.
+    the same line, at half the cost of building and dispatching a LogRecord (3.5 µs against
+    7.3 µs here), for the one line every request writes. Any other setup (a handler or filter
+    of one's own, a test capturing logs) gets the record, through logging as usual.
     """
     if not _access_log.isEnabledFor(logging.INFO):
         return
