@@ -290,40 +290,30 @@ class HttpProtocol(HttpToolsProtocol):
             self.transport.close()  # nothing came: nobody to answer
 
 
-class _HeadFirst:
-    """The connection's transport as one send of a response sees it: the first write goes
-    out with the response head (held back until then) in front of it, as one write."""
+class _HeldHead:
+    """Stands for the connection's transport while uvicorn sends a response: what it writes
+    for the head is held, then goes out in front of its first write of the body, as one."""
 
-    def __init__(self, transport: asyncio.Transport, head: bytes) -> None:
+    def __init__(self, transport: asyncio.Transport) -> None:
         self.transport = transport
-        self.head: bytes | None = head
+        self.head = b""
+        self.holding = True
 
     def write(self, data: bytes) -> None:
-        head, self.head = self.head, None
-        self.transport.write(data if head is None else head + data)
+        if self.holding:
+            self.head += data
+            return
+        head, self.head = self.head, b""
+        self.transport.write(head + data)
 
     def flush(self) -> None:
         """Write the head if no write took it (the body of a HEAD answer is not written)."""
-        if self.head is not None:
+        if self.head:
             self.write(b"")
 
     def close(self) -> None:
         self.flush()
         self.transport.close()
-
-    def is_closing(self) -> bool:
-        return self.transport.is_closing()
-
-
-class _Held:
-    """Collects what uvicorn writes for a response head."""
-
-    def __init__(self, transport: asyncio.Transport) -> None:
-        self.transport = transport
-        self.parts: list[bytes] = []
-
-    def write(self, data: bytes) -> None:
-        self.parts.append(data)
 
     def is_closing(self) -> bool:
         return self.transport.is_closing()
@@ -339,35 +329,32 @@ class ProblemCycle(RequestResponseCycle):
     one does (a fifth of the server's time for a one-pair product, by py-spy).
     """
 
-    _head: bytes | None = None
+    _held: _HeldHead | None = None
 
     async def send(self, message: Any) -> None:
+        held = self._held
         if message["type"] == "http.response.start" and not self.response_started:
             if self.flow.write_paused and not self.disconnected:
-                await self.flow.drain()  # as uvicorn would, before the transport is swapped
-            transport = self.transport
-            held = _Held(transport)
-            self.transport = held  # type: ignore[assignment]
+                await self.flow.drain()  # as uvicorn would, before the transport is stood in for
+            held = self._held = _HeldHead(self.transport)
+            await self._send_through(held, message)  # the head, checked and built by uvicorn
+            held.holding = False
+        elif held is not None:
+            self._held = None
             try:
-                await super().send(message)  # the head, checked and built by uvicorn
+                await self._send_through(held, message)
             finally:
-                self.transport = transport
-            if held.parts:
-                self._head = b"".join(held.parts)
-            return
-        head = self._head
-        if head is None:
+                held.flush()
+        else:
             await super().send(message)
-            return
-        self._head = None
+
+    async def _send_through(self, stand_in: _HeldHead, message: Any) -> None:
         transport = self.transport
-        first = _HeadFirst(transport, head)
-        self.transport = first  # type: ignore[assignment]
+        self.transport = stand_in  # type: ignore[assignment]
         try:
             await super().send(message)
         finally:
             self.transport = transport
-            first.flush()
 
     async def send_500_response(self) -> None:
         task = asyncio.current_task()

@@ -136,7 +136,7 @@ def test_a_bug_on_the_direct_path_is_a_500_problem_with_one_request_id_logged_on
 
     # The /health route with an endpoint that fails: still a direct route.
     app.direct_routes.table[("GET", "/health")] = type(health)(
-        health.route, boom, health.parameters, health.distinct
+        health.route, boom, health.parameters
     )
     try:
         with serve(app) as url:

@@ -22,7 +22,6 @@ FastAPI's path unchanged, and the OpenAPI document is FastAPI's as before.
 """
 
 import inspect
-import time
 from collections.abc import Awaitable, Callable, Iterable
 from dataclasses import dataclass
 from typing import Any
@@ -34,10 +33,10 @@ from starlette.exceptions import HTTPException
 from starlette.requests import Request
 from starlette.responses import Response
 from starlette.routing import BaseRoute
-from starlette.types import Message, Receive, Scope, Send
+from starlette.types import Receive, Scope, Send
 
 from service.api.contract.problems import problem_response
-from service.api.serving.middleware import REQUEST_ID_HEADER_BYTES, InFlight, Recorder, begin
+from service.api.serving.middleware import InFlight, Recorder, begin
 
 Handler = Callable[[Request, Exception], Awaitable[Response]]
 
@@ -49,14 +48,9 @@ class DirectRoute:
     route: APIRoute
     endpoint: Callable[..., Awaitable[Response]]
     parameters: tuple[tuple[str, Callable[[Request], Awaitable[Any]]], ...]
-    distinct: bool  # no dependency serves two parameters: nothing to cache
 
     async def __call__(self, request: Request) -> Response:
         values: dict[str, Any] = {}
-        if self.distinct:
-            for name, dependency in self.parameters:
-                values[name] = await dependency(request)
-            return await self.endpoint(**values)
         solved: dict[Callable[[Request], Awaitable[Any]], Any] = {}
         for name, dependency in self.parameters:
             # FastAPI calls a dependency used twice in one request once (use_cache).
@@ -110,8 +104,7 @@ def direct_route(route: BaseRoute) -> DirectRoute | None:
     if not all(_request_only(sub) for sub in dependant.dependencies):
         return None
     parameters = tuple((str(sub.name), sub.call) for sub in dependant.dependencies)
-    distinct = len({call for _, call in parameters}) == len(parameters)
-    return DirectRoute(route, endpoint, parameters, distinct)  # type: ignore[arg-type]
+    return DirectRoute(route, endpoint, parameters)  # type: ignore[arg-type]
 
 
 class DirectRoutes:
@@ -154,41 +147,19 @@ class DirectRoutes:
 
     async def serve(self, direct: DirectRoute, scope: Scope, receive: Receive, send: Send) -> None:
         """Answer one request of ``direct``'s route, as the middleware stack would."""
-        request_id = begin(scope)
-        started = time.perf_counter()
+        exchange = begin(scope, receive, send)
         # What routing would have recorded: the metrics and the access log read the route.
         scope["app"] = self.fastapi
         scope["route"] = direct.route
         scope["endpoint"] = direct.route.endpoint
         scope["path_params"] = {}
-        id_header = (REQUEST_ID_HEADER_BYTES, request_id.encode("latin-1"))
-        status = 500  # what the client gets if the route raises
-        received = sent = 0
-        response_started = False
-
-        async def counting_receive() -> Message:
-            nonlocal received
-            message = await receive()
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-            return message
-
-        async def sender(message: Message) -> None:
-            nonlocal status, sent, response_started
-            if message["type"] == "http.response.start":
-                response_started = True
-                status = message["status"]
-                message["headers"] = [*message.get("headers", ()), id_header]
-            elif message["type"] == "http.response.body":
-                sent += len(message.get("body", b""))
-            await send(message)
-
         in_flight = self.in_flight
         limited = scope["path"] not in in_flight.exempt
-        request = Request(scope, counting_receive, sender)
+        receive, send = exchange.receive, exchange.send
+        request = Request(scope, receive, send)
         try:
             if limited and in_flight.count >= in_flight.limit:
-                await problem_response(in_flight.overloaded(scope))(scope, receive, sender)
+                await problem_response(in_flight.overloaded(scope))(scope, receive, send)
                 return
             if limited:
                 in_flight.count += 1
@@ -201,26 +172,27 @@ class DirectRoutes:
                         raise  # the 500 handler's, below
                     response = await handler(request, exc)
                 try:
-                    await response(scope, counting_receive, sender)
+                    await response(scope, receive, send)
                 except Exception as exc:
                     handler = self._handler(exc)
-                    if handler is None or response_started:
+                    if handler is None or exchange.response_started:
                         raise
-                    await (await handler(request, exc))(scope, counting_receive, sender)
+                    await (await handler(request, exc))(scope, receive, send)
             finally:
                 if limited:
                     in_flight.count -= 1
         except Exception as exc:
-            if not response_started:
+            if not exchange.response_started:
                 # The 500 handler's answer carries the request id itself (it is also sent
-                # where the middleware adding it to every other answer is not on the path).
+                # where the middleware adding it to every other answer is not on the path),
+                # so it goes to the server's send as it is.
                 unexpected: Handler = self.fastapi.exception_handlers[Exception]  # type: ignore[assignment]
                 response = await unexpected(request, exc)
-                status = response.status_code
-                await response(scope, receive, send)
+                exchange.status = response.status_code
+                await response(scope, exchange.server_receive, exchange.server_send)
             raise
         finally:
-            self.recorder.record(scope, status, started, received, sent)
+            self.recorder.record(scope, exchange)
 
     def _handler(self, exc: Exception) -> Handler | None:
         """The app's handler for ``exc``, as Starlette's ExceptionMiddleware finds it (the

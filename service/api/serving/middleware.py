@@ -1,8 +1,9 @@
 """Request ids, the access log and metrics, and the concurrency limit.
 
-Each is a small object of its own (``begin``, ``Recorder``, ``InFlight``) used in
-two places: by the pure ASGI middleware here, for the requests that take FastAPI's path, and
-by the direct path (fast_path.py), which serves the plain routes before FastAPI's stack.
+Each is a small object of its own (``begin`` and its ``Exchange``, ``Recorder``,
+``InFlight``) used in two places: by the pure ASGI middleware here, for the requests that
+take FastAPI's path, and by the direct path (fast_path.py), which serves the plain routes
+before FastAPI's stack.
 Pure ASGI rather than Starlette's BaseHTTPMiddleware, which runs the app in another task and
 breaks context propagation and streaming.
 """
@@ -72,10 +73,10 @@ class Recorder:
         self.metrics = metrics
         self._children: dict[tuple[str, str, int], tuple[Any, Any, Any]] = {}
 
-    def record(self, scope: Scope, status: int, started: float, received: int, sent: int) -> None:
-        """``status`` answered to ``scope`` (whose state holds the request id), which began at
-        ``perf_counter()`` ``started``, with ``received`` and ``sent`` body bytes."""
-        duration = time.perf_counter() - started
+    def record(self, scope: Scope, exchange: "Exchange") -> None:
+        """The request of ``scope`` (whose state holds its id), answered as ``exchange`` says."""
+        duration = time.perf_counter() - exchange.started
+        status = exchange.status
         state = scope["state"]
         route = route_template(scope)
         method = scope["method"]
@@ -101,18 +102,61 @@ class Recorder:
                 "route": route,
                 "status": status,
                 "duration_ms": round(duration * 1000, 3),
-                "request_bytes": received,
-                "response_bytes": sent,
+                "request_bytes": exchange.received,
+                "response_bytes": exchange.sent,
                 "request_id": state["request_id"],
             }
         )
 
 
-def begin(scope: Scope) -> str:
-    """Give the request its id, in its state; the id."""
+class Exchange:
+    """What passes between the server and the app for one request, as the metrics and the
+    access line see it: the body bytes each way and the status, with the request id added to
+    the answer's headers. The app is given ``receive`` and ``send``; ``server_receive`` and
+    ``server_send`` are the server's own."""
+
+    __slots__ = (
+        "_id_header",
+        "received",
+        "response_started",
+        "sent",
+        "server_receive",
+        "server_send",
+        "started",
+        "status",
+    )
+
+    def __init__(self, request_id: str, receive: Receive, send: Send) -> None:
+        self._id_header = (REQUEST_ID_HEADER_BYTES, request_id.encode("latin-1"))
+        self.server_receive = receive
+        self.server_send = send
+        self.started = time.perf_counter()
+        self.status = 500  # what the client gets if the app raises
+        self.received = 0
+        self.sent = 0
+        self.response_started = False
+
+    async def receive(self) -> Message:
+        message = await self.server_receive()
+        if message["type"] == "http.request":
+            self.received += len(message.get("body", b""))
+        return message
+
+    async def send(self, message: Message) -> None:
+        if message["type"] == "http.response.start":
+            self.response_started = True
+            self.status = message["status"]
+            message["headers"] = [*message.get("headers", ()), self._id_header]
+        elif message["type"] == "http.response.body":
+            self.sent += len(message.get("body", b""))
+        await self.server_send(message)
+
+
+def begin(scope: Scope, receive: Receive, send: Send) -> Exchange:
+    """Give the request its id, in its state; its exchange, timed from now."""
     request_id = request_id_of(scope)
     scope.setdefault("state", {})["request_id"] = request_id
-    return request_id
+    return Exchange(request_id, receive, send)
 
 
 class RequestContextMiddleware:
@@ -127,33 +171,11 @@ class RequestContextMiddleware:
         if scope["type"] != "http":
             await self.app(scope, receive, send)
             return
-        request_id = begin(scope)
-        started = time.perf_counter()
-        status = 500  # what the client gets if the app raises (ServerErrorMiddleware)
-        received = 0
-        sent = 0
-
-        async def counting_receive() -> Message:
-            nonlocal received
-            message = await receive()
-            if message["type"] == "http.request":
-                received += len(message.get("body", b""))
-            return message
-
-        async def send_with_id(message: Message) -> None:
-            nonlocal status, sent
-            if message["type"] == "http.response.start":
-                status = message["status"]
-                header = (REQUEST_ID_HEADER_BYTES, request_id.encode("latin-1"))
-                message["headers"] = [*message.get("headers", ()), header]
-            elif message["type"] == "http.response.body":
-                sent += len(message.get("body", b""))
-            await send(message)
-
+        exchange = begin(scope, receive, send)
         try:
-            await self.app(scope, counting_receive, send_with_id)
+            await self.app(scope, exchange.receive, exchange.send)
         finally:
-            self.recorder.record(scope, status, started, received, sent)
+            self.recorder.record(scope, exchange)
 
 
 class InFlight:

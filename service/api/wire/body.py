@@ -167,12 +167,10 @@ def request_body(
             decoded = npy_layout.build(array, npy.Query(request.query_params))
         else:
             _no_query_parameters(request)
-            if inline:  # most requests: no coroutine of offload.run around the call
-                decoded = json_body.decode(model, body, settings.max_items)
-            else:
-                decoded = await offload.run_heavy(json_body.decode, model, body, settings.max_items)
-        # For the metrics; the state is the request's scope's, as request.state keeps it.
-        request.scope["state"]["items"] = offload.item_count(decoded)
+            decoded = await offload.run(
+                json_body.decode, model, body, settings.max_items, inline=inline
+            )
+        request.state.items = offload.item_count(decoded)
         return decoded
 
     setattr(dependency, REQUEST_MODEL_ATTRIBUTE, model)
