@@ -159,8 +159,9 @@ def test_mrp_endpoints_match_scipy(client: httpx.Client) -> None:
     assert ok(client, TO_MRP, {"quaternion": [0, 0, -1, 0]}) == {"mrp": [-0.0, 1.0, -0.0]}
 
 
-@pytest.mark.parametrize("kind", ["extrinsic", "intrinsic"])
+@pytest.mark.parametrize("kind", ["extrinsic", "intrinsic", "e", "i"])
 def test_davenport_endpoints_match_scipy(client: httpx.Client, kind: str) -> None:
+    # "e" and "i" are SciPy's own spellings of the two kinds.
     q = unit_quaternions(30, seed=6)
     unit = np.asarray(AXES) / np.linalg.norm(AXES, axis=1, keepdims=True)
     answer = ok(client, TO_DAVENPORT, {"quaternion": q.tolist(), "axes": AXES, "kind": kind})
@@ -247,7 +248,7 @@ def test_to_euler_npy_answer_is_angles_then_a_gimbal_lock_column(client: httpx.C
         (
             FROM_DAVENPORT,
             {"axes": AXES, "kind": "proper", "angles": [1, 2, 3]},
-            [("/kind", "expected 'extrinsic' or 'intrinsic', got \"proper\"")],
+            [("/kind", "expected 'extrinsic', 'intrinsic', 'e' or 'i', got \"proper\"")],
         ),
         (
             TO_DAVENPORT,

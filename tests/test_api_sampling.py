@@ -54,7 +54,7 @@ def test_random_count_is_limited_by_max_items(client_with: ServerFactory) -> Non
     ("name", "order"),
     [("I", 60), ("O", 24), ("T", 12), ("C1", 1), ("C5", 5), ("D1", 2), ("D6", 12)],
 )
-@pytest.mark.parametrize("axis", [None, "x", "y"])
+@pytest.mark.parametrize("axis", [None, "x", "y", "Z"])  # "Z": SciPy's spelling
 def test_group_is_scipys_group(
     client: httpx.Client, name: str, order: int, axis: str | None
 ) -> None:

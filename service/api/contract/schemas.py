@@ -434,10 +434,10 @@ DegreesField = Annotated[
     Field(description="Every angle of the request and of the answer is in degrees, not radians."),
 ]
 KindField = Annotated[
-    Literal["extrinsic", "intrinsic"],
+    Literal["extrinsic", "intrinsic", "e", "i"],
     Field(
-        description="extrinsic: about the fixed axes, applied in order; intrinsic: about the "
-        "axes of the moving body."
+        description="extrinsic (or SciPy's e): about the fixed axes, applied in order; "
+        "intrinsic (or i): about the axes of the moving body."
     ),
 ]
 DavenportAxes = Annotated[
@@ -671,8 +671,11 @@ class GroupRequest(RequestModel):
         ),
     ]
     axis: Annotated[
-        Literal["x", "y", "z"] | None,
-        Field(description="The main axis of Cn and Dn (default z); not taken for I, O, T."),
+        Literal["x", "y", "z", "X", "Y", "Z"] | None,
+        Field(
+            description="The main axis of Cn and Dn (default z; SciPy's upper case X, Y, Z "
+            "too); not taken for I, O, T."
+        ),
     ] = None
     order: OrderField = "wxyz"
 

@@ -251,7 +251,7 @@ def from_davenport(
 ) -> Response:
     axes = davenport_axes(body.axes)
     angles = _radians(body.angles.values, body.degrees)
-    q = euler.from_davenport(axes, angles, extrinsic=body.kind == "extrinsic")
+    q = euler.from_davenport(axes, angles, extrinsic=body.kind in ("extrinsic", "e"))
     return reply(body.angles.single, quaternion=to_order(q, body.order))
 
 
@@ -286,7 +286,7 @@ def to_davenport(
     q = unit_quaternions(
         body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
     )
-    angles, locked = euler.to_davenport(q, axes, extrinsic=body.kind == "extrinsic")
+    angles, locked = euler.to_davenport(q, axes, extrinsic=body.kind in ("extrinsic", "e"))
     return reply(body.quaternion.single, angles=_in_unit(angles, body.degrees), gimbal_lock=locked)
 
 

@@ -133,7 +133,7 @@ def _group(body: GroupRequest, max_items: int) -> FloatArray:
         raise _group_problem(
             "group", f"{body.group[:40]} has {count}, over the limit of {max_items}"
         )
-    axis = _AXES[body.axis or "z"]
+    axis = _AXES[(body.axis or "z").lower()]
     return groups.cyclic(n, axis) if match["family"] == "C" else groups.dihedral(n, axis)
 
 
