@@ -7,7 +7,6 @@ from typing import Any
 
 import numpy as np
 from fastapi import FastAPI
-from starlette.types import Receive, Scope, Send
 
 from service import __version__
 from service.api.contract.docs import build_openapi
@@ -22,7 +21,6 @@ from service.api.routes import (
     statistics,
 )
 from service.api.serving import offload
-from service.api.serving.fast_path import DirectRoutes
 from service.api.serving.middleware import (
     ConcurrencyLimitMiddleware,
     InFlight,
@@ -55,48 +53,22 @@ ROUTERS = (
 )
 
 
-class Versor(FastAPI):
-    """FastAPI, with the plain routes served before its middleware stack (see
-    api/serving/fast_path.py); every other request takes FastAPI's path."""
-
-    direct_routes: DirectRoutes
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] == "http":
-            direct = self.direct_routes.route_for(scope)
-            if direct is not None:
-                await self.direct_routes.serve(direct, scope, receive, send)
-                return
-        await super().__call__(scope, receive, send)
-
-
-def _telemetry_on(app: FastAPI) -> bool:
-    """Whether FastAPI's own telemetry traces requests (an OpenTelemetry provider is set)."""
-    telemetry = getattr(app, "_native_telemetry", None)
-    return telemetry is None or bool(telemetry.enabled())
-
-
 @asynccontextmanager
-async def _lifespan(app: Versor) -> AsyncIterator[None]:
+async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
     # Ready once the numerical core answers a known case (and its BLAS has loaded), until
     # shutdown begins.
     half_turn = rotation.to_matrix(np.array([[0.0, 0.0, 0.0, 1.0]]))
     if not np.array_equal(half_turn[0], np.diag([-1.0, -1.0, 1.0])):
         raise RuntimeError("the rotation core failed its self-check")
-    # Telemetry is set up before the app starts (opentelemetry-instrument, say); asking
-    # FastAPI per request costs more than a small request's arithmetic. A body limit of
-    # FastAPI's own is not used here (the body dependency has versor's), but if one were set,
-    # only FastAPI's path would enforce it.
-    app.direct_routes.enabled = app.max_body_size is None and not _telemetry_on(app)
     app.state.ready = True
     yield
     app.state.ready = False
 
 
-def create_app(settings: Settings | None = None) -> Versor:
+def create_app(settings: Settings | None = None) -> FastAPI:
     """A new app serving the v1 API with ``settings`` (read from the environment if None)."""
     settings = settings or Settings()
-    app = Versor(
+    app = FastAPI(
         title="versor",
         version=__version__,
         summary="Unit quaternions and 3D rotations over HTTP.",
@@ -112,6 +84,10 @@ def create_app(settings: Settings | None = None) -> Versor:
             {"name": "operations", "description": "Probes and metrics."},
         ],
         lifespan=_lifespan,
+        # The service has metrics and logs of its own (service/metrics.py, service/logs.py);
+        # FastAPI's OpenTelemetry support, on by default, otherwise asks for its providers
+        # on every request.
+        telemetry={"tracing": False, "metrics": False, "logs": False},
         # Served by service.web from the service itself, not from a CDN.
         docs_url=None,
         redoc_url=None,
@@ -127,11 +103,6 @@ def create_app(settings: Settings | None = None) -> Versor:
     install_problem_handlers(app)
     recorder = Recorder(app.state.metrics)
     in_flight = InFlight(settings.max_concurrency, operations.PROBE_PATHS)
-    # The routes whose parameters are all request-level dependencies are served before the
-    # middleware below, by the same objects (see api/serving/fast_path.py).
-    app.direct_routes = DirectRoutes(
-        app, [route for router in ROUTERS for route in router.routes], recorder, in_flight
-    )
     # Added last is outermost: ids, logs and metrics see the 503s of the limit too.
     app.add_middleware(ConcurrencyLimitMiddleware, in_flight=in_flight)
     app.add_middleware(RequestContextMiddleware, recorder=recorder)
@@ -141,7 +112,7 @@ def create_app(settings: Settings | None = None) -> Versor:
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
-            app.openapi_schema = build_openapi(app, ROUTERS)
+            app.openapi_schema = build_openapi(app)
         return app.openapi_schema
 
     app.openapi = openapi  # type: ignore[method-assign]

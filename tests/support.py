@@ -1,5 +1,7 @@
 """Helpers for talking to the service in tests."""
 
+import json
+from pathlib import Path
 from typing import Any
 
 import httpx
@@ -58,3 +60,23 @@ def unit_quaternions(n: int, seed: int) -> npt.NDArray[np.float64]:
     q = np.random.default_rng(seed).normal(size=(n, 4))
     unit: npt.NDArray[np.float64] = q / np.linalg.norm(q, axis=1, keepdims=True)
     return unit
+
+
+SPEC_PATH = Path(__file__).resolve().parent.parent / "openapi" / "openapi.json"
+
+
+def spec() -> Any:
+    """The committed OpenAPI document (a test checks that it is the one the server serves)."""
+    return json.loads(SPEC_PATH.read_text())
+
+
+def documented_examples() -> list[tuple[str, Any, Any]]:
+    """(path, request example, response example) of every POST operation of the spec."""
+    found = []
+    for path, item in spec()["paths"].items():
+        operation = item.get("post")
+        if operation is not None:
+            request = operation["requestBody"]["content"]["application/json"]["example"]
+            response = operation["responses"]["200"]["content"]["application/json"]["example"]
+            found.append((path, request, response))
+    return found

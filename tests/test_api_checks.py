@@ -6,8 +6,8 @@ from hypothesis import example, given
 from hypothesis import strategies as st
 
 from service.api.contract.checks import unit_quaternions as checked_unit_quaternions
+from service.api.contract.fields import Batch
 from service.api.contract.problems import ProblemError
-from service.api.contract.schemas import Batch
 from tests.strategies import (
     CORE_SETTINGS,
     FloatArray,
@@ -22,7 +22,7 @@ TOLERANCE = 1e-6
 def _checked(q: FloatArray, order: str, normalize: bool) -> FloatArray | str:
     try:
         return checked_unit_quaternions(
-            Batch(q, len(q) == 1, "quaternion"),
+            Batch(q, single=len(q) == 1, pointer="/quaternion"),
             order,  # type: ignore[arg-type]
             normalize=normalize,
             tolerance=TOLERANCE,

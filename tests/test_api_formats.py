@@ -275,7 +275,7 @@ def test_non_unit_quaternions_in_npy_rows_are_named_by_row(client: httpx.Client)
             [
                 {
                     "parameter": "quaternion",
-                    "message": "not taken with an (N, 7) array, whose rows hold them",
+                    "message": "not taken with an (N, 7) array, whose rows hold it",
                 }
             ],
         ),
@@ -283,7 +283,7 @@ def test_non_unit_quaternions_in_npy_rows_are_named_by_row(client: httpx.Client)
             ROTATE,
             POINTS,
             {"quaternion": "1,0,0,0", "order": "zyx"},
-            [{"parameter": "order", "message": "expected 'wxyz' or 'xyzw', got 'zyx'"}],
+            [{"parameter": "order", "message": "expected 'wxyz' or 'xyzw', got \"zyx\""}],
         ),
         (
             ROTATE,
@@ -295,19 +295,30 @@ def test_non_unit_quaternions_in_npy_rows_are_named_by_row(client: httpx.Client)
             ROTATE,
             POINTS,
             {"quaternion": "1,0,0,0", "points": "1,2,3"},
-            [{"parameter": "points", "message": "unknown query parameter"}],
+            [
+                {
+                    "parameter": "points",
+                    "message": "not taken with an (N, 3) array, whose rows hold it",
+                }
+            ],
         ),
         (
             MULTIPLY,
             [[1, 0, 0, 0]],
             {},
-            [{"parameter": "b", "message": "give exactly one of ?a and ?b with an (N, 4) array"}],
+            [
+                {"parameter": p, "message": "give exactly one of ?a and ?b with an (N, 4) array"}
+                for p in ("a", "b")
+            ],
         ),
         (
             MULTIPLY,
             [[1, 0, 0, 0]],
             {"a": "1,0,0,0", "b": "1,0,0,0"},
-            [{"parameter": "b", "message": "give exactly one of ?a and ?b with an (N, 4) array"}],
+            [
+                {"parameter": p, "message": "give exactly one of ?a and ?b with an (N, 4) array"}
+                for p in ("a", "b")
+            ],
         ),
     ],
 )
@@ -366,7 +377,7 @@ def same_decoding(a: Any, b: Any) -> bool:
     for name in type(a).model_fields:
         x, y = getattr(a, name), getattr(b, name)
         if hasattr(x, "values"):
-            if x.single != y.single or x.field != y.field or x.values.shape != y.values.shape:
+            if x.single != y.single or x.pointer != y.pointer or x.values.shape != y.values.shape:
                 return False
             # bit for bit, so -0.0 and 0.0 differ
             if x.values.tobytes() != y.values.tobytes():

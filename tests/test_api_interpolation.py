@@ -185,7 +185,7 @@ def test_slerp_npy_takes_t_in_the_query_or_the_ninth_column(client: httpx.Client
     missing = client.post(SLERP, content=npy_bytes(rows), headers=headers)
     assert missing.status_code == 422
     assert missing.json()["errors"] == [
-        {"parameter": "t", "message": "required with an (N, 8) array of start and end quaternions"}
+        {"parameter": "t", "message": "required with an (N, 8) array of start and end"}
     ]
     bad = client.post(SLERP, content=npy_bytes(rows), params={"t": "half"}, headers=headers)
     assert bad.json()["errors"] == [{"parameter": "t", "message": "expected a number, got 'half'"}]
@@ -196,7 +196,7 @@ def test_slerp_npy_takes_t_in_the_query_or_the_ninth_column(client: httpx.Client
     nine = np.concatenate([rows, [[0.5]]], axis=1)
     refused = client.post(SLERP, content=npy_bytes(nine), params={"t": "0.5"}, headers=headers)
     assert refused.json()["errors"] == [
-        {"parameter": "t", "message": "not taken with an (N, 9) array, whose last column holds it"}
+        {"parameter": "t", "message": "not taken with an (N, 9) array, whose rows hold it"}
     ]
     row_out = client.post(
         SLERP, content=npy_bytes(np.concatenate([nine, nine * [[1] * 8 + [3]]])), headers=headers

@@ -310,7 +310,7 @@ def test_middle_axis_orthogonal_to_1e_7_is_accepted(client: httpx.Client) -> Non
         (
             TO_EULER,
             [[1.0, 0, 0, 0]],
-            {"sequence": "xyx x"},
+            {"sequence": "xyxzx"},
             [{"parameter": "sequence", "message": "expected 3 axes, got 5"}],
         ),
         (

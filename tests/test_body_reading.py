@@ -113,15 +113,3 @@ def test_a_body_over_the_limit_across_chunks_is_too_large(pause: bool) -> None:
     with pytest.raises(ProblemError) as error:
         asyncio.run(read_body(request, 1000, 5.0))
     assert error.value.kind == TOO_LARGE
-
-
-def test_a_body_read_once_cannot_be_streamed_again() -> None:
-    request = _request(_chunks(b"{}", pause=False))
-    asyncio.run(read_body(request, 1000, 5.0))
-
-    async def stream_again() -> None:
-        async for _ in request.stream():
-            pass
-
-    with pytest.raises(RuntimeError, match="Stream consumed"):
-        asyncio.run(stream_again())

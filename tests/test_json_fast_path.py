@@ -36,7 +36,7 @@ def same(a: BaseModel, b: BaseModel) -> bool:
     for name in type(a).model_fields:
         x, y = getattr(a, name), getattr(b, name)
         if hasattr(x, "values"):
-            if (x.single, x.field, x.values.shape) != (y.single, y.field, y.values.shape):
+            if (x.single, x.pointer, x.values.shape) != (y.single, y.pointer, y.values.shape):
                 return False
             if x.values.tobytes() != y.values.tobytes():  # bit for bit: -0.0 is not 0.0
                 return False

@@ -60,14 +60,27 @@ def test_an_item_of_8_000_000_numbers_is_refused_before_parsing(client: httpx.Cl
     assert document["errors"] == [{"pointer": "", "message": "8000000 values, limit 4001024"}]
 
 
-def test_numbers_over_the_limit_in_one_item_are_a_413_naming_the_field(
+def test_an_array_longer_than_any_field_takes_is_a_413_naming_it(
     client_with: ServerFactory,
 ) -> None:
     limited = client_with(max_items=1000)
-    # Within the body's count for two fields, over the limit for one.
+    # Within the body's count for two fields, but one array of more numbers than any takes.
     body = doc({"quaternion": IDENTITY, "points": [list(range(5000))]}) + PAD
     document = problem(limited, "/v1/rotations/rotate", 413, content=body)
-    assert document["errors"] == [{"pointer": "/points", "message": "5000 numbers, limit 3000"}]
+    assert document["errors"] == [
+        {"pointer": "/points/0", "message": "an array of 5000 values, limit 1024"}
+    ]
+
+
+def test_one_matrix_row_of_millions_of_numbers_is_refused_before_parsing(
+    client: httpx.Client,
+) -> None:
+    # Within the count of numbers a body of 1 000 000 matrices may hold, in one row of 3.
+    body = b'{"matrix": [[' + b"0, " * 7_999_999 + b"0], [0, 0, 0], [0, 0, 0]]}"
+    document = problem(client, "/v1/rotations/from-matrix", 413, content=body)
+    assert document["errors"] == [
+        {"pointer": "/matrix/0", "message": "an array of 8000000 values, limit 1024"}
+    ]
 
 
 def test_number_limit_counts_each_field_of_the_model() -> None:
@@ -101,7 +114,7 @@ def full_errors(model: Any, document: Any) -> tuple[list[tuple[str, str]], int]:
         model.model_validate(document, strict=True)
     except ValidationError as exc:
         errors = exc.errors(include_url=False)
-        listed = [(json_body._pointer(e["loc"]), json_body._message(e)) for e in errors]
+        listed = [(json_body._pointer(e["loc"]), json_body.message(e)) for e in errors]
         return listed[:MAX_LISTED_ERRORS], len(errors)
     return [], 0
 

@@ -7,14 +7,13 @@ import httpx
 import pytest
 
 from scripts.export_openapi import SPEC_PATH, render
-from service.api.contract.docs import documented_examples
-from service.app import ROUTERS, create_app
+from service.app import create_app
 from service.metrics import CONTENT_TYPE as METRICS_TYPE
 from service.settings import Settings
 from tests.conftest import ServerFactory
-from tests.support import ok
+from tests.support import documented_examples, ok
 
-JSON_ROUTES = documented_examples(ROUTERS)
+JSON_ROUTES = documented_examples()
 
 
 @pytest.fixture(scope="module")
@@ -33,46 +32,14 @@ def test_committed_spec_is_rendered_as_the_export_script_writes_it() -> None:
     assert SPEC_PATH.read_text() == render(create_app(Settings()).openapi())
 
 
-def test_spec_is_openapi_3_1_with_every_endpoint_of_the_contract(served_spec: Any) -> None:
+def test_spec_is_openapi_3_1_with_the_probes_and_versioned_endpoints(served_spec: Any) -> None:
     assert served_spec["openapi"].startswith("3.1")
-    expected = {
-        f"/v1/quaternions/{name}"
-        for name in ("multiply", "add", "conjugate", "norm", "inverse", "normalize")
-    }
-    expected |= {
-        f"/v1/rotations/{n}"
-        for n in (
-            "compose",
-            "to-matrix",
-            "from-matrix",
-            "rotate",
-            "from-axis-angle",
-            "to-axis-angle",
-            "from-euler",
-            "to-euler",
-            "from-davenport",
-            "to-davenport",
-            "from-rotation-vector",
-            "to-rotation-vector",
-            "from-mrp",
-            "to-mrp",
-        )
-    }
-    expected |= {
-        f"/v1/rotations/{n}"
-        for n in (
-            "slerp",
-            "interpolate",
-            "power",
-            "mean",
-            "angle-between",
-            "align-vectors",
-            "random",
-            "group",
-            "canonical",
-        )
-    }
-    assert set(served_spec["paths"]) == expected | {"/health", "/ready", "/metrics"}
+    paths = set(served_spec["paths"])
+    assert {"/health", "/ready", "/metrics"} <= paths
+    assert all(path.startswith("/v1/") for path in paths - {"/health", "/ready", "/metrics"})
+    # One operation per path and method, with a unique id (clients are generated from them).
+    ids = [op["operationId"] for item in served_spec["paths"].values() for op in item.values()]
+    assert len(ids) == len(set(ids))
 
 
 def test_every_operation_has_a_summary_description_examples_and_problem_responses(

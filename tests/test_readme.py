@@ -7,8 +7,7 @@ from pathlib import Path
 import httpx
 import pytest
 
-from service.api.contract.docs import documented_examples
-from service.app import ROUTERS
+from tests.support import documented_examples
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 
@@ -22,7 +21,7 @@ EXAMPLES = [m.groupdict() for m in EXAMPLE.finditer(README.read_text())]
 
 
 def test_readme_has_an_example_for_every_json_endpoint() -> None:
-    assert {e["path"] for e in EXAMPLES} >= {path for path, _, _ in documented_examples(ROUTERS)}
+    assert {e["path"] for e in EXAMPLES} >= {path for path, _, _ in documented_examples()}
 
 
 @pytest.mark.contract

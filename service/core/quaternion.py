@@ -5,15 +5,13 @@ their leading axis (N with N, 1 with N, N with 1).
 """
 
 from collections.abc import Callable
-from typing import Literal, TypeVar
+from typing import Literal
 
 import numpy as np
 import numpy.typing as npt
 
 FloatArray = npt.NDArray[np.float64]
 Order = Literal["wxyz", "xyzw"]
-# A component: a row of components of N items, or one item's as a Python float.
-T = TypeVar("T", FloatArray, float)
 
 # Column permutations between the two component orders the API speaks.
 _XYZW_TO_WXYZ = [3, 0, 1, 2]
@@ -21,12 +19,12 @@ _WXYZ_TO_XYZW = [1, 2, 3, 0]
 
 
 def from_order(q: FloatArray, order: Order) -> FloatArray:
-    """Return (N, 4) quaternions given in ``order`` as ``[w, x, y, z]``."""
+    """Return (N, 4) (or (4,)) quaternions given in ``order`` as ``[w, x, y, z]``."""
     return q if order == "wxyz" else _reordered(q, _XYZW_TO_WXYZ)
 
 
 def to_order(q: FloatArray, order: Order) -> FloatArray:
-    """Return (N, 4) ``[w, x, y, z]`` quaternions in ``order``."""
+    """Return (N, 4) (or (4,)) ``[w, x, y, z]`` quaternions in ``order``."""
     return q if order == "wxyz" else _reordered(q, _WXYZ_TO_XYZW)
 
 
@@ -36,7 +34,7 @@ def _reordered(q: FloatArray, columns: list[int]) -> FloatArray:
     # another order, so the same quaternion would round differently in "xyzw" than in "wxyz".
     # take() makes the C-ordered copy directly, in one call instead of two (a third of the
     # time on one quaternion); a copy, so the values are the same bits.
-    return q.take(columns, axis=1)
+    return q.take(columns, axis=-1)
 
 
 # Items per block in ``blockwise``: small enough that a block's temporaries stay in the CPU's
@@ -83,21 +81,7 @@ def multiply(a: FloatArray, b: FloatArray) -> FloatArray:
     (w1, v1)·(w2, v2) = (w1 w2 − v1·v2, w1 v2 + w2 v1 + v1 × v2). Not commutative: i·j = k,
     j·i = −k. Defined for any quaternions, not only unit ones.
     """
-    if len(a) == 1 and len(b) == 1:
-        # One pair, the common request: the same formula on Python floats, whose arithmetic
-        # is IEEE double like NumPy's (an overflow is inf, inf − inf NaN, never an error), so
-        # the result is the same to the bit, without dozens of NumPy calls on one item. One
-        # that overflowed takes the kernel, which redoes it scaled.
-        product = _hamilton_components(*a[0].tolist(), *b[0].tolist())
-        if finite_float(sum(product)):
-            return np.array([product])
     return blockwise(_multiply, a, b)
-
-
-def finite_float(x: float) -> bool:
-    """Whether a Python float is finite, without a NumPy call: x − x is 0 for every finite x
-    and NaN for ±inf and NaN."""
-    return x - x == 0.0
 
 
 def _multiply(a: FloatArray, b: FloatArray) -> FloatArray:
@@ -128,10 +112,16 @@ def _hamilton(a: FloatArray, b: FloatArray) -> FloatArray:
 
 
 def _hamilton_components(
-    w1: T, x1: T, y1: T, z1: T, w2: T, x2: T, y2: T, z2: T
-) -> tuple[T, T, T, T]:
-    """The four components of (w1, x1, y1, z1)·(w2, x2, y2, z2), on component rows or on
-    Python floats alike."""
+    w1: FloatArray,
+    x1: FloatArray,
+    y1: FloatArray,
+    z1: FloatArray,
+    w2: FloatArray,
+    x2: FloatArray,
+    y2: FloatArray,
+    z2: FloatArray,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """The four components of (w1, x1, y1, z1)·(w2, x2, y2, z2), from component rows."""
     return (
         w1 * w2 - x1 * x2 - y1 * y2 - z1 * z2,
         w1 * x2 + x1 * w2 + y1 * z2 - z1 * y2,
@@ -166,35 +156,11 @@ def norm(q: FloatArray) -> FloatArray:
     Correct to a few ulps for every finite magnitude, subnormal to near the float64 maximum;
     a norm above the float64 maximum is ``inf``.
     """
-    if len(q) == 1:
-        one = norm_of_one(*q[0].tolist())
-        if one is not None:
-            return np.array([one])
     return blockwise(_norm, q)
 
 
-def norm_of_one(w: float, x: float, y: float, z: float) -> float | None:
-    """‖(w, x, y, z)‖ on Python floats, the same to the bit as ``_norm`` computes it for a row,
-    or None where the row's sum of squares is outside _SAFE_SQUARES (then the kernel's scaled
-    path applies: call the array kernel).
-
-    The squares are summed in einsum's order, (w² + y²) + (x² + z²): its "ij,ij->i" loop is
-    compiled for NumPy's baseline SIMD (two float64 lanes, no FMA), which accumulates w, x
-    in the lanes, adds y, z to them, then adds the two lanes. Python floats are IEEE doubles,
-    and np.sqrt of a Python float runs the kernel's own sqrt loop on it, so the result is the
-    same bits, which tests/test_one_item_kernels.py checks against the kernel.
-    """
-    squares = (w * w + y * y) + (x * x + z * z)
-    if _SAFE_SQUARES[0] < squares < _SAFE_SQUARES[1]:
-        return float(np.sqrt(squares))
-    return None
-
-
 def _safe(squares: FloatArray) -> bool:
-    """Whether every sum of squares lies in _SAFE_SQUARES (one is compared as a Python float:
-    the same comparison, without three NumPy calls on one item)."""
-    if len(squares) == 1:
-        return _SAFE_SQUARES[0] < float(squares[0]) < _SAFE_SQUARES[1]
+    """Whether every sum of squares lies in _SAFE_SQUARES."""
     return bool(((squares > _SAFE_SQUARES[0]) & (squares < _SAFE_SQUARES[1])).all())
 
 
@@ -214,11 +180,6 @@ def normalize(q: FloatArray) -> FloatArray:
 
     A zero row gives NaN: callers reject zero quaternions first.
     """
-    if len(q) == 1:
-        w, x, y, z = q[0].tolist()
-        one = norm_of_one(w, x, y, z)
-        if one is not None:  # the kernel's plain path, q / ‖q‖, on Python floats
-            return np.array([(w / one, x / one, y / one, z / one)])
     return blockwise(_normalize, q)
 
 

@@ -12,15 +12,12 @@ import numpy.typing as npt
 
 from service.core.quaternion import (
     FloatArray,
-    T,
     _scaled,
     blockwise,
     components,
     conjugate,
-    finite_float,
     items,
     norm,
-    norm_of_one,
     normalize,
 )
 
@@ -31,13 +28,6 @@ SINGULAR_RATIO = 1e-12
 
 def to_matrix(q: FloatArray) -> FloatArray:
     """The (N, 3, 3) rotation matrices R_q of unit quaternions q, p' = R p (the lecture's)."""
-    if len(q) == 1:
-        # One quaternion, the common request: the same formula on Python floats, whose
-        # arithmetic is IEEE double like NumPy's, so the matrix is the same to the bit.
-        try:
-            return np.array(_matrix_entries(*q[0].tolist())).reshape(1, 3, 3)
-        except ZeroDivisionError:  # a zero quaternion: NumPy's inf and NaN, as in a batch
-            pass
     return blockwise(lambda block: items(_matrix_components(block)), q).reshape(-1, 3, 3)
 
 
@@ -48,8 +38,10 @@ def _matrix_components(q: FloatArray) -> FloatArray:
     return m
 
 
-def _matrix_entries(w: T, x: T, y: T, z: T) -> tuple[T, T, T, T, T, T, T, T, T]:
-    """The nine entries of R_q, row-major, on component rows or on Python floats alike."""
+def _matrix_entries(
+    w: FloatArray, x: FloatArray, y: FloatArray, z: FloatArray
+) -> tuple[FloatArray, ...]:
+    """The nine entries of R_q, row-major, from its component rows."""
     ww, xx, yy, zz = w * w, x * x, y * y, z * z
     # The lecture's first, homogeneous form (w² + x² − y² − z², 2(xy − wz), ...), divided by
     # ‖q‖²: a unit quaternion rounded to float64 is off unit by an ulp or so, and dividing
@@ -125,47 +117,16 @@ def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> Float
     whose intermediate overflows while its result is in range is redone with its point
     scaled by a power of two. A result beyond the float64 range is ``inf``.
     """
+    if inverse:
+        q = conjugate(q)
     if len(q) == 1:
-        # The matrix on Python floats, as to_matrix computes it for one quaternion (and the
-        # conjugate's sign flips, exact, on them too): no NumPy call but the array it fills.
-        w, x, y, z = q[0].tolist()
-        if inverse:
-            x, y, z = -x, -y, -z
-        try:
-            entries = _matrix_entries(w, x, y, z)
-        except ZeroDivisionError:  # a zero quaternion: the kernel's inf and NaN
-            matrix = to_matrix(conjugate(q) if inverse else q)[0]
-        else:
-            matrix = np.array(entries).reshape(3, 3)
-            if len(points) == 1 and finite_float(sum(entries)):
-                # One point: R p by np.dot, which calls the very BLAS routine (dgemv, with the
-                # same arguments) that matmul calls below for a (3, 3) × (3, 1) product, so
-                # the same bits, without the gufunc machinery. Where nothing can overflow it
-                # needs neither errstate nor the overflow redo: finite entries are at most
-                # 1 + a few ulps in size (R is orthogonal; where ‖q‖² overflows they are 0,
-                # where it underflows inf or NaN), so with every coordinate below
-                # _NO_OVERFLOW (and not NaN) each partial sum of R p stays below
-                # 3 · 2 · 2**1020, short of the float64 maximum.
-                px, py, pz = points[0].tolist()
-                if (
-                    -_NO_OVERFLOW < px < _NO_OVERFLOW
-                    and -_NO_OVERFLOW < py < _NO_OVERFLOW
-                    and -_NO_OVERFLOW < pz < _NO_OVERFLOW
-                ):
-                    rotated: FloatArray = matrix.dot(points[0])
-                    return rotated[np.newaxis]
+        matrix = to_matrix(q)[0]
         return _redo_overflowed(
             _rotate_by_matrix(matrix, points),
             lambda bad, scaled: _rotate_by_matrix(matrix, scaled),
             points,
         )
-    if inverse:
-        q = conjugate(q)
     return blockwise(_rotate_pairs, q, points)
-
-
-# Coordinates below this in size cannot overflow when rotated by a finite rotation matrix.
-_NO_OVERFLOW = 2.0**1020
 
 
 def _rotate_by_matrix(matrix: FloatArray, points: FloatArray) -> FloatArray:
@@ -199,15 +160,9 @@ def _redo_overflowed(
     ‖p‖, up to √3 times the largest component). One sum of the result tells whether any
     item needs redoing; an overflowing sum only costs the exact check.
     """
-    if len(rotated) == 1:
-        # One item: the same filter on Python floats (which overflow to inf silently), without
-        # the NumPy calls. The sum only decides whether to look closer; the check below decides.
-        if finite_float(sum(rotated[0].tolist())):
+    with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
+        if np.isfinite(np.sum(rotated)):
             return rotated
-    else:
-        with np.errstate(over="ignore", invalid="ignore"):  # a sum of huge items, inf - inf
-            if np.isfinite(np.sum(rotated)):
-                return rotated
     bad = np.flatnonzero(~np.isfinite(rotated).all(axis=1))
     if bad.size:
         p = np.broadcast_to(points, (len(rotated), 3))[bad]
@@ -233,16 +188,6 @@ def _pair_formula(q: FloatArray, points: FloatArray) -> FloatArray:
 def from_axis_angle(axis: FloatArray, angle: npt.NDArray[np.float64]) -> FloatArray:
     """Unit quaternions (cos(a/2), sin(a/2)·axis/‖axis‖): the rotation by angle a (radians)
     about each non-zero (N, 3) axis, right-handed. Broadcasts the leading axis."""
-    if len(axis) == 1 and len(angle) == 1:
-        # One axis and angle, the common request: the axis normalized on Python floats as
-        # normalize() does it (see norm_of_one), and sin and cos from NumPy's own ufuncs (its
-        # scalar fast path runs the same loop as on an array; math.sin need not round alike).
-        x, y, z = axis[0].tolist()
-        length = norm_of_one(0.0, x, y, z)
-        if length is not None:
-            half_angle = angle.item() / 2
-            s, c = float(np.sin(half_angle)), float(np.cos(half_angle))
-            return np.array([(c, s * (x / length), s * (y / length), s * (z / length))])
     # normalize() on (0, axis), the axis's norm at every magnitude.
     padded = np.zeros((len(axis), 4))
     padded[:, 1:] = axis

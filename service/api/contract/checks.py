@@ -4,14 +4,13 @@ Each check takes validated ``Batch`` fields, returns the arrays the core needs, 
 422 problem naming every offending item (the problem builder caps the list).
 """
 
-import math
 from collections.abc import Iterator
 
 import numpy as np
 import numpy.typing as npt
 
+from service.api.contract.fields import Batch, QuaternionRule, RequestModel, batch_fields
 from service.api.contract.problems import INVALID, ErrorItem, ProblemError
-from service.api.contract.schemas import Batch
 from service.core import quaternion, rotation
 from service.core.quaternion import FloatArray, Order
 
@@ -57,12 +56,6 @@ def broadcast(*fields: Batch) -> int:
 
 
 def _nonzero(values: FloatArray, batch: Batch, what: str, detail: str) -> FloatArray:
-    if len(values) == 1:
-        # One item: Python's truth of its floats is NumPy's (0.0 and -0.0 false, NaN true).
-        if any(values[0].tolist()):
-            return values
-    elif values.any(axis=1).all():  # every item non-zero: one fewer call than below
-        return values
     zero = ~values.any(axis=1)
     if zero.any():
         raise _reject(
@@ -73,10 +66,11 @@ def _nonzero(values: FloatArray, batch: Batch, what: str, detail: str) -> FloatA
     return values
 
 
-def nonzero_quaternions(batch: Batch, order: Order) -> FloatArray:
-    """The quaternions of a field as [w, x, y, z], rejecting zero ones."""
-    q = quaternion.from_order(batch.values, order)
-    return _nonzero(q, batch, "quaternion", "A zero quaternion has no inverse and no direction.")
+def nonzero_quaternions(batch: Batch) -> FloatArray:
+    """The quaternions of a field, rejecting zero ones."""
+    return _nonzero(
+        batch.values, batch, "quaternion", "A zero quaternion has no inverse and no direction."
+    )
 
 
 def nonzero_axes(batch: Batch) -> FloatArray:
@@ -92,16 +86,6 @@ def unit_quaternions(
     Each must have |‖q‖ − 1| ≤ ``tolerance``, or, with ``normalize``, merely be non-zero.
     Accepted ones are normalized, so every result is an exact rotation.
     """
-    if len(batch.values) == 1:
-        # One quaternion, the common request: reordered, its norm (see norm_of_one), the
-        # check and the division below on Python floats, whose arithmetic is IEEE double
-        # like NumPy's, so the same to the bit. Only an accepted one is decided here; any
-        # other, or one whose norm takes the scaled path, goes through the batch code below.
-        v = batch.values[0].tolist()
-        w, x, y, z = v if order == "wxyz" else (v[3], v[0], v[1], v[2])
-        norm = quaternion.norm_of_one(w, x, y, z)
-        if norm is not None and (normalize or abs(norm - 1) <= tolerance):
-            return np.array([(w / norm, x / norm, y / norm, z / norm)])
     q = quaternion.from_order(batch.values, order)
     norms = quaternion.norm(q)
     if normalize:
@@ -137,12 +121,7 @@ def unit_quaternions(
 def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
     """``result`` if every item is finite; else a 422 pointing at the inputs of each bad item,
     each input item once (one item paired with many is named once, not for every pair)."""
-    if len(result) == 1:
-        # One item: a Python sum is finite only if every value is (inf and NaN propagate);
-        # a sum that overflows merely takes the exact check below.
-        if math.isfinite(sum(result.ravel().tolist())):
-            return result
-    elif np.isfinite(result).all():  # the common case, in one reduction
+    if np.isfinite(result).all():  # the common case, in one reduction
         return result
     bad = ~np.isfinite(result).all(axis=tuple(range(1, result.ndim)))
     if bad.any():
@@ -161,7 +140,7 @@ def finite(result: FloatArray, what: str, *inputs: Batch) -> FloatArray:
 def _distinct_count(bad: int, inputs: tuple[Batch, ...]) -> int:
     # What _once lets through: each many-item field names every bad item, a one-item field
     # names its item once, and two columns of one .npy body (field "") share their rows.
-    groups = {(batch.field, batch.in_query, len(batch) > 1) for batch in inputs}
+    groups = {(batch.pointer, batch.parameter, len(batch) > 1) for batch in inputs}
     return sum(bad if many else 1 for _, _, many in groups)
 
 
@@ -322,3 +301,25 @@ def davenport_axes(axes: list[list[float]]) -> FloatArray:
             int((cosines > ORTHOGONALITY_TOLERANCE).sum()),
         )
     return unit
+
+
+def read_quaternions(body: RequestModel, *, tolerance: float) -> None:
+    """Put the quaternion fields of a request as its endpoint reads them, in place: each
+    reordered to [w, x, y, z] from the request's ``order``, and the rotations (by the field's
+    QuaternionRule) unit to ``tolerance``, or any non-zero one with ``normalize``, divided
+    by their norms (or, UNIT_AS_GIVEN, checked but kept as given). 422s as unit_quaternions.
+    """
+    order: Order = getattr(body, "order", "wxyz")
+    normalize: bool = getattr(body, "normalize", False)
+    for name, spec in batch_fields(type(body)).items():
+        rule = spec.quaternions
+        batch = getattr(body, name)
+        if rule is None or batch is None:
+            continue
+        if rule is QuaternionRule.UNIT:
+            values = unit_quaternions(batch, order, normalize=normalize, tolerance=tolerance)
+        else:
+            if rule is QuaternionRule.UNIT_AS_GIVEN:
+                unit_quaternions(batch, order, normalize=normalize, tolerance=tolerance)
+            values = quaternion.from_order(batch.values, order)
+        setattr(body, name, batch.replace(values))

@@ -1,18 +1,18 @@
-"""OpenAPI documentation of the JSON routes: request bodies, examples, problem responses.
+"""The API's documentation: the text fragments endpoints share, and each operation's OpenAPI.
 
-Routes read their bodies themselves (see body.py), so FastAPI does not see the request models:
-``build_openapi`` finds each route's ``json_body`` dependency and documents its model as the
-request body. ``operation`` holds the rest of a route's documentation. The test suite posts
-every documented request example and checks that the answer is the documented response.
+An endpoint is declared once, as a FastAPI path operation (see service/api/routes/): its
+request model is its body parameter, so FastAPI documents the request body from it; its
+response model, summary and description are the decorator's; ``operation`` adds the
+documented example request and answer (which the test suite posts and checks) and the
+problem documents every body-reading route can answer. The ``.npy`` form of a route is
+documented by its layout (wire/npy.py), the whole document built by ``build_openapi``.
+Shared sentences live here, so that the spec says one thing one way.
 """
 
-from collections.abc import Iterable, Iterator
-from typing import Any, cast
+from typing import Any
 
-from fastapi import APIRouter, FastAPI
+from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
-from fastapi.routing import APIRoute
-from pydantic import BaseModel
 from pydantic.json_schema import models_json_schema
 
 from service.api.contract.problems import (
@@ -26,11 +26,61 @@ from service.api.contract.problems import (
     ProblemKind,
     problem_responses,
 )
-from service.api.wire.body import NPY_LAYOUT_ATTRIBUTE, REQUEST_MODEL_ATTRIBUTE
 from service.api.wire.media import JSON, NPY
-from service.api.wire.npy import Layout
+from service.core.euler import GIMBAL_LOCK_TOLERANCE
 
-JSON_BODY_PROBLEMS: tuple[ProblemKind, ...] = (
+# cos(π/4) = sin(π/4): the quaternion of a quarter turn, in examples.
+C = 0.7071067811865476
+
+# --- Shared fields ---------------------------------------------------------------------------
+
+ORDER_FIELD = "Component order of every quaternion in the request and the response."
+NORMALIZE_FIELD = (
+    "Normalize any non-zero quaternion instead of rejecting one whose norm is not within the "
+    "unit tolerance of 1."
+)
+DEGREES_FIELD = "Every angle of the request and of the answer is in degrees, not radians."
+
+# --- Sentences of the descriptions -----------------------------------------------------------
+
+ONE_OR_MANY = (
+    " Each field takes one quaternion or a list of them; two lists pair up element-wise and a "
+    "single quaternion pairs with every item of the other field."
+)
+UNIT = (
+    " Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "
+    '"normalize": true to have any non-zero quaternion normalized.'
+)
+RADIANS = ' Angles are radians, or degrees with "degrees": true.'
+SEQUENCES = (
+    " The sequence is 1 to 3 of the letters x, y, z (extrinsic: about the fixed axes, applied "
+    "in the written order) or of X, Y, Z (intrinsic: about the moving body's axes), no letter "
+    'repeated consecutively: "xyz" with [a, b, c] is R_z(c) R_y(b) R_x(a), "XYZ" is '
+    "R_X(a) R_Y(b) R_Z(c)."
+)
+GIMBAL = (
+    " Ranges: first and third angles in [−π, π], the second in [0, π] for proper Euler "
+    "sequences (first axis = third) and in [−π/2, π/2] for Tait-Bryan ones. Where the second "
+    f"angle is within {GIMBAL_LOCK_TOLERANCE:g} rad of its limit (gimbal lock), the third angle "
+    "is 0, the first carries the whole rotation, and that item's gimbal_lock is true. The "
+    "angles always give back the rotation to 1e-12."
+)
+DAVENPORT = (
+    " The three axes may be any non-zero vectors (they are normalized), the middle one "
+    "orthogonal to the first and to the third (|cos| at most 1e-7); kind extrinsic rotates "
+    "about the fixed axes in order (R = R_3 R_2 R_1), intrinsic about the moving body's "
+    "(R = R_1 R_2 R_3). With the basis axes this is the Euler case."
+)
+PAIRING = " The fields pair up like NumPy broadcasting (equal lengths, or one item)."
+
+NPY_SCHEMA = {
+    "type": "string",
+    "contentMediaType": NPY,
+    "description": "A NumPy .npy file: float32 or float64, either byte order, C or Fortran order.",
+}
+
+# What every route that reads a body can answer besides its 200.
+BODY_PROBLEMS: tuple[ProblemKind, ...] = (
     INVALID_JSON,
     NOT_ACCEPTABLE,
     TOO_LARGE,
@@ -38,95 +88,31 @@ JSON_BODY_PROBLEMS: tuple[ProblemKind, ...] = (
     INVALID,
     INTERNAL,
 )
-NPY_SCHEMA = {
-    "type": "string",
-    "contentMediaType": NPY,
-    "description": "A NumPy .npy file: float32 or float64, either byte order, C or Fortran order.",
-}
 
 
 def operation(
     *,
     summary: str,
     description: str,
-    response_model: type[BaseModel],
-    request_example: dict[str, Any],
-    response_example: dict[str, Any],
+    example: dict[str, Any],
+    answer: dict[str, Any],
 ) -> dict[str, Any]:
-    """Keyword arguments for ``router.post`` documenting one JSON route."""
+    """Keyword arguments for ``router.post`` documenting one endpoint: its summary and
+    description, an example request and its answer, the problem documents it can answer."""
     return {
         "summary": summary,
         "description": description,
-        "response_model": response_model,
         "responses": {
-            200: {"content": {JSON: {"example": response_example}}},
-            **problem_responses(*JSON_BODY_PROBLEMS),
+            200: {"content": {JSON: {"example": answer}}},
+            **problem_responses(*BODY_PROBLEMS),
         },
-        "openapi_extra": {
-            "requestBody": {
-                "required": True,
-                "content": {JSON: {"example": request_example}},
-            },
-        },
+        "openapi_extra": {"requestBody": {"content": {JSON: {"example": example}}}},
     }
 
 
-def documented_examples(
-    routers: Iterable[APIRouter],
-) -> list[tuple[str, dict[str, Any], dict[str, Any]]]:
-    """(path, request example, response example) of every documented JSON route."""
-    found = []
-    for route in _api_routes(routers):
-        if route.openapi_extra:
-            content = route.openapi_extra["requestBody"]["content"][JSON]
-            response = route.responses[200]["content"][JSON]["example"]
-            found.append((route.path, content["example"], response))
-    return found
-
-
-def _request_body(route: APIRoute) -> tuple[type[BaseModel], Layout[Any] | None] | None:
-    for dependency in route.dependant.dependencies:
-        model = getattr(dependency.call, REQUEST_MODEL_ATTRIBUTE, None)
-        if model is not None:
-            layout = getattr(dependency.call, NPY_LAYOUT_ATTRIBUTE, None)
-            return cast(type[BaseModel], model), cast(Layout[Any] | None, layout)
-    return None
-
-
-def _document_npy(operation: dict[str, Any], layout: Layout[Any]) -> None:
-    """Add the .npy form of a route: its body, its query parameters, its response."""
-    operation["requestBody"]["content"][NPY] = {
-        "schema": {**NPY_SCHEMA, "description": f"{layout.description} {NPY_SCHEMA['description']}"}
-    }
-    operation["parameters"] = [
-        {
-            "name": name,
-            "in": "query",
-            "required": False,
-            "description": f"Only with an {NPY} body. {description}",
-            "schema": {"type": "string"},
-        }
-        for name, description in layout.parameters
-    ]
-    if layout.answers_npy:
-        operation["responses"]["200"]["content"][NPY] = {
-            "schema": {
-                **NPY_SCHEMA,
-                "description": "The result as a float64 .npy array, when "
-                f"Accept prefers {NPY} (the default for a {NPY} request).",
-            }
-        }
-    operation["responses"]["400"]["description"] += " (or not a .npy file)"
-
-
-def _api_routes(routers: Iterable[APIRouter]) -> Iterator[APIRoute]:
-    for router in routers:
-        yield from (route for route in router.routes if isinstance(route, APIRoute))
-
-
-def build_openapi(app: FastAPI, routers: Iterable[APIRouter]) -> dict[str, Any]:
-    """The app's OpenAPI document, with the request bodies of the JSON routes of ``routers``
-    (those the app includes) and the problem document as components."""
+def build_openapi(app: FastAPI) -> dict[str, Any]:
+    """The app's OpenAPI document: FastAPI's, with the problem document as a component (the
+    problem responses refer to it by name)."""
     spec = get_openapi(
         title=app.title,
         version=app.version,
@@ -136,22 +122,8 @@ def build_openapi(app: FastAPI, routers: Iterable[APIRouter]) -> dict[str, Any]:
         tags=app.openapi_tags,
         license_info=app.license_info,
     )
-    models: list[type[BaseModel]] = [Problem]
-    for route in _api_routes(routers):
-        found = _request_body(route)
-        if found is None:
-            continue
-        model, layout = found
-        models.append(model)
-        for method in route.methods or ():
-            operation = spec["paths"][route.path][method.lower()]
-            operation["requestBody"]["content"][JSON]["schema"] = {
-                "$ref": f"#/components/schemas/{model.__name__}"
-            }
-            if layout is not None:
-                _document_npy(operation, layout)
     _, schemas = models_json_schema(
-        [(model, "validation") for model in models], ref_template="#/components/schemas/{model}"
+        [(Problem, "validation")], ref_template="#/components/schemas/{model}"
     )
     spec.setdefault("components", {}).setdefault("schemas", {}).update(schemas.get("$defs", {}))
     return spec

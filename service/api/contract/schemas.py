@@ -1,287 +1,77 @@
-"""Request and response models of the v1 API.
+"""Request and response models of the v1 API, by topic, in the order of the routes.
 
-Every quaternion, matrix, point, axis or angle field takes one item or a list of items. Such a
-field validates into a ``Batch``: a float64 array of shape (N, *item shape) plus whether the
-JSON held a single item, so responses can answer in kind.
+Fields are built from the blocks of fields.py: one-or-many fields validate into ``Batch``es,
+quaternion fields say what the contract does with them (reordered; for rotations, checked
+for unit norm), and ``Ordered`` and ``Normalizable`` carry the shared ``order`` and
+``normalize``. A response field marked ``IN_ORDER`` holds quaternions, which the answer gives
+in the request's order.
 """
 
-import functools
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
 from itertools import pairwise
-from typing import Annotated, Any, Literal, get_args
+from typing import Annotated, Any, Literal
 
-import numpy as np
-import numpy.typing as npt
 from pydantic import (
     AfterValidator,
     BaseModel,
-    ConfigDict,
     Field,
-    GetCoreSchemaHandler,
     PlainValidator,
     ValidationInfo,
     WithJsonSchema,
 )
-from pydantic_core import PydanticCustomError, core_schema
+from pydantic_core import PydanticCustomError
 
-from service.api.contract.problems import ErrorItem
-from service.core.quaternion import Order
-
-Number = Annotated[float, Field(strict=True, allow_inf_nan=False)]
-
-Quaternion = Annotated[
-    list[Number],
-    Field(
-        min_length=4,
-        max_length=4,
-        title="Quaternion",
-        description="[w, x, y, z] (or [x, y, z, w] with order 'xyzw').",
-        examples=[[0.7071067811865476, 0.0, 0.0, 0.7071067811865476]],
-    ),
-]
-Vector = Annotated[
-    list[Number],
-    Field(min_length=3, max_length=3, title="Vector", description="[x, y, z]."),
-]
-Matrix = Annotated[
-    list[Annotated[list[Number], Field(min_length=3, max_length=3)]],
-    Field(
-        min_length=3,
-        max_length=3,
-        title="Matrix",
-        description="3 rows of 3 numbers, row-major, acting on column vectors: p' = R p.",
-        examples=[[[0.0, -1.0, 0.0], [1.0, 0.0, 0.0], [0.0, 0.0, 1.0]]],
-    ),
-]
-Angle = Annotated[Number, Field(title="Angle", description="Radians.")]
-
-# The tags of the two shapes a one-or-many field can take. Pydantic puts them in error
-# locations; body.py drops them, since they name no part of the request.
-ONE, MANY = "<one>", "<many>"
-BATCH_TAGS = frozenset((ONE, MANY))
+from service.api.contract.fields import (
+    Angle,
+    Angles,
+    Batch,
+    DegreesField,
+    Matrices,
+    Matrix,
+    Normalizable,
+    Number,
+    OneOrMany,
+    Ordered,
+    Points,
+    Quaternion,
+    QuaternionRule,
+    Quaternions,
+    Scalars,
+    UnitQuaternions,
+    Vector,
+)
 
 
-@dataclass(frozen=True, slots=True)
-class Batch:
-    """A validated one-or-many field.
+class InOrder:
+    """Marks a response field holding quaternions: answered in the request's ``order``."""
 
-    ``values`` has shape (N, *item shape); ``single`` is true when the request held one item
-    (then N = 1). ``field`` names where it came from, for errors: a body field, ``""`` for a
-    whole .npy body, or a query parameter when ``in_query``.
-    """
-
-    values: npt.NDArray[np.float64]
-    single: bool
-    field: str
-    in_query: bool = False
-
-    def __len__(self) -> int:
-        return len(self.values)
-
-    @property
-    def name(self) -> str:
-        """How messages refer to this field: ``/points``, the body, or ``?quaternion``."""
-        if self.in_query:
-            return f"?{self.field}"
-        return f"/{self.field}" if self.field else "the body"
-
-    def error(self, message: str, index: int | None = None) -> ErrorItem:
-        """An error about item ``index`` of this field (about the whole field if None)."""
-        if self.in_query:
-            return ErrorItem(parameter=self.field, message=message)
-        path = f"/{self.field}" if self.field else ""
-        if index is not None and not self.single:
-            path = f"{path}/{index}"
-        return ErrorItem(pointer=path, message=message)
+    def __repr__(self) -> str:
+        return "IN_ORDER"
 
 
-@dataclass(frozen=True, slots=True)
-class OneOrMany:
-    """Annotated metadata: validate a field holding one ``item`` or a list of them into a Batch.
+IN_ORDER = InOrder()
 
-    ``depth`` is how deeply one item nests arrays (a number 0, a vector 1, a matrix 2); a
-    value nesting deeper is a list of items. The JSON schema is ``oneOf: [item, [item]]``.
-    A -1 in ``item_shape`` is a length the items choose (all items of a batch alike), which
-    the item's own validators check against the rest of the request; ``largest`` is then how
-    many numbers the longest valid item holds (for the limit on numbers).
-    """
-
-    item: Any
-    depth: int
-    item_shape: tuple[int, ...]
-    largest: int | None = None
-
-    @property
-    def numbers_per_item(self) -> int:
-        """The most numbers one valid item holds."""
-        return self.largest if self.largest is not None else math.prod(self.item_shape)
-
-    def __get_pydantic_core_schema__(
-        self, source: type[Any], handler: GetCoreSchemaHandler
-    ) -> core_schema.CoreSchema:
-        def one(value: Any, info: core_schema.ValidationInfo) -> Batch:
-            array = np.asarray(value, dtype=np.float64).reshape((1, *self.item_shape))
-            return Batch(array, True, info.field_name or "")
-
-        def many(value: Any, info: core_schema.ValidationInfo) -> Batch:
-            if -1 in self.item_shape and len({len(item) for item in value}) > 1:
-                raise PydanticCustomError("ragged", "items hold different numbers of values")
-            # (-1 in the item shape: as long as the items are, 0 for an empty batch)
-            shape = (
-                (len(value), *self.item_shape) if value else (0, *np.maximum(self.item_shape, 0))
-            )
-            array = np.asarray(value, dtype=np.float64).reshape(shape)
-            return Batch(array, False, info.field_name or "")
-
-        return core_schema.tagged_union_schema(
-            {
-                ONE: core_schema.with_info_after_validator_function(
-                    one, handler.generate_schema(self.item)
-                ),
-                MANY: core_schema.with_info_after_validator_function(
-                    many,
-                    handler.generate_schema(list[self.item]),  # type: ignore[name-defined]
-                ),
-            },
-            discriminator=self._tag,
-        )
-
-    def _tag(self, value: Any) -> str:
-        if value == []:
-            return MANY
-        depth = 0
-        while isinstance(value, list):
-            depth += 1
-            value = value[0] if value else None
-        return MANY if depth > self.depth else ONE
+QuaternionOut = Annotated[Quaternion | list[Quaternion], IN_ORDER]
+OneQuaternionOut = Annotated[Quaternion, IN_ORDER]
+QuaternionListOut = Annotated[list[Quaternion], IN_ORDER]
 
 
-# Cached per model (a model's fields are fixed once it is built): every request reads them
-# to apply its limits, and collecting them anew cost more than the validation of one pair.
-# The dictionaries are shared: read them, never change them.
+def answers_in_order(model: type[BaseModel]) -> frozenset[str]:
+    """The fields of a response model that hold quaternions (marked IN_ORDER)."""
+    return frozenset(name for name, info in model.model_fields.items() if IN_ORDER in info.metadata)
 
 
-@functools.cache
-def batch_fields(model: type[BaseModel]) -> dict[str, OneOrMany]:
-    """The one-or-many fields of a request model, with their item specs."""
-    return {
-        name: spec
-        for name, info in model.model_fields.items()
-        for spec in info.metadata
-        if isinstance(spec, OneOrMany)
-    }
+# --- /v1/quaternions -------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class ListOf:
-    """Annotated metadata of a plain list field of items (not a one-or-many ``Batch``): the
-    shape of one item, for the limits on items and numbers and the cheap error count."""
-
-    item_shape: tuple[int, ...]
+class QuaternionPair(Ordered):
+    a: Annotated[Quaternions, Field(description="The left factors (or the first terms).")]
+    b: Annotated[Quaternions, Field(description="The right factors (or the second terms).")]
 
 
-@functools.cache
-def item_fields(model: type[BaseModel]) -> dict[str, tuple[tuple[int, ...], OneOrMany | None]]:
-    """The fields of a request model that hold items: the shape of one item, and the
-    one-or-many spec where the field may also hold one item rather than a list."""
-    fields: dict[str, tuple[tuple[int, ...], OneOrMany | None]] = {}
-    for name, info in model.model_fields.items():
-        # An optional field (``Batch | None``) carries its spec inside the union.
-        inside = [
-            meta for arg in get_args(info.annotation) for meta in getattr(arg, "__metadata__", ())
-        ]
-        for spec in [*info.metadata, *inside]:
-            if isinstance(spec, OneOrMany):
-                fields[name] = (spec.item_shape, spec)
-            elif isinstance(spec, ListOf):
-                fields[name] = (spec.item_shape, None)
-    return fields
-
-
-Quaternions = Annotated[Batch, OneOrMany(Quaternion, depth=1, item_shape=(4,))]
-Matrices = Annotated[Batch, OneOrMany(Matrix, depth=2, item_shape=(3, 3))]
-Points = Annotated[Batch, OneOrMany(Vector, depth=1, item_shape=(3,))]
-Angles = Annotated[Batch, OneOrMany(Angle, depth=0, item_shape=())]
-
-OrderField = Annotated[
-    Order,
-    Field(description="Component order of every quaternion in the request and the response."),
-]
-NormalizeField = Annotated[
-    bool,
-    Field(
-        description="Normalize any non-zero quaternion instead of rejecting one whose norm "
-        "is not within the unit tolerance of 1.",
-    ),
-]
-
-
-class RequestModel(BaseModel):
-    """Base of request bodies: unknown fields are an error, nothing is coerced."""
-
-    model_config = ConfigDict(extra="forbid", strict=True)
-
-
-class QuaternionPair(RequestModel):
-    a: Quaternions
-    b: Quaternions
-    order: OrderField = "wxyz"
-
-
-class QuaternionInput(RequestModel):
+class QuaternionInput(Ordered):
     quaternion: Quaternions
-    order: OrderField = "wxyz"
-
-
-class UnitQuaternionInput(RequestModel):
-    quaternion: Quaternions
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
-
-
-class ComposeRequest(RequestModel):
-    rotations: Annotated[
-        list[Quaternion],
-        Field(min_length=1, description="Rotations in the order they are applied."),
-        ListOf(item_shape=(4,)),
-    ]
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
-
-
-class FromMatrixRequest(RequestModel):
-    matrix: Matrices
-    orthonormalize: Annotated[
-        bool,
-        Field(
-            description="Replace each matrix by its nearest rotation (the orthogonal polar "
-            "factor) first, instead of rejecting one that is not orthonormal to the tolerance.",
-        ),
-    ] = False
-    order: OrderField = "wxyz"
-
-
-class RotateRequest(RequestModel):
-    quaternion: Quaternions
-    points: Points
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
-    inverse: Annotated[
-        bool, Field(description="Rotate by the inverse rotation R⁻¹ (q̄·(0, p)·q) instead.")
-    ] = False
-
-
-class FromAxisAngleRequest(RequestModel):
-    axis: Points
-    angle: Angles
-    order: OrderField = "wxyz"
-
-
-# Responses: one item where every input was one item, else a list.
-
-QuaternionOut = Quaternion | list[Quaternion]
 
 
 class ProductResponse(BaseModel):
@@ -308,8 +98,58 @@ class QuaternionResponse(BaseModel):
     quaternion: QuaternionOut
 
 
+# --- /v1/rotations: the basics ---------------------------------------------------------------
+
+
+class UnitQuaternionInput(Normalizable):
+    quaternion: UnitQuaternions
+
+
+class AxisAngleInput(Normalizable):
+    # The axis and angle do not depend on the norm: read from q as given, the direction of a
+    # vector part that normalizing would flush to zero is kept.
+    quaternion: Annotated[
+        Batch,
+        OneOrMany(Quaternion, depth=1, item_shape=(4,), quaternions=QuaternionRule.UNIT_AS_GIVEN),
+    ]
+
+
+class ComposeRequest(Normalizable):
+    rotations: Annotated[
+        Batch,
+        OneOrMany(
+            Quaternion, depth=1, item_shape=(4,), many_only=True, quaternions=QuaternionRule.UNIT
+        ),
+        Field(description="Rotations in the order they are applied; at least one."),
+    ]
+
+
+class FromMatrixRequest(Ordered):
+    matrix: Matrices
+    orthonormalize: Annotated[
+        bool,
+        Field(
+            description="Replace each matrix by its nearest rotation (the orthogonal polar "
+            "factor) first, instead of rejecting one that is not orthonormal to the tolerance.",
+        ),
+    ] = False
+
+
+class RotateRequest(Normalizable):
+    quaternion: Annotated[UnitQuaternions, Field(description="The rotations.")]
+    points: Annotated[Points, Field(description="The points they rotate.")]
+    inverse: Annotated[
+        bool, Field(description="Rotate by the inverse rotation R⁻¹ (q̄·(0, p)·q) instead.")
+    ] = False
+
+
+class FromAxisAngleRequest(Ordered):
+    axis: Points
+    angle: Angles
+
+
 class ComposeResponse(BaseModel):
-    quaternion: Quaternion
+    quaternion: OneQuaternionOut
 
 
 class MatrixResponse(BaseModel):
@@ -325,31 +165,17 @@ class AxisAngleResponse(BaseModel):
     angle: Angle | list[Angle]
 
 
-class Limits(BaseModel):
-    """The request limits of this server, so that a client can split larger batches."""
-
-    max_items: int = Field(description="Most items one field of one request may hold.")
-    max_body_bytes: int = Field(description="Largest accepted request body, in bytes.")
-
-
-class HealthResponse(BaseModel):
-    status: Literal["ok"]
-    version: str
-    limits: Limits
-
-
-class ReadyResponse(BaseModel):
-    status: Literal["ready"]
-
-
-# ---------------------------------------------------------------------------------------------
-# Rotation representations: Euler angles, rotation vectors, MRPs, Davenport axes
+# --- /v1/rotations: representations ----------------------------------------------------------
 
 
 def sequence_problem(sequence: str, *, three: bool) -> str | None:
     """What is wrong with an Euler sequence (SciPy's rules), or None: 1 to 3 letters (exactly
     3 with ``three``), all of x, y, z (extrinsic) or all of X, Y, Z (intrinsic), no letter
     repeated consecutively."""
+    bad = next((c for c in sequence if not (c.isascii() and c.isalpha())), None)
+    if bad is not None:
+        what = "a space" if bad == " " else "white space" if bad.isspace() else repr(bad)
+        return f"expected only the letters x, y, z or X, Y, Z, got {sequence!r}, which holds {what}"
     if three and len(sequence) != 3:
         return f"expected 3 axes, got {len(sequence)}"
     if not 1 <= len(sequence) <= 3:
@@ -402,7 +228,8 @@ EulerSequence3 = Annotated[
 
 
 def _one_angle_per_axis(angles: list[float], info: ValidationInfo) -> list[float]:
-    # ``sequence`` is declared before ``angles``: it is in info.data when it was valid.
+    # ``sequence`` is declared before ``angles``: it is in info.data when it was valid. (A
+    # .npy body's rows are checked by the endpoint: they are one array, of one width.)
     sequence = info.data.get("sequence")
     if sequence is not None and len(angles) != len(sequence):
         raise PydanticCustomError(
@@ -429,10 +256,6 @@ AngleTriple = Annotated[
 ]
 EulerAngles = Annotated[Batch, OneOrMany(AnglesOfSequence, depth=1, item_shape=(-1,), largest=3)]
 AngleTriples = Annotated[Batch, OneOrMany(AngleTriple, depth=1, item_shape=(3,))]
-DegreesField = Annotated[
-    bool,
-    Field(description="Every angle of the request and of the answer is in degrees, not radians."),
-]
 KindField = Annotated[
     Literal["extrinsic", "intrinsic", "e", "i"],
     Field(
@@ -452,54 +275,44 @@ DavenportAxes = Annotated[
 ]
 
 
-class FromEulerRequest(RequestModel):
+class FromEulerRequest(Ordered):
     sequence: EulerSequence
     angles: EulerAngles
     degrees: DegreesField = False
-    order: OrderField = "wxyz"
 
 
-class ToEulerRequest(RequestModel):
-    quaternion: Quaternions
+class ToEulerRequest(Normalizable):
+    quaternion: UnitQuaternions
     sequence: EulerSequence3
     degrees: DegreesField = False
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
 
 
-class FromRotationVectorRequest(RequestModel):
+class FromRotationVectorRequest(Ordered):
     rotation_vector: Points
     degrees: DegreesField = False
-    order: OrderField = "wxyz"
 
 
-class ToRotationVectorRequest(RequestModel):
-    quaternion: Quaternions
+class ToRotationVectorRequest(Normalizable):
+    quaternion: UnitQuaternions
     degrees: DegreesField = False
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
 
 
-class FromMrpRequest(RequestModel):
+class FromMrpRequest(Ordered):
     mrp: Points
-    order: OrderField = "wxyz"
 
 
-class FromDavenportRequest(RequestModel):
+class FromDavenportRequest(Ordered):
     axes: DavenportAxes
     kind: KindField
     angles: AngleTriples
     degrees: DegreesField = False
-    order: OrderField = "wxyz"
 
 
-class ToDavenportRequest(RequestModel):
-    quaternion: Quaternions
+class ToDavenportRequest(Normalizable):
+    quaternion: UnitQuaternions
     axes: DavenportAxes
     kind: KindField
     degrees: DegreesField = False
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
 
 
 class AnglesResponse(BaseModel):
@@ -515,9 +328,9 @@ class MrpResponse(BaseModel):
     mrp: Vector | list[Vector]
 
 
-# --- Working with rotations: interpolation, statistics, random rotations, point groups -------
-# (routes/interpolation.py, statistics.py, sampling.py). JSON numbers arrive as float64,
-# integers included, so integer fields take numbers with an integral value, within a range.
+# --- /v1/rotations: interpolation, statistics, random rotations, point groups ----------------
+# JSON numbers arrive as float64, integers included, so integer fields take numbers with an
+# integral value, within a range.
 
 
 _JSON_KINDS = {
@@ -582,9 +395,6 @@ Derivatives = Annotated[
     PlainValidator(_whole_number(0, 2)),
     _integer_schema(0, 2, "0: rotations only; 1: and angular velocities; 2: and accelerations."),
 ]
-Scalars = Annotated[
-    Batch, OneOrMany(Annotated[Number, Field(title="Number")], depth=0, item_shape=())
-]
 Times = Annotated[Batch, OneOrMany(Annotated[Number, Field(title="Time")], depth=0, item_shape=())]
 WeightsField = Annotated[
     Scalars | None,
@@ -592,9 +402,9 @@ WeightsField = Annotated[
 ]
 
 
-class SlerpRequest(RequestModel):
-    start: Quaternions
-    end: Quaternions
+class SlerpRequest(Normalizable):
+    start: Annotated[UnitQuaternions, Field(description="Where each path starts.")]
+    end: Annotated[UnitQuaternions, Field(description="Where each path ends.")]
     t: Annotated[
         Batch,
         OneOrMany(
@@ -602,39 +412,32 @@ class SlerpRequest(RequestModel):
             depth=0,
             item_shape=(),
         ),
+        Field(description="The fraction of the way from start to end, in [0, 1],"),
     ]
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
 
 
-class InterpolateRequest(RequestModel):
+class InterpolateRequest(Normalizable):
     times: Annotated[Times, Field(description="Keyframe times, strictly increasing, at least 2.")]
-    rotations: Annotated[Quaternions, Field(description="One rotation per keyframe time.")]
+    rotations: Annotated[UnitQuaternions, Field(description="One rotation per keyframe time.")]
     at: Annotated[Times, Field(description="Times within [times[0], times[-1]] to evaluate at.")]
     method: Annotated[
         Literal["slerp", "cubic"],
         Field(description="slerp: piecewise (SciPy's Slerp); cubic: C² (SciPy's RotationSpline)."),
     ]
     derivatives: Derivatives = 0
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
 
 
-class MeanRequest(RequestModel):
-    rotations: Quaternions
+class MeanRequest(Normalizable):
+    rotations: UnitQuaternions
     weights: WeightsField = None
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
 
 
-class AngleBetweenRequest(RequestModel):
-    a: Quaternions
-    b: Quaternions
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
+class AngleBetweenRequest(Normalizable):
+    a: UnitQuaternions
+    b: UnitQuaternions
 
 
-class AlignVectorsRequest(RequestModel):
+class AlignVectorsRequest(Ordered):
     a: Annotated[Points, Field(description="The vectors a_i, in the frame C rotates into.")]
     b: Annotated[Points, Field(description="The vectors b_i, one per a_i, which C rotates.")]
     weights: WeightsField = None
@@ -645,23 +448,22 @@ class AlignVectorsRequest(RequestModel):
     sensitivity: Annotated[
         bool, Field(description="Also return SciPy's 3×3 sensitivity matrix of the answer.")
     ] = False
-    order: OrderField = "wxyz"
 
 
-class RandomRequest(RequestModel):
+class RandomRequest(Ordered):
     count: Count
     seed: Seed | None = None
-    order: OrderField = "wxyz"
+
+    def item_count(self) -> int:
+        return self.count
 
 
-class PowerRequest(RequestModel):
-    quaternion: Quaternions
+class PowerRequest(Normalizable):
+    quaternion: UnitQuaternions
     exponent: Scalars
-    order: OrderField = "wxyz"
-    normalize: NormalizeField = False
 
 
-class GroupRequest(RequestModel):
+class GroupRequest(Ordered):
     group: Annotated[
         str,
         Field(
@@ -677,15 +479,27 @@ class GroupRequest(RequestModel):
             "too); not taken for I, O, T."
         ),
     ] = None
-    order: OrderField = "wxyz"
+
+    def item_count(self) -> int:
+        # Cn has n rotations, Dn 2n (a name that is no group is refused by its endpoint).
+        digits = self.group[1:]
+        n = (
+            int(digits)
+            if self.group[:1] in ("C", "D")
+            and 0 < len(digits) < 19
+            and digits.isdigit()
+            and digits.isascii()
+            else 1
+        )
+        return 2 * n if self.group[:1] == "D" else n
 
 
 class OneQuaternionResponse(BaseModel):
-    quaternion: Quaternion
+    quaternion: OneQuaternionOut
 
 
 class QuaternionListResponse(BaseModel):
-    quaternion: list[Quaternion]
+    quaternion: QuaternionListOut
 
 
 class InterpolateResponse(BaseModel):
@@ -699,7 +513,27 @@ class AngleResponse(BaseModel):
 
 
 class AlignVectorsResponse(BaseModel):
-    quaternion: Quaternion
+    quaternion: OneQuaternionOut
     rssd: Number
     well_defined: bool
     sensitivity: Matrix | None = None
+
+
+# --- Operations ------------------------------------------------------------------------------
+
+
+class Limits(BaseModel):
+    """The request limits of this server, so that a client can split larger batches."""
+
+    max_items: int = Field(description="Most items one field of one request may hold.")
+    max_body_bytes: int = Field(description="Largest accepted request body, in bytes.")
+
+
+class HealthResponse(BaseModel):
+    status: Literal["ok"]
+    version: str
+    limits: Limits
+
+
+class ReadyResponse(BaseModel):
+    status: Literal["ready"]

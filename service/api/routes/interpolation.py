@@ -1,84 +1,42 @@
-"""/v1/rotations: paths between rotations: slerp, keyframe interpolation, powers.
-
-Quaternions given here follow the rules of the other rotation endpoints: unit norm to the
-tolerance (or ``"normalize": true``), ``order`` for input and output.
-"""
+"""/v1/rotations: paths between rotations: slerp, keyframe interpolation, powers."""
 
 from typing import Annotated
 
-import numpy as np
-from fastapi import APIRouter, Depends
-from starlette.responses import Response
+from fastapi import APIRouter
 
-from service.api.contract.checks import broadcast, finite, increasing, unit_quaternions, within
-from service.api.contract.docs import operation
+from service.api.contract import docs
+from service.api.contract.checks import broadcast, finite, increasing, within
+from service.api.contract.docs import C
 from service.api.contract.problems import INVALID, ProblemError
 from service.api.contract.schemas import (
-    Batch,
     InterpolateRequest,
     InterpolateResponse,
     PowerRequest,
     QuaternionResponse,
     SlerpRequest,
 )
-from service.api.routes.rotations import NORMALIZE, ORDER, UNIT, C
-from service.api.serving.dependencies import SettingsDep
-from service.api.serving.offload import offloaded
-from service.api.wire.body import request_body
-from service.api.wire.npy import Layout, Query
-from service.api.wire.replies import JsonOrNpyReply, JsonReply
+from service.api.serving.endpoint import EndpointRoute
+from service.api.wire.npy import Npy, Rows
+from service.api.wire.replies import Answer
 from service.core import geodesic, interpolation
-from service.core.quaternion import FloatArray, to_order
+from service.core.quaternion import FloatArray
 
-router = APIRouter(prefix="/v1/rotations", tags=["rotations"])
-
-
-def _slerp_from_npy(array: FloatArray, query: Query) -> SlerpRequest:
-    order, normalize = query.order(), query.flag("normalize")
-    if array.shape[1] == 8:
-        t = query.number("t")
-        if t is None:
-            query.error("t", "required with an (N, 8) array of start and end quaternions")
-            t = Batch(np.zeros(1), True, "t", in_query=True)
-    else:
-        query.forbid("t", "not taken with an (N, 9) array, whose last column holds it")
-        t = Batch(array[:, 8], False, "")
-    query.check()  # raises for a missing, malformed or unknown parameter
-    return SlerpRequest.model_construct(
-        start=Batch(array[:, :4], False, ""),
-        end=Batch(array[:, 4:8], False, ""),
-        t=t,
-        order=order,
-        normalize=normalize,
-    )
-
-
-SLERP_NPY = Layout(
-    item_shapes=((8,), (9,)),
-    build=_slerp_from_npy,
-    description="An (N, 8) array of rows start then end, with the fraction in ?t, or an "
-    "(N, 9) array of rows start, end, t.",
-    parameters=(
-        ("t", "With an (N, 8) body: the fraction in [0, 1] for every row."),
-        ORDER,
-        NORMALIZE,
-    ),
-)
+router = APIRouter(prefix="/v1/rotations", tags=["rotations"], route_class=EndpointRoute)
 
 
 @router.post(
     "/slerp",
-    **operation(
+    response_model=QuaternionResponse,
+    **docs.operation(
         summary="Spherical linear interpolation between two rotations",
         description="The rotation at fraction t ∈ [0, 1] of the shortest arc from start to "
         "end, at constant angular velocity: (sin((1 − t)Ω)·start + sin(tΩ)·end) / sin Ω, end "
         "taken with the sign nearer start, Ω = 2·atan2(‖start − end‖, ‖start + end‖). t = 0 "
         "gives start and t = 1 end (or −end, the same rotation) exactly; below Ω = 1e-8 the "
         "weights are 1 − t and t, so start = end is no 0/0. start, end and t pair up like "
-        "NumPy broadcasting (equal lengths, or one item)." + UNIT,
-        response_model=QuaternionResponse,
-        request_example={"start": [1, 0, 0, 0], "end": [0, 0, 0, 1], "t": [0, 0.5, 1]},
-        response_example={
+        "NumPy broadcasting (equal lengths, or one item)." + docs.UNIT,
+        example={"start": [1, 0, 0, 0], "end": [0, 0, 0, 1], "t": [0, 0.5, 1]},
+        answer={
             "quaternion": [
                 [1.0, 0.0, 0.0, 0.0],
                 [0.7071067811865475, 0.0, 0.0, 0.7071067811865475],
@@ -87,22 +45,19 @@ SLERP_NPY = Layout(
         },
     ),
 )
-@offloaded
 def slerp(
-    reply: JsonOrNpyReply,
-    body: Annotated[SlerpRequest, Depends(request_body(SlerpRequest, SLERP_NPY))],
-    settings: SettingsDep,
-) -> Response:
+    body: Annotated[
+        SlerpRequest, Npy((Rows(("start", "end"), query=("t",)), Rows(("start", "end", "t"))))
+    ],
+) -> Answer:
     broadcast(body.start, body.end, body.t)
-    tolerance = settings.unit_tolerance
-    start = unit_quaternions(body.start, body.order, normalize=body.normalize, tolerance=tolerance)
-    end = unit_quaternions(body.end, body.order, normalize=body.normalize, tolerance=tolerance)
     t = within(body.t, 0.0, 1.0, "t")
-    q = to_order(geodesic.slerp(start, end, t), body.order)
-    return reply(body.start.single and body.end.single and body.t.single, quaternion=q)
+    return Answer(
+        single=body.single, quaternion=geodesic.slerp(body.start.values, body.end.values, t)
+    )
 
 
-def _keyframes(body: InterpolateRequest, tolerance: float) -> tuple[FloatArray, FloatArray]:
+def _keyframes(body: InterpolateRequest) -> tuple[FloatArray, FloatArray]:
     if len(body.times) < 2:
         raise ProblemError(
             INVALID,
@@ -120,16 +75,13 @@ def _keyframes(body: InterpolateRequest, tolerance: float) -> tuple[FloatArray, 
                 ),
             ],
         )
-    times = increasing(body.times, "time")
-    rotations = unit_quaternions(
-        body.rotations, body.order, normalize=body.normalize, tolerance=tolerance
-    )
-    return times, rotations
+    return increasing(body.times, "time"), body.rotations.values
 
 
 @router.post(
     "/interpolate",
-    **operation(
+    response_model=InterpolateResponse,
+    **docs.operation(
         summary="Interpolate rotations between keyframes",
         description="The rotations at the times `at` of a path through keyframe rotations at "
         'strictly increasing `times` (at least 2). "slerp": piecewise slerp at constant '
@@ -141,16 +93,15 @@ def _keyframes(body: InterpolateRequest, tolerance: float) -> tuple[FloatArray, 
         "per unit of time (squared), as RotationSpline gives them (for slerp: constant per "
         "segment, acceleration 0). Where the cubic spline's rates do not settle (keyframes that "
         "turn towards a half turn in little time), the answer is a 422, not an unsettled path."
-        + UNIT,
-        response_model=InterpolateResponse,
-        request_example={
+        + docs.UNIT,
+        example={
             "times": [0, 1, 2],
             "rotations": [[1, 0, 0, 0], [C, 0, 0, C], [0, 0, 0, 1]],
             "at": [0.5, 1.5],
             "method": "slerp",
             "derivatives": 1,
         },
-        response_example={
+        answer={
             "quaternion": [
                 [0.9238795325112867, 0.0, 0.0, 0.3826834323650898],
                 [0.3826834323650898, 0.0, 0.0, 0.9238795325112867],
@@ -159,13 +110,8 @@ def _keyframes(body: InterpolateRequest, tolerance: float) -> tuple[FloatArray, 
         },
     ),
 )
-@offloaded
-def interpolate(
-    reply: JsonReply,
-    body: Annotated[InterpolateRequest, Depends(request_body(InterpolateRequest))],
-    settings: SettingsDep,
-) -> Response:
-    times, rotations = _keyframes(body, settings.unit_tolerance)
+def interpolate(body: InterpolateRequest) -> Answer:
+    times, rotations = _keyframes(body)
     at = within(body.at, float(times[0]), float(times[-1]), "time")
     if body.method == "slerp":
         result = interpolation.slerp_keyframes(times, rotations, at)
@@ -180,28 +126,28 @@ def interpolate(
                 [body.rotations.error("keyframes too far apart for a cubic spline")],
             )
         result = interpolation.evaluate_spline(spline, at)
-    fields = {"quaternion": to_order(result.quaternion, body.order)}
+    fields = {"quaternion": result.quaternion}
     if body.derivatives >= 1:
         fields["angular_velocity"] = result.angular_velocity
     if body.derivatives >= 2:
         fields["angular_acceleration"] = result.angular_acceleration
     for name, values in fields.items():
         finite(values, name.replace("_", " "), body.at)
-    return reply(body.at.single, **fields)
+    return Answer(single=body.at.single, **fields)
 
 
 @router.post(
     "/power",
-    **operation(
+    response_model=QuaternionResponse,
+    **docs.operation(
         summary="A rotation to a power",
         description="q^p: the rotation by p times the angle of q about the same axis "
         "(SciPy's Rotation.__pow__): p = 2 is q·q, p = 0.5 the half-way rotation, p = −1 the "
         "inverse; 0, 1 and −1 are exact. The angle of q is taken in [0, π] (q with w ≥ 0), so "
         "fractional powers follow the shorter way round. quaternion and exponent pair up like "
-        "NumPy broadcasting." + UNIT,
-        response_model=QuaternionResponse,
-        request_example={"quaternion": [C, 0, 0, C], "exponent": [2, 0.5]},
-        response_example={
+        "NumPy broadcasting." + docs.UNIT,
+        example={"quaternion": [C, 0, 0, C], "exponent": [2, 0.5]},
+        answer={
             "quaternion": [
                 [6.123233995736766e-17, 0.0, 0.0, 1.0],
                 [0.9238795325112867, 0.0, 0.0, 0.3826834323650898],
@@ -209,19 +155,12 @@ def interpolate(
         },
     ),
 )
-@offloaded
-def power(
-    reply: JsonReply,
-    body: Annotated[PowerRequest, Depends(request_body(PowerRequest))],
-    settings: SettingsDep,
-) -> Response:
+def power(body: PowerRequest) -> Answer:
     broadcast(body.quaternion, body.exponent)
-    q = unit_quaternions(
-        body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
-    )
     result = finite(
-        geodesic.power(q, body.exponent.values), "power", body.quaternion, body.exponent
+        geodesic.power(body.quaternion.values, body.exponent.values),
+        "power",
+        body.quaternion,
+        body.exponent,
     )
-    return reply(
-        body.quaternion.single and body.exponent.single, quaternion=to_order(result, body.order)
-    )
+    return Answer(single=body.single, quaternion=result)

@@ -42,8 +42,6 @@ READY: dict[str, Any] = {
 
 
 # GET and HEAD as two routes (not one with two methods), so each gets its own operation id.
-# /health answers a Response (its model documents it), so that the direct path serves it
-# (api/serving/fast_path.py): a liveness probe costs no more than a small request.
 @router.get("/health", response_model=HealthResponse, **HEALTH)
 @router.head("/health", response_model=HealthResponse, **HEALTH)
 async def health(settings: SettingsDep) -> Response:

@@ -2,13 +2,11 @@
 canonical sign of a quaternion."""
 
 import re
-from typing import Annotated, Any
+from typing import Annotated
 
-from fastapi import APIRouter, Depends
-from starlette.responses import Response
+from fastapi import APIRouter
 
-from service.api.contract.checks import unit_quaternions
-from service.api.contract.docs import NPY_SCHEMA, operation
+from service.api.contract import docs
 from service.api.contract.problems import INVALID, ErrorItem, ProblemError
 from service.api.contract.schemas import (
     GroupRequest,
@@ -17,70 +15,41 @@ from service.api.contract.schemas import (
     RandomRequest,
     UnitQuaternionInput,
 )
-from service.api.routes.rotations import TO_MATRIX_NPY, UNIT, C
-from service.api.serving import offload
-from service.api.serving.dependencies import SettingsDep
-from service.api.serving.offload import offloaded
-from service.api.wire.body import request_body
-from service.api.wire.media import NPY
-from service.api.wire.replies import JsonOrNpyReply, JsonReply
+from service.api.serving.endpoint import EndpointRoute, SettingsParameter
+from service.api.wire.npy import Npy, Rows
+from service.api.wire.replies import Answer
 from service.core import groups, sampling
-from service.core.quaternion import FloatArray, to_order
+from service.core.quaternion import FloatArray
 from service.core.rotation import canonical as canonical_sign
 
-router = APIRouter(prefix="/v1/rotations", tags=["rotations"])
-
-
-def _answers_npy_too(documentation: dict[str, Any]) -> dict[str, Any]:
-    """Document that a JSON route answers in .npy when Accept prefers it."""
-    documentation["responses"][200]["content"][NPY] = {
-        "schema": {
-            **NPY_SCHEMA,
-            "description": f"The (N, 4) quaternions as a float64 .npy array, when Accept "
-            f"prefers {NPY}.",
-        }
-    }
-    return documentation
+router = APIRouter(prefix="/v1/rotations", tags=["rotations"], route_class=EndpointRoute)
 
 
 @router.post(
     "/random",
-    **_answers_npy_too(
-        operation(
-            summary="Uniformly random rotations",
-            description="count rotations drawn uniformly (Haar measure) from all rotations, "
-            "with the canonical sign. The generator is NumPy's default_rng(seed) (PCG64): "
-            "standard_normal((count, 4)) read as [x, y, z, w] rows, normalized, as SciPy's "
-            "Rotation.random(count, rng=default_rng(seed)); so a seed (an integer in "
-            "[0, 2^53 − 1]) gives the same rotations on every version, and no seed fresh ones. "
-            "count is at most VERSOR_MAX_ITEMS. Answers in .npy under Accept: "
-            "application/x-npy.",
-            response_model=QuaternionListResponse,
-            request_example={"count": 2, "seed": 42},
-            response_example={
-                "quaternion": [
-                    [
-                        0.5808325393650813,
-                        0.18817375576319426,
-                        -0.6422275881713418,
-                        0.4634306030554158,
-                    ],
-                    [
-                        0.1334159522093214,
-                        0.8230998094189101,
-                        0.5493615441488346,
-                        -0.0539331182210158,
-                    ],
-                ]
-            },
-        )
+    response_model=QuaternionListResponse,
+    **docs.operation(
+        summary="Uniformly random rotations",
+        description="count rotations drawn uniformly (Haar measure) from all rotations, "
+        "with the canonical sign. The generator is NumPy's default_rng(seed) (PCG64): "
+        "standard_normal((count, 4)) read as [x, y, z, w] rows, normalized, as SciPy's "
+        "Rotation.random(count, rng=default_rng(seed)); so a seed (an integer in "
+        "[0, 2^53 − 1]) gives the same rotations on every version, and no seed fresh ones. "
+        "count is at most VERSOR_MAX_ITEMS. Answers in .npy under Accept: "
+        "application/x-npy.",
+        example={"count": 2, "seed": 42},
+        answer={
+            "quaternion": [
+                [0.5808325393650813, 0.18817375576319426, -0.6422275881713418, 0.4634306030554158],
+                [0.1334159522093214, 0.8230998094189101, 0.5493615441488346, -0.0539331182210158],
+            ]
+        },
     ),
 )
-async def random(
-    reply: JsonOrNpyReply,
-    body: Annotated[RandomRequest, Depends(request_body(RandomRequest))],
-    settings: SettingsDep,
-) -> Response:
+def random(
+    body: Annotated[RandomRequest, Npy(answer="The (N, 4) quaternions")],
+    settings: SettingsParameter,
+) -> Answer:
     if body.count > settings.max_items:
         raise ProblemError(
             INVALID,
@@ -92,10 +61,7 @@ async def random(
                 )
             ],
         )
-    q = await offload.run(
-        sampling.random, body.count, body.seed, inline=body.count <= offload.INLINE_ITEMS
-    )
-    return reply(False, quaternion=to_order(q, body.order))
+    return Answer(single=False, quaternion=sampling.random(body.count, body.seed))
 
 
 _GROUP = re.compile(r"(?P<symbol>[IOT])|(?P<family>[CD])(?P<n>[0-9]+)")
@@ -139,7 +105,8 @@ def _group(body: GroupRequest, max_items: int) -> FloatArray:
 
 @router.post(
     "/group",
-    **operation(
+    response_model=QuaternionListResponse,
+    **docs.operation(
         summary="The rotations of a point group",
         description="The rotations of a finite rotation group (SciPy's Rotation.create_group), "
         "canonical, each once: I (icosahedral, 60), O (octahedral, 24), T (tetrahedral, 12), "
@@ -148,9 +115,8 @@ def _group(body: GroupRequest, max_items: int) -> FloatArray:
         "about the axes normal to it at angles πk/n from the next axis (y for x, z for y, x "
         "for z). I, O and T take no axis and are in descending order of [w, x, y, z], the "
         "identity first.",
-        response_model=QuaternionListResponse,
-        request_example={"group": "D2"},
-        response_example={
+        example={"group": "D2"},
+        answer={
             "quaternion": [
                 [1.0, 0.0, 0.0, 0.0],
                 [0.0, 0.0, 0.0, 1.0],
@@ -160,34 +126,21 @@ def _group(body: GroupRequest, max_items: int) -> FloatArray:
         },
     ),
 )
-@offloaded
-def group(
-    reply: JsonReply,
-    body: Annotated[GroupRequest, Depends(request_body(GroupRequest))],
-    settings: SettingsDep,
-) -> Response:
-    return reply(False, quaternion=to_order(_group(body, settings.max_items), body.order))
+def group(body: GroupRequest, settings: SettingsParameter) -> Answer:
+    return Answer(single=False, quaternion=_group(body, settings.max_items))
 
 
 @router.post(
     "/canonical",
-    **operation(
+    response_model=QuaternionResponse,
+    **docs.operation(
         summary="The canonical sign of a unit quaternion",
         description="q or −q (the same rotation), whichever has w > 0, or, where w = 0, the "
-        "first non-zero of x, y, z positive: the sign from-matrix returns." + UNIT,
-        response_model=QuaternionResponse,
-        request_example={"quaternion": [[-C, 0, 0, C], [0, 0, -1, 0]]},
-        response_example={"quaternion": [[C, 0.0, 0.0, -C], [0.0, 0.0, 1.0, 0.0]]},
+        "first non-zero of x, y, z positive: the sign from-matrix returns." + docs.UNIT,
+        example={"quaternion": [[-docs.C, 0, 0, docs.C], [0, 0, -1, 0]]},
+        answer={"quaternion": [[docs.C, 0.0, 0.0, -docs.C], [0.0, 0.0, 1.0, 0.0]]},
     ),
 )
-@offloaded
-def canonical(
-    reply: JsonOrNpyReply,
-    body: Annotated[UnitQuaternionInput, Depends(request_body(UnitQuaternionInput, TO_MATRIX_NPY))],
-    settings: SettingsDep,
-) -> Response:
-    q = unit_quaternions(
-        body.quaternion, body.order, normalize=body.normalize, tolerance=settings.unit_tolerance
-    )
-    signed = canonical_sign(q) + 0.0  # no −0 components in the answer
-    return reply(body.quaternion.single, quaternion=to_order(signed, body.order))
+def canonical(body: Annotated[UnitQuaternionInput, Npy((Rows(("quaternion",)),))]) -> Answer:
+    signed = canonical_sign(body.quaternion.values) + 0.0  # no −0 components in the answer
+    return Answer(single=body.single, quaternion=signed)

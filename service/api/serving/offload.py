@@ -1,7 +1,7 @@
 """Where a route's work runs: on the event loop when it is small, in a worker thread when large.
 
-FastAPI runs a plain ``def`` route in its thread pool; for a one-pair multiply the hop to the
-thread and back costs several times the work itself. For a million points it is the other way
+FastAPI runs a plain ``def`` endpoint in its thread pool; for a one-pair multiply the hop to
+the thread and back costs several times the work itself. For a million points it is the other way
 round: work that long must not stall the event loop, and NumPy releases the GIL meanwhile.
 
 Heavy work runs in at most ``heavy_threads()`` threads at once per worker (the cores the
@@ -17,16 +17,12 @@ import ctypes
 import functools
 import os
 import weakref
-from collections.abc import Awaitable, Callable
-from typing import Any, ParamSpec, TypeVar
+from collections.abc import Callable
+from typing import Any, TypeVar
 
 import anyio.to_thread
 from anyio import CapacityLimiter
-from pydantic import BaseModel
 
-from service.api.contract.schemas import Batch
-
-P = ParamSpec("P")
 R = TypeVar("R")
 
 # Up to this many items, a request's NumPy work takes tens of microseconds: run it inline.
@@ -101,32 +97,6 @@ async def run_heavy(function: Callable[..., R], *args: Any) -> R:
         heavy.in_flight -= 1
         if heavy.in_flight == 0:
             heavy.trim = loop.call_later(TRIM_AFTER, _trim_if_idle, loop, heavy)
-
-
-def item_count(model: BaseModel) -> int:
-    """Items in a request: its longest batch (or list) field, 1 if it has none."""
-    longest = -1
-    for value in model.__dict__.values():
-        if isinstance(value, (Batch, list)) and len(value) > longest:
-            longest = len(value)
-    return 1 if longest < 0 else longest
-
-
-def offloaded(handler: Callable[P, R]) -> Callable[P, Awaitable[R]]:
-    """Make a synchronous route handler async: it runs inline when its request holds at most
-    INLINE_ITEMS items, else in the thread pool."""
-
-    @functools.wraps(handler)
-    async def route(*args: P.args, **kwargs: P.kwargs) -> R:
-        items = 0
-        for value in kwargs.values():
-            if isinstance(value, BaseModel):
-                items += item_count(value)
-        if items <= INLINE_ITEMS:
-            return handler(*args, **kwargs)
-        return await run_heavy(functools.partial(handler, *args, **kwargs))
-
-    return route
 
 
 async def run(function: Callable[..., R], *args: Any, inline: bool) -> R:

@@ -1,21 +1,16 @@
-"""Reading request bodies: the media type, the size limit, and the decoding dependency.
+"""Reading request bodies: the size limit and the time limit, as the bytes arrive.
 
-FastAPI's own body handling parses with ``json.loads`` (which accepts ``NaN`` and sniffs
-UTF-16) and answers every failure as a 422 in its own format. Routes here take the raw body
-through ``request_body``, which enforces, in this order:
-
-1. the content type: ``application/json`` (optionally ``charset=utf-8``), or
-   ``application/x-npy`` where the route takes .npy bodies (else 415);
-2. the size limit, from Content-Length before reading and while streaming (else 413);
-3. the decoding: json_body.py for JSON, npy.py for .npy (400, 413 or 422).
+FastAPI's own body handling reads the whole body and parses it with ``json.loads`` (which
+accepts ``NaN`` and sniffs UTF-16). The endpoints' route class (api/serving/endpoint.py)
+reads the raw body here instead, after checking its content type (media.py), and decodes it
+with json_body.py or npy.py.
 """
 
 import asyncio
-from collections.abc import Callable, Coroutine, Generator
-from typing import Any, TypeVar, cast
+from collections.abc import Generator
+from typing import Any, cast
 
 from fastapi import Request
-from pydantic import BaseModel
 from starlette.requests import ClientDisconnect
 from starlette.types import Message, Receive
 
@@ -27,16 +22,6 @@ from service.api.contract.problems import (
     ErrorItem,
     ProblemError,
 )
-from service.api.serving import offload
-from service.api.serving.dependencies import settings_of
-from service.api.wire import json_body, npy
-from service.api.wire.media import JSON, NPY, request_media_type
-
-ModelT = TypeVar("ModelT", bound=BaseModel)
-
-# Set on request_body's dependencies, so the OpenAPI builder can document the request model.
-REQUEST_MODEL_ATTRIBUTE = "request_model"
-NPY_LAYOUT_ATTRIBUTE = "npy_layout"
 
 
 def _too_large(limit: int) -> ProblemError:
@@ -126,12 +111,10 @@ async def read_body(request: Request, limit: int, timeout: float) -> bytearray:
         raise ProblemError(
             CLIENT_DISCONNECTED, f"The client disconnected after {len(body)} bytes of its body."
         ) from None
-    finally:
-        request._stream_consumed = True  # as Request.stream() leaves it: read once
     return body
 
 
-def _no_query_parameters(request: Request) -> None:
+def no_query_parameters(request: Request) -> None:
     # Query parameters carry the small fields of .npy requests only; a JSON request says
     # everything in its body, so a parameter there would be silently ignored.
     if request.scope.get("query_string") and request.query_params:
@@ -143,36 +126,3 @@ def _no_query_parameters(request: Request) -> None:
                 for name in dict.fromkeys(request.query_params.keys())
             ),
         )
-
-
-def request_body(
-    model: type[ModelT], npy_layout: "npy.Layout[ModelT] | None" = None
-) -> Callable[..., Coroutine[Any, Any, ModelT]]:
-    """A FastAPI dependency that yields the request body decoded as ``model``.
-
-    With ``npy_layout`` the route also takes a .npy body, which the layout turns into the same
-    model (its small fields from query parameters).
-    """
-    media_types = (JSON, NPY) if npy_layout else (JSON,)
-
-    async def dependency(request: Request) -> ModelT:
-        settings = settings_of(request)
-        media_type = request_media_type(request, media_types)
-        body = await read_body(request, settings.max_body_bytes, settings.body_timeout)
-        inline = len(body) <= offload.INLINE_BODY_BYTES
-        if media_type == NPY and npy_layout is not None:
-            array = await offload.run(
-                npy.decode, body, npy_layout.item_shapes, settings.max_items, inline=inline
-            )
-            decoded = npy_layout.build(array, npy.Query(request.query_params))
-        else:
-            _no_query_parameters(request)
-            decoded = await offload.run(
-                json_body.decode, model, body, settings.max_items, inline=inline
-            )
-        request.state.items = offload.item_count(decoded)
-        return decoded
-
-    setattr(dependency, REQUEST_MODEL_ATTRIBUTE, model)
-    setattr(dependency, NPY_LAYOUT_ATTRIBUTE, npy_layout)
-    return dependency

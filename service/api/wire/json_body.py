@@ -1,35 +1,33 @@
-"""Decoding JSON request bodies into request models, strictly, and fast for large batches.
+"""Decoding JSON request bodies into request models: strictly, with errors in JSON's terms.
 
-The strict path is the contract: stdlib ``json`` with hooks that refuse ``NaN``/``Infinity``
-and duplicate keys (400), then the request model in pydantic's strict mode, each error mapped
-to a JSON pointer and a message in JSON's own vocabulary (422).
+The contract is pydantic's strict validation of the request model (``validate``) over the
+document as a strict JSON parser reads it: ``NaN``, ``Infinity`` and duplicate keys are
+refused (400), every number is a float64 (an integer ``-0`` keeps its sign), and each
+validation error is mapped to a JSON pointer and a message in JSON's own vocabulary (422).
 
-The strict path builds a Python float per number. For large bodies ``decode`` first tries a
-fast path that parses with simdjson and copies each batch field straight into a NumPy array.
-For small bodies (one quaternion, one pair) it first tries another: orjson, then the batch
-fields checked and built here from their item shapes, and only the other fields validated by
-pydantic. Both fast paths only ever *accept*: whenever they cannot prove the document valid
-exactly as the strict path would judge it, they step aside and the strict path decides,
-errors and all.
+The document is parsed by orjson, and only where orjson could have read it otherwise (a
+duplicate key it kept the last of, an integer ``-0``) or refuses it, by the standard
+library's decoder with hooks, which also says where a malformed body is wrong (line, column,
+pointer). For large bodies ``decode`` first tries a fast path that parses with simdjson and
+copies each batch field straight into a NumPy array (no Python float per number); like the
+orjson step it only ever *accepts*: whenever it cannot prove the document valid exactly as
+the strict path would judge it, the strict path decides, errors and all.
 """
 
-import dataclasses
 import functools
 import itertools
 import json
 import math
 from collections import Counter
-from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Any, TypeVar, get_args
+from typing import Any, TypeVar
 
 import numpy as np
-import numpy.typing as npt
 import orjson
 import simdjson
 from pydantic import BaseModel, ValidationError
-from pydantic_core import ErrorDetails, SchemaValidator, core_schema
+from pydantic_core import ErrorDetails
 
+from service.api.contract.fields import BATCH_TAGS, MANY, Batch, OneOrMany, batch_fields
 from service.api.contract.problems import (
     INVALID,
     INVALID_JSON,
@@ -39,20 +37,12 @@ from service.api.contract.problems import (
     ProblemError,
     pointer,
 )
-from service.api.contract.schemas import (
-    BATCH_TAGS,
-    MANY,
-    Batch,
-    OneOrMany,
-    batch_fields,
-    item_fields,
-)
 from service.api.wire import json_locate
 
 ModelT = TypeVar("ModelT", bound=BaseModel)
 
-# From this size on, simdjson's fast path; below it, orjson's small-body path (simdjson's
-# setup costs more than a small body's parsing; a large one is best copied straight to NumPy).
+# From this size on, simdjson's fast path first (its setup costs more than a small body's
+# parsing; a large one is best copied straight to NumPy).
 FAST_PATH_MIN_BYTES = 32 * 1024
 
 
@@ -69,10 +59,19 @@ def _object_without_duplicates(pairs: list[tuple[str, Any]]) -> dict[str, Any]:
     return obj
 
 
-# Integers become floats straight away: every number in this API is a float64, and float()
-# turns a 5000-digit integer into inf (rejected below as out of range) where int() would raise.
+def _integer(text: str) -> int | float:
+    """An integer as the strict parser keeps it: an int (quoted back as sent in messages),
+    but -0 as the float -0.0, whose sign an int cannot keep, and one of more digits than any
+    float64 holds as a float (inf, refused as out of range, where int() would raise)."""
+    if text == "-0":
+        return -0.0
+    return int(text) if len(text) <= 308 else float(text)
+
+
 _decoder = json.JSONDecoder(
-    parse_int=float, parse_constant=_reject_constant, object_pairs_hook=_object_without_duplicates
+    parse_int=_integer,
+    parse_constant=_reject_constant,
+    object_pairs_hook=_object_without_duplicates,
 )
 
 
@@ -124,7 +123,7 @@ def _json_type(value: Any) -> str:
             return type(value).__name__
 
 
-def _message(error: ErrorDetails) -> str:
+def message(error: ErrorDetails) -> str:
     """A message for one pydantic error, in the vocabulary of JSON rather than Python."""
     kind, value, ctx = error["type"], error.get("input"), error.get("ctx", {})
     match kind:
@@ -145,6 +144,8 @@ def _message(error: ErrorDetails) -> str:
             return f"expected true or false, got {_json_type(value)}"
         case "literal_error":
             return f"expected {ctx.get('expected')}, got {json.dumps(value)[:40]}"
+        case "string_type":
+            return f"expected a string, got {_json_type(value)}"
         case "model_type" | "dict_type" | "model_attributes_type":
             return f"expected an object, got {_json_type(value)}"
         case _:
@@ -172,7 +173,7 @@ def validate(model: type[ModelT], document: Any) -> ModelT:
         raise ProblemError(
             INVALID,
             f"The request body does not match the {model.__name__} schema.",
-            (ErrorItem(pointer=_pointer(e["loc"]), message=_message(e)) for e in errors),
+            (ErrorItem(pointer=_pointer(e["loc"]), message=message(e)) for e in errors),
             error_count=len(errors) + uncounted,
         ) from None
 
@@ -200,13 +201,14 @@ def _cap_errors(model: type[BaseModel], document: Any) -> tuple[Any, int]:
     if not isinstance(document, dict):
         return document, 0
     capped, uncounted = document, 0
-    for name, (shape, spec) in item_fields(model).items():
+    for name, spec in batch_fields(model).items():
+        shape = spec.item_shape
         if -1 in shape:
             continue  # an item's length depends on other fields: pydantic counts its errors
         value = document.get(name)
         if not isinstance(value, list) or len(value) <= MAX_LISTED_ERRORS:
             continue
-        if spec is not None and spec._tag(value) != MANY:
+        if spec.tag(value) != MANY:
             continue  # one item: pydantic stops at its length
         seen, cut = 0, None
         for index, item in enumerate(value):
@@ -247,13 +249,46 @@ def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> Mode
         check_number_limit(model, body, max_items)
     if len(body) >= FAST_PATH_MIN_BYTES:
         decoded = _decode_fast(model, body, max_items)
-    else:
-        decoded = _decode_small(model, body, max_items)
-    if decoded is not None:
-        return decoded
-    document = parse_json(body)
+        if decoded is not None:
+            return decoded
+    document = parse(body)
     check_item_limit(document, max_items)
     return validate(model, document)
+
+
+def parse(body: bytes | bytearray) -> Any:
+    """The JSON document of a body as the strict parser reads it (or its 400 problem).
+
+    orjson reads every document the strict parser takes, the same way, but for two things:
+    of a duplicate key it keeps the last value, and it reads the integer -0 as 0. A JSON text
+    holds two quote bytes per string (and one more per escaped quote): if the document holds
+    half as many strings as the body holds quotes, no string was dropped, so no key was
+    duplicated. Otherwise, or where orjson refuses the body, the strict parser decides.
+    """
+    try:
+        document = orjson.loads(body)
+    except orjson.JSONDecodeError:
+        return parse_json(body)
+    if body.count(b'"') != 2 * _strings(document) or (
+        b"-0" in body and _has_integer_minus_zero(body)
+    ):
+        return parse_json(body)
+    return document
+
+
+_NUMBERS = frozenset((float, int))
+
+
+def _strings(value: Any) -> int:
+    """The strings of a document, object keys included (an array of numbers in one step)."""
+    kind = type(value)
+    if kind is str:
+        return 1
+    if kind is dict:
+        return len(value) + sum(_strings(item) for item in value.values())
+    if kind is list and not set(map(type, value)) <= _NUMBERS:
+        return sum(_strings(item) for item in value)
+    return 0
 
 
 # Values allowed beyond the item fields' own: the small fields (names, flags, Davenport axes)
@@ -271,33 +306,84 @@ def number_limit(model: type[BaseModel], max_items: int) -> int:
 @functools.cache
 def _numbers_per_item(model: type[BaseModel]) -> int:
     # Cached per model: summed anew, it cost as much as parsing a one-item body.
-    return sum(
-        spec.numbers_per_item if spec is not None else math.prod(shape)
-        for shape, spec in item_fields(model).values()
-    )
+    return sum(spec.numbers_per_item for spec in batch_fields(model).values())
 
 
 def check_number_limit(model: type[BaseModel], body: bytes | bytearray, max_items: int) -> None:
-    """A 413, before any parsing, for a body holding more values than ``number_limit``.
+    """A 413, before any parsing, for a body holding more values than ``number_limit``, or
+    an array of more numbers than any array of the model's fields holds (``longest_array``).
 
     Items are counted per field after parsing; this bounds what parsing itself may build
     (a Python float or a simdjson tape entry per number): one item of 8 000 000 numbers
     passes the item count but not this. The values of a JSON document number one more than
     its commas (outside strings, which a valid body of this API holds only as short names),
     so one count of its bytes (a megabyte at a time) does it; a body too short to hold that
-    many skips even that.
+    many skips even that. An array's numbers are the commas between its brackets: only a
+    stretch between two brackets long enough to hold more than ``longest_array`` is counted.
     """
     limit = number_limit(model, max_items)
-    if len(body) // 2 + 1 <= limit:  # a value takes at least a digit and a comma
-        return
-    values = _count_commas(body) + 1
-    if values > limit:
-        raise ProblemError(
-            TOO_LARGE,
-            f"The request holds more numbers than the limit of {limit}: {max_items} items "
-            "per field, at most, of the numbers of one item each.",
-            [ErrorItem(pointer="", message=f"{values} values, limit {limit}")],
-        )
+    if len(body) // 2 + 1 > limit:  # a value takes at least a digit and a comma
+        values = _count_commas(body) + 1
+        if values > limit:
+            raise ProblemError(
+                TOO_LARGE,
+                f"The request holds more numbers than the limit of {limit}: {max_items} items "
+                "per field, at most, of the numbers of one item each.",
+                [ErrorItem(pointer="", message=f"{values} values, limit {limit}")],
+            )
+    longest = longest_array(model, max_items)
+    if len(body) // 2 + 1 > longest:
+        values, start = _longest_run(body, longest)
+        if values > longest:
+            raise ProblemError(
+                TOO_LARGE,
+                f"The request holds an array of more numbers than any field takes: at most "
+                f"{longest} in one array.",
+                [
+                    ErrorItem(
+                        pointer=json_locate.pointer_at_byte(body, start) or "",
+                        message=f"an array of {values} values, limit {longest}",
+                    )
+                ],
+            )
+
+
+@functools.cache
+def longest_array(model: type[BaseModel], max_items: int) -> int:
+    """The most numbers one array of a body of ``model`` may hold: ``max_items`` where a
+    field's items are numbers (the batch is the array), else SMALL_FIELD_VALUES: more than
+    the longest row of any item (a quaternion's 4, a matrix row's 3), few enough to parse
+    for the precise 422 an array of the wrong length gets."""
+    longest = SMALL_FIELD_VALUES
+    for spec in batch_fields(model).values():
+        if not spec.item_shape:
+            return max(longest, max_items)
+        row = spec.item_shape[-1] if spec.item_shape[-1] >= 0 else spec.numbers_per_item
+        longest = max(longest, row)
+    return longest
+
+
+def _longest_run(body: bytes | bytearray, limit: int) -> tuple[int, int]:
+    """The most values between two brackets of ``body``, counted only where there could be
+    more than ``limit`` (0 where nowhere could), and the offset of the bracket before them:
+    a stretch of fewer than 2 * limit bytes holds at most ``limit`` values, each a digit and
+    a comma at least."""
+    data = np.frombuffer(body, dtype=np.uint8)
+    brackets = np.concatenate(
+        [
+            np.flatnonzero((block == ord("[")) | (block == ord("]"))) + start
+            for start in range(0, len(data), _COUNT_STEP)
+            for block in (data[start : start + _COUNT_STEP],)
+        ]
+    )
+    if len(brackets) < 2:
+        return 0, 0
+    long = np.flatnonzero(np.diff(brackets) >= 2 * limit)
+    for i in long.tolist():
+        run = int(np.count_nonzero(data[brackets[i] : brackets[i + 1]] == ord(","))) + 1
+        if run > limit:
+            return run, int(brackets[i])
+    return 0, 0
 
 
 _COUNT_STEP = 1 << 20
@@ -429,328 +515,4 @@ def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany, max_items: i
         )
     if flat.size != len(value) * size:
         return None
-    return Batch(flat.reshape((len(value), *spec.item_shape)), False, key)
-
-
-# --- The small-body fast path ---------------------------------------------------------------
-#
-# For a one-item body the strict path's cost is all overhead: the stdlib decoder's Python
-# hooks, then pydantic's tagged union, whose discriminator and after-validators are Python
-# calls. Here orjson parses, the batch fields with fixed item shapes are checked and built
-# directly, and pydantic validates the rest with the model's own fields schema, in which
-# those batch fields take any value (they are already built).
-#
-# orjson differs from the strict parser in four ways, each closed or stepped aside from:
-# - duplicate keys: orjson keeps the last. A JSON text holds two quote bytes per string (and
-#   one more per escaped quote); if the document orjson returns holds half as many strings as
-#   the body holds quotes, no string was dropped, so no key was duplicated.
-# - integers: orjson gives ints (the strict parser floats), turned into floats here with
-#   float(), which rounds an int as float() rounds its digits; beyond 64 bits orjson gives a
-#   float itself, correctly rounded, and an integer beyond the float64 range is an error.
-# - the integer -0: orjson reads it as 0 where the strict parser keeps the sign as -0.0: a
-#   body whose text holds -0 followed by a delimiter steps aside.
-# - NaN, Infinity, invalid UTF-8, lone surrogates, a BOM, nesting too deep: orjson refuses
-#   them, so the body steps aside and the strict path reports its own 400.
-# Every document orjson accepts the strict parser accepts too (both keep to RFC 8259's
-# grammar and whitespace); the equivalence is checked in tests/test_json_small_path.py.
-
-
-class _NotProvenError(Exception):
-    """The small-body path cannot prove the document valid: the strict path decides."""
-
-
-@dataclass(frozen=True, slots=True)
-class _SmallPlan:
-    """How a model's fields are decoded on the small-body path."""
-
-    batches: dict[str, OneOrMany]  # the one-or-many fields built here
-    nullable: frozenset[str]  # those of them that are ``Batch | None``
-    required_batches: frozenset[str]  # those of them that a body must hold
-    # The model's own fields schema, validating in Rust every field as the model does, but
-    # taking the batches built here as they are (as its validators' info.data holds them).
-    fields: SchemaValidator
-    # The instance's values for a body of batch fields alone (their places filled in then),
-    # where every other field has an immutable default; else None. Such a body is valid once
-    # its batches are: nothing is left for pydantic to check.
-    defaults: dict[str, Any] | None
-
-
-@functools.cache
-def _small_plan(model: type[BaseModel]) -> _SmallPlan | None:
-    """The plan for ``model``, or None where its core schema is not the plain model of
-    fields this path knows how to take apart."""
-    schema = model.__pydantic_core_schema__
-    if (
-        schema["type"] != "model"
-        or schema["schema"]["type"] != "model-fields"
-        or schema.get("custom_init")
-        or schema.get("root_model")
-        or schema["schema"].get("computed_fields")
-        or model.__pydantic_post_init__ is not None
-        or model.__private_attributes__
-        or model.model_config.get("extra") != "forbid"
-    ):
-        return None  # pragma: no cover - every request model is one
-    batches = {
-        name: spec
-        for name, (shape, spec) in item_fields(model).items()
-        # (A plain list of items is cheap for pydantic; an item whose length the request
-        # chooses is checked by the item's own validators, against other fields.)
-        if spec is not None and -1 not in shape
-    }
-    fields_schema = dict(schema["schema"])
-    fields = dict(fields_schema["fields"])
-    for name in batches:
-        field = dict(fields[name])
-        inner = field["schema"]
-        # Any value, but a missing field keeps its default (an optional batch's None).
-        if inner["type"] == "default":
-            field["schema"] = {**inner, "schema": core_schema.any_schema()}
-        else:
-            field["schema"] = core_schema.any_schema()
-        fields[name] = field
-    fields_schema["fields"] = fields
-    nullable = frozenset(
-        name for name in batches if type(None) in get_args(model.model_fields[name].annotation)
-    )
-    # A model-fields schema, not a model schema: pydantic-core would reuse the model's own
-    # validator for a model schema of the same class.
-    validator = SchemaValidator(fields_schema, schema.get("config"))
-    defaults: dict[str, Any] | None = {}
-    for name, info in model.model_fields.items():
-        default = None if name in batches else info.get_default(call_default_factory=True)
-        if defaults is not None and (
-            (name not in batches and info.is_required()) or type(default) not in _IMMUTABLE
-        ):
-            defaults = None
-        elif defaults is not None:
-            defaults[name] = default
-    required = frozenset(name for name in batches if model.model_fields[name].is_required())
-    return _SmallPlan(batches, nullable, required, validator, defaults)
-
-
-_IMMUTABLE = frozenset((str, bool, int, float, type(None)))
-
-
-def _normalized(value: Any, strings: list[int]) -> Any:
-    """A small field's value as the strict parser gives it: integers as floats. Counts its
-    strings into ``strings[0]``."""
-    kind = type(value)
-    if kind is int:
-        return float(value)
-    if kind is list:
-        kinds = set(map(type, value))
-        if kinds <= _NUMBER_TYPES:  # a row of numbers (or an empty list): C loops
-            return list(map(float, value)) if int in kinds else value
-        if kinds <= _LIST:  # rows (Davenport axes, rotations), without a call per row
-            rows = []
-            for row in value:
-                kinds = set(map(type, row))
-                if kinds <= _FLOAT:
-                    rows.append(row)
-                elif kinds <= _NUMBER_TYPES:
-                    rows.append(list(map(float, row)))
-                else:
-                    rows.append(_normalized(row, strings))
-            return rows
-        return [_normalized(item, strings) for item in value]
-    if kind is str:
-        strings[0] += 1
-    elif kind is dict:
-        raise _NotProvenError  # no field is an object; its keys may be duplicated besides
-    return value  # a float, a bool, null or a string
-
-
-_NUMBER_TYPES = frozenset((float, int))
-
-
-def _item(value: Any, shape: tuple[int, ...]) -> Any:
-    """One valid item of ``shape`` as pydantic's strict validation returns it (floats in
-    lists), or _NotProvenError: a number is a finite float or an int (a bool is not one)."""
-    if not shape:
-        kind = type(value)
-        if (kind is float and math.isfinite(value)) or kind is int:
-            return float(value)
-        raise _NotProvenError
-    if type(value) is not list or len(value) != shape[0]:
-        raise _NotProvenError
-    if len(shape) > 1:
-        inner = shape[1:]
-        return [_item(element, inner) for element in value]
-    # A row of numbers, the common case, checked with C loops (map, sum) rather than a call
-    # per number.
-    kinds = set(map(type, value))
-    if not kinds <= _FLOAT:
-        if not kinds <= _NUMBER_TYPES:
-            raise _NotProvenError
-        value = list(map(float, value))
-    # A sum is finite only if every term is (an overflow of finite terms steps aside too).
-    if not math.isfinite(sum(value)):
-        raise _NotProvenError
-    return value
-
-
-_FLOAT = frozenset((float,))
-_LIST = frozenset((list,))
-_F64 = np.dtype(np.float64)
-
-
-def _batch(name: str, value: Any, spec: OneOrMany) -> Batch:
-    """A batch field built as OneOrMany's validators build it, from the same lists: the same
-    values, shape and dtype (one item as one array of shape (1, *item shape) at once, rather
-    than an array reshaped)."""
-    shape = spec.item_shape
-    kind = type(value)
-    # The common cases first, inline: one row of numbers (which OneOrMany._tag calls one
-    # item, holding no array), one finite number.
-    if kind is list and len(shape) == 1 and len(value) == shape[0]:
-        kinds = set(map(type, value))
-        if kinds <= _NUMBER_TYPES:
-            if not kinds <= _FLOAT:
-                value = list(map(float, value))
-            if not math.isfinite(sum(value)):  # finite only if every term is (or overflow)
-                raise _NotProvenError
-            return _new_batch(np.array([value], _F64), True, name)
-    elif kind is float and not shape:
-        if not math.isfinite(value):
-            raise _NotProvenError
-        return _new_batch(np.array([value], _F64), True, name)
-    elif kind is list and len(shape) == 2 and len(value) == shape[0]:
-        # One matrix: rows of numbers (also one item for OneOrMany._tag).
-        rows = [_row(row, shape[1]) for row in value]
-        if None not in rows:
-            return _new_batch(np.array([rows], _F64), True, name)
-    if spec._tag(value) != MANY:
-        return _new_batch(np.array([_item(value, shape)], _F64), True, name)
-    if len(shape) == 1:  # a list of rows, row by row
-        rows = [_row(row, shape[0]) for row in value]
-        if None in rows:
-            raise _NotProvenError
-        items: list[Any] = rows
-    elif not shape:  # a list of numbers, as one row
-        numbers = _row(value, len(value))
-        if numbers is None:
-            raise _NotProvenError
-        items = numbers
-    else:
-        items = [_item(item, shape) for item in value]
-    array = np.asarray(items, dtype=np.float64)
-    return _new_batch(array.reshape((len(items), *shape)), False, name)
-
-
-def _row(value: Any, length: int) -> list[float] | None:
-    """A list of ``length`` finite numbers as floats, or None if ``value`` is not one."""
-    if type(value) is not list or len(value) != length:
-        return None
-    kinds = set(map(type, value))
-    if not kinds <= _FLOAT:
-        if not kinds <= _NUMBER_TYPES:
-            return None
-        value = list(map(float, value))
-    return value if math.isfinite(sum(value)) else None  # (see _item)
-
-
-def _batch_setters() -> tuple[Callable[[Batch, Any], None], ...] | None:
-    """The slots' setters of Batch, which set a field in a third of the time its frozen
-    __init__ takes; None (use __init__) should Batch no longer be these four plain fields."""
-    names = ("values", "single", "field", "in_query")
-    if tuple(field.name for field in dataclasses.fields(Batch)) != names or hasattr(
-        Batch, "__post_init__"
-    ):
-        return None  # pragma: no cover - Batch as it is
-    return tuple(getattr(Batch, name).__set__ for name in names)
-
-
-_BATCH_SETTERS = _batch_setters()
-
-
-def _new_batch(values: npt.NDArray[np.float64], single: bool, field: str) -> Batch:
-    if _BATCH_SETTERS is None:  # pragma: no cover - Batch as it is
-        return Batch(values, single, field)
-    batch = object.__new__(Batch)
-    set_values, set_single, set_field, set_in_query = _BATCH_SETTERS
-    set_values(batch, values)
-    set_single(batch, single)
-    set_field(batch, field)
-    set_in_query(batch, False)
-    return batch
-
-
-def _decode_small(model: type[ModelT], body: bytes | bytearray, max_items: int) -> ModelT | None:
-    """``model`` decoded with orjson, or None to let the strict path decide."""
-    plan = _small_plan(model)
-    if plan is None:
-        return None  # pragma: no cover - every request model has a plan
-    try:
-        document = orjson.loads(body)
-    except orjson.JSONDecodeError:
-        return None
-    if type(document) is not dict:
-        return None
-    strings = [len(document)]  # the keys, and the strings of the other fields' values
-    batches = plan.batches
-    only_batches = True
-    try:
-        for key, value in document.items():
-            if type(value) is list:
-                if len(value) > max_items:
-                    return None  # the strict path's 413
-                spec = batches.get(key)
-                if spec is None:
-                    only_batches = False
-                    document[key] = _normalized(value, strings)
-                    continue
-                # The common case inline: one row of numbers (one item for OneOrMany._tag,
-                # as it holds no array), checked with C loops (map, sum), one array at once
-                # of shape (1, *item shape), as OneOrMany's validator would reshape it.
-                shape = spec.item_shape
-                if len(shape) == 1 and len(value) == shape[0]:
-                    kinds = set(map(type, value))
-                    if kinds <= _NUMBER_TYPES:
-                        if not kinds <= _FLOAT:
-                            value = list(map(float, value))
-                        # Finite only if every term is (an overflow steps aside too).
-                        if not math.isfinite(sum(value)):
-                            return None
-                        document[key] = _new_batch(np.array([value], _F64), True, key)
-                        continue
-                document[key] = _batch(key, value, spec)
-            else:
-                spec = batches.get(key)
-                if spec is None:
-                    only_batches = False
-                    document[key] = _normalized(value, strings)
-                elif value is not None or key not in plan.nullable:
-                    document[key] = _batch(key, value, spec)
-    except _NotProvenError:
-        return None
-    if body.count(b'"') != 2 * strings[0]:
-        return None  # a duplicate key orjson dropped, or an escaped quote: not proven
-    if body.find(b"-0") >= 0 and _has_integer_minus_zero(body):
-        return None  # an integer -0, read by orjson as 0
-    if only_batches and plan.defaults is not None:
-        fields_set = set(document)
-        if len(document) != len(batches) and not plan.required_batches <= fields_set:
-            return None  # a required batch field missing
-        values = plan.defaults.copy()
-        values.update(document)
-        extra = None
-    else:
-        try:
-            values, extra, fields_set = plan.fields.validate_python(document, strict=True)
-        except ValidationError:
-            return None
-    # What pydantic's model validator does with what its fields schema returns.
-    instance = model.__new__(model)
-    _set_dict(instance, values)
-    _set_fields_set(instance, fields_set)
-    _set_extra(instance, extra)
-    _set_private(instance, None)
-    return instance
-
-
-# The setters of BaseModel's slots: twice as fast as object.__setattr__ by name.
-_set_dict = BaseModel.__dict__["__dict__"].__set__
-_set_fields_set = BaseModel.__dict__["__pydantic_fields_set__"].__set__
-_set_extra = BaseModel.__dict__["__pydantic_extra__"].__set__
-_set_private = BaseModel.__dict__["__pydantic_private__"].__set__
+    return Batch(flat.reshape((len(value), *spec.item_shape)), pointer=pointer(key))

@@ -44,6 +44,12 @@ def pointer_at(text: str, body: bytes | bytearray, position: int) -> str | None:
     decoded ``body``), or None where it cannot be known (escapes before it, very deep)."""
     if len(text) != len(body):  # non-ASCII before it: character and byte offsets differ
         position = len(text[:position].encode())
+    return pointer_at_byte(body, position)
+
+
+def pointer_at_byte(body: bytes | bytearray, position: int) -> str | None:
+    """The JSON pointer of the value being read at byte ``position`` of ``body``, or None
+    where it cannot be known (escapes before it, very deep)."""
     data = np.frombuffer(body, np.uint8, count=min(position, len(body)))
     if (data == ord("\\")).any():
         return None

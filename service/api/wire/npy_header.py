@@ -131,6 +131,10 @@ class _Parser:
         if kind == "string":
             return token[1:-1]
         if kind == "integer":
+            digits = token.lstrip("-")
+            if len(digits) > 1 and digits[0] == "0" and digits.strip("0"):
+                # As Python's own literals (and so NumPy's reader): 04 is not an integer.
+                raise self._fail(f"the integer {token!r} has a leading zero")
             return int(token)
         if kind == "name":
             return {"True": True, "False": False, "None": None}[token]

@@ -1,62 +1,70 @@
-"""Encoding results: JSON straight from NumPy arrays (orjson), or a .npy file.
+"""Encoding answers: JSON straight from NumPy arrays (orjson), or a .npy file.
 
-Routes compute arrays and hand them to their ``Reply``, which the ``reply_in`` dependency
-picks from the request's Content-Type and Accept. Responses are built here directly rather
-than validated against the response models again: the models document them.
+An endpoint returns an ``Answer``: its result fields as arrays, and whether every input was
+one item. The route (api/serving/endpoint.py) renders it in the media type the request
+negotiated, with the fields that hold quaternions in the request's order. Answers are built
+here directly rather than validated against the response models again: the models
+document them, and the test suite checks every answer against its model.
 """
 
-from collections.abc import Callable, Coroutine
-from dataclasses import dataclass
-from typing import Annotated, Any
+from collections.abc import Mapping
+from typing import Any
 
 import numpy as np
 import numpy.typing as npt
 import orjson
-from fastapi import Depends, Request
 from starlette.responses import Response
 
 from service.api.wire import npy
-from service.api.wire.media import JSON, NPY, response_media_type
+from service.api.wire.media import JSON, NPY
+from service.core.quaternion import Order, to_order
 
 FloatArray = npt.NDArray[np.float64]
+Field = FloatArray | npt.NDArray[np.bool_] | float | bool
 
 
-@dataclass(frozen=True, slots=True)
-class Reply:
-    """Builds the 200 response of a route in the negotiated media type."""
+class Answer:
+    """The result of an endpoint: ``fields`` by name, each an array of one row per item (or,
+    where the answer is one thing whatever was asked, that thing: ``single`` False and the
+    arrays of that one item, a float, a bool); ``single`` when every input was one item, so
+    that the answer is each field's first item."""
 
-    media_type: str
+    __slots__ = ("fields", "single")
 
-    def __call__(self, single: bool, **fields: FloatArray | npt.NDArray[np.bool_]) -> Response:
-        """The response holding ``fields``: each its first item when ``single`` (every input
-        was one item), else the whole array. A .npy response holds the one field's array, or
-        the fields side by side as the columns of one (N, k) float64 array."""
-        if self.media_type == NPY:
-            if len(fields) == 1:
-                (only,) = fields.values()
-                array = np.asarray(only, np.float64)
-            else:
-                columns = [np.asarray(f, np.float64).reshape(len(f), -1) for f in fields.values()]
-                array = np.concatenate(columns, axis=1)
-            return Response(content=npy.encode(array), media_type=NPY)
-        arrays = {name: np.ascontiguousarray(values) for name, values in fields.items()}
-        document = {name: values[0] if single else values for name, values in arrays.items()}
-        # orjson writes the arrays from their buffers: no Python float per number.
-        content = orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY)
-        return Response(content=content, media_type=JSON)
+    def __init__(self, *, single: bool, **fields: Field | None) -> None:
+        self.single = single
+        self.fields = {name: value for name, value in fields.items() if value is not None}
 
 
-def reply_in(*offered: str) -> Callable[..., Coroutine[Any, Any, Reply]]:
-    """A dependency choosing the reply's media type among ``offered`` (406 if Accept allows
-    none); the request's own body format is the default."""
-
-    async def dependency(request: Request) -> Reply:
-        content_type = request.headers.get("content-type", "")
-        own = NPY if content_type.split(";")[0].strip().lower() == NPY else JSON
-        return Reply(response_media_type(request, own if own in offered else JSON, offered))
-
-    return dependency
-
-
-JsonReply = Annotated[Reply, Depends(reply_in(JSON))]
-JsonOrNpyReply = Annotated[Reply, Depends(reply_in(JSON, NPY))]
+def render(
+    answer: Answer,
+    media_type: str,
+    order: Order,
+    in_order: frozenset[str],
+    headers: Mapping[str, str] | None = None,
+) -> Response:
+    """The 200 response of ``answer`` in ``media_type``, the fields of ``in_order`` (which
+    hold [w, x, y, z] quaternions) in ``order``. A .npy response holds the one field's array,
+    or the fields side by side as the columns of one (N, k) float64 array."""
+    fields: dict[str, Any] = dict(answer.fields)
+    if order != "wxyz":
+        for name in in_order & fields.keys():
+            fields[name] = to_order(np.asarray(fields[name], np.float64), order)
+    if media_type == NPY:
+        if len(fields) == 1:
+            (only,) = fields.values()
+            array = np.asarray(only, np.float64)
+        else:
+            columns = [np.asarray(f, np.float64).reshape(len(f), -1) for f in fields.values()]
+            array = np.concatenate(columns, axis=1)
+        return Response(content=npy.encode(array), media_type=NPY, headers=headers)
+    if answer.single:
+        document = {name: np.ascontiguousarray(value)[0] for name, value in fields.items()}
+    else:
+        document = {
+            name: np.ascontiguousarray(value) if isinstance(value, np.ndarray) else value
+            for name, value in fields.items()
+        }
+    # orjson writes the arrays from their buffers: no Python float per number.
+    content = orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY)
+    return Response(content=content, media_type=JSON, headers=headers)
