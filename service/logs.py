@@ -117,6 +117,14 @@ class JsonFormatter(logging.Formatter):
         )
 
 
+def running_loop() -> asyncio.AbstractEventLoop | None:
+    """The event loop running in this thread, None outside one."""
+    try:
+        return asyncio.get_running_loop()
+    except RuntimeError:
+        return None
+
+
 # How long a line logged on the event loop may wait to be written with the next ones.
 FLUSH_AFTER = 0.05
 
@@ -144,8 +152,7 @@ class BufferedStreamHandler(logging.StreamHandler):  # type: ignore[type-arg]
         # Called by Handler.handle with the handler's lock held.
         try:
             self.pending.append(self.format(record) + self.terminator)
-            loop = asyncio._get_running_loop()
-            if record.name != ACCESS_LOGGER or loop is None:
+            if record.name != ACCESS_LOGGER or (loop := running_loop()) is None:
                 self._write()
             elif self.timer is None:
                 self.timer = loop.call_later(FLUSH_AFTER, self._write_pending)
@@ -161,7 +168,7 @@ class BufferedStreamHandler(logging.StreamHandler):  # type: ignore[type-arg]
         line = json_line(created, "info", ACCESS_LOGGER, REQUEST_MESSAGE, fields)
         with self.lock:  # type: ignore[union-attr]
             self.pending.append(line + self.terminator)
-            loop = asyncio._get_running_loop()
+            loop = running_loop()
             if loop is None:
                 self._write()
             elif self.timer is None:
