@@ -319,6 +319,18 @@ FRAMING: list[tuple[str, bytes, set[int | None]]] = [
         {404},
     ),
     ("HEAD on a probe", b"HEAD /ready HTTP/1.1\r\nHost: a\r\nConnection: close\r\n\r\n", {200}),
+    (
+        "HTTP/1.0 with chunked (faulty framing)",
+        b"POST /v1/quaternions/multiply HTTP/1.0\r\nHost: a\r\nContent-Type: application/json"
+        b"\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n",
+        {400},
+    ),
+    ("HTTP/2.0 request line", b"GET /health HTTP/2.0\r\nHost: a\r\n\r\n", {505}),
+    ("HTTP/0.9 request line", b"GET /health HTTP/0.9\r\nHost: a\r\n\r\n", {505}),
+    ("two Host values in one", b"GET /health HTTP/1.1\r\nHost: a, b\r\n\r\n", {400}),
+    ("Host with a space", b"GET /health HTTP/1.1\r\nHost: bad host\r\n\r\n", {400}),
+    ("Host with a path", b"GET /health HTTP/1.1\r\nHost: a/b\r\n\r\n", {400}),
+    ("Host with a bad port", b"GET /health HTTP/1.1\r\nHost: a:80x\r\n\r\n", {400}),
 ]
 
 
@@ -329,6 +341,47 @@ def framing(target: Target, out: Outcome) -> None:
         out.judge(name, answer, allowed)
         if answer is not None and ("location" in answer.headers or answer.status == 101):
             out.fail(f"{name}: answered {answer.status} {answer.headers.get('location', '')}")
+
+
+IDENTITY = b'{"quaternion": [1, 0, 0, 0]}'
+IDENTITY_MATRIX = b'{"matrix":[[1.0,0.0,0.0],[0.0,1.0,0.0],[0.0,0.0,1.0]]}'
+UPGRADE_HEADERS = {
+    # what curl --http2 sends over http://
+    "h2c": "Connection: Upgrade, HTTP2-Settings\r\nUpgrade: h2c\r\n"
+    "HTTP2-Settings: AAMAAABkAAQAoAAAAAIAAAAA\r\n",
+    "websocket": "Connection: Upgrade\r\nUpgrade: websocket\r\nSec-WebSocket-Version: 13\r\n"
+    "Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\n",
+}
+
+
+def upgrade_bodies(target: Target, out: Outcome) -> None:
+    """POSTs that ask to upgrade (h2c, WebSocket), with a Content-Length or a chunked body,
+    in one packet or the body after the head: each served as plain HTTP/1.1 with its body
+    (the right 200), never 101, then closed."""
+    chunked = b"%x\r\n%s\r\n0\r\n\r\n" % (len(IDENTITY), IDENTITY)
+    for upgrade, headers in UPGRADE_HEADERS.items():
+        for framing, body in (
+            (f"Content-Length: {len(IDENTITY)}\r\n", IDENTITY),
+            ("Transfer-Encoding: chunked\r\n", chunked),
+        ):
+            head = (
+                f"POST {TO_MATRIX} HTTP/1.1\r\nHost: versor.test\r\n"
+                f"Content-Type: application/json\r\n{headers}{framing}\r\n"
+            ).encode()
+            for later in (False, True):
+                label = f"{upgrade}, {framing.split(':')[0]}{', body later' if later else ''}"
+                with connect(target.base_url, 30) as sock:
+                    with contextlib.suppress(BrokenPipeError, ConnectionResetError):
+                        if later:
+                            sock.sendall(head)
+                            time.sleep(0.1)  # apart, most likely in another read
+                            sock.sendall(body)
+                        else:
+                            sock.sendall(head + body)
+                    answer = parse_or_none(read_until_closed(sock))
+                out.judge(label, answer, {200})
+                if answer is not None and answer.status == 200 and answer.body != IDENTITY_MATRIX:
+                    out.fail(f"{label}: wrong answer {answer.body[:80]!r}")
 
 
 def pipelined(target: Target, out: Outcome) -> None:
@@ -520,6 +573,7 @@ def heavy_burst(target: Target, out: Outcome) -> None:
 Case = Callable[[Target, Outcome], None]
 CASES: list[tuple[str, Case]] = [
     ("framing", framing),
+    ("upgrade bodies", upgrade_bodies),
     ("pipelined", pipelined),
     ("long target", long_target),
     ("header count", header_count),

@@ -38,7 +38,12 @@ ELSEWHERE = [
     ("over VERSOR_MAX_CONCURRENCY in flight", 503, "detail: the limit; `Retry-After: 1`"),
     # Answered by the HTTP protocol itself (service/protocol.py; tests/test_connection_limits.py)
     ("a malformed request line or header, bad framing", 400, "detail: what the parser refused"),
-    ("no Host (HTTP/1.1), or two Host headers", 400, "detail: the Host rule"),
+    ("a Transfer-Encoding in an HTTP/1.0 request", 400, "detail: faulty framing (RFC 9112 6.1)"),
+    (
+        "no Host (HTTP/1.1), two Host lines or values, or a Host not host[:port]",
+        400,
+        "detail: the Host rule, and what breaks it",
+    ),
     ("a trailing slash (no redirect)", 404, "detail: there is no resource at the path"),
     ("a head slower than VERSOR_HEADER_TIMEOUT", 408, "detail: the timeout; then closed"),
     ("a target over VERSOR_MAX_REQUEST_LINE_BYTES", 414, "detail: the limit"),
@@ -48,6 +53,7 @@ ELSEWHERE = [
         "detail: the limit",
     ),
     ("a Transfer-Encoding other than chunked", 501, "detail: the coding"),
+    ("an HTTP version other than 1.1 and 1.0 (2.0, 0.9)", 505, "detail: the version"),
     ("in flight at the VERSOR_SHUTDOWN_TIMEOUT deadline", 503, "type `shutting-down`"),
     ("a random count over VERSOR_MAX_ITEMS", 422, "`/count` count 11 is over the limit of 10"),
     (

@@ -2,6 +2,7 @@
 malformed heads, bad framing, bytes one at a time, silence (tests and the attack run)."""
 
 import json
+import select
 import socket
 import time
 from dataclasses import dataclass
@@ -75,6 +76,41 @@ def exchange(base_url: str, *pieces: bytes, pause: float = 0.0, timeout: float =
         except (BrokenPipeError, ConnectionResetError):
             pass  # the server refused before we were done: its answer is what counts
         return parse(read_until_closed(sock))
+
+
+def trickle(sock: socket.socket, data: bytes, pause: float) -> int:
+    """Send ``data`` a byte at a time, ``pause`` seconds apart, until the server answers or
+    closes; the number of bytes sent."""
+    sent = 0
+    try:
+        for byte in data:
+            sock.sendall(bytes([byte]))
+            sent += 1
+            readable, _, _ = select.select([sock], [], [], pause)
+            if readable:  # an answer, or the close: the server is done with the head
+                break
+    except (BrokenPipeError, ConnectionResetError):
+        pass
+    return sent
+
+
+def unread_by_server(sockets: list[socket.socket]) -> int:
+    """The bytes the server has not yet read of what ``sockets`` (connected on 127.0.0.1)
+    sent: the receive queues of the server's ends, from /proc/net/tcp (Linux)."""
+    ends = {(_hex_address(s.getpeername()), _hex_address(s.getsockname())) for s in sockets}
+    unread = 0
+    with open("/proc/net/tcp") as table:
+        next(table)
+        for line in table:
+            fields = line.split()
+            if (fields[1], fields[2]) in ends:
+                unread += int(fields[4].split(":")[1], 16)
+    return unread
+
+
+def _hex_address(address: tuple[str, int]) -> str:
+    host, port = address
+    return f"{socket.inet_aton(host)[::-1].hex().upper()}:{port:04X}"
 
 
 def request(

@@ -28,6 +28,7 @@ from service.api.serving.middleware import (
     InFlight,
     Recorder,
     RequestContextMiddleware,
+    answers_unanswered,
 )
 from service.core import rotation
 from service.metrics import Metrics
@@ -61,6 +62,7 @@ class Versor(FastAPI):
 
     direct_routes: DirectRoutes
 
+    @answers_unanswered  # a problem for a request left unanswered (shutdown deadline, bug)
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
         if scope["type"] == "http":
             direct = self.direct_routes.route_for(scope)

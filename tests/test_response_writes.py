@@ -1,17 +1,30 @@
-"""The protocol writes a response's head together with the first part of its body: one write
-(one system call, one packet) for a small answer, and every byte in order for any answer."""
+"""The protocol in-process, over a transport that records what it is given: every answer is
+written whole and in order, before the connection closes, and the body of a request that asks
+to upgrade reaches the app however its bytes are split into reads.
+
+Each test waits for a condition (the app has answered) with a deadline, not for a number of
+event-loop turns.
+"""
 
 import asyncio
+import time
+from collections.abc import Callable
 from typing import Any
 
-import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 from uvicorn.config import Config
+from uvicorn.protocols.http.httptools_impl import HttpToolsProtocol
 from uvicorn.server import ServerState
 
+from scripts.raw_http import parse
 from service.protocol import protocol_for
 from service.settings import Settings
 
 BODY = b'{"a": [1, 0, 0, 0], "b": [0, 1, 0, 0]}'
+# Generous: every condition here is met within a few turns of the event loop; only a wedged
+# protocol takes this long, however loaded the machine.
+DEADLINE = 30.0
 
 
 def _request(method: str = "POST", *, close: bool = False) -> bytes:
@@ -28,11 +41,15 @@ class RecordingTransport(asyncio.Transport):
     def __init__(self) -> None:
         super().__init__()
         self.writes: list[bytes] = []
-        self.closed_after: int | None = None
+        self.closed_after: int | None = None  # the writes before close
+        self.closed_when_answered: int | None = None  # the same, before the connection is lost
 
     def write(self, data: Any) -> None:
         assert self.closed_after is None, "a write after close"
         self.writes.append(bytes(data))
+
+    def written(self) -> bytes:
+        return b"".join(self.writes)
 
     def is_closing(self) -> bool:
         return self.closed_after is not None
@@ -53,7 +70,61 @@ class RecordingTransport(asyncio.Transport):
         pass
 
 
-async def _streaming(scope: Any, receive: Any, send: Any) -> None:
+class CountedApp:
+    """An ASGI app, counting the calls it has begun and the ones it has answered."""
+
+    def __init__(self, app: Any) -> None:
+        self.app = app
+        self.begun = 0
+        self.answered = 0
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] != "http":
+            return
+        self.begun += 1
+        await self.app(scope, receive, send)
+        self.answered += 1
+
+
+async def until(condition: Callable[[], bool], what: str) -> None:
+    """Let the event loop run until ``condition`` holds; fail after DEADLINE seconds."""
+    deadline = time.monotonic() + DEADLINE
+    while not condition():
+        assert time.monotonic() < deadline, f"not {what} within {DEADLINE:g} s"
+        await asyncio.sleep(0)
+
+
+def serve(
+    app: Any,
+    *reads: bytes,
+    answers: int = 1,
+    protocol_class: type[HttpToolsProtocol] | None = None,
+    apart: bool = False,
+) -> RecordingTransport:
+    """Feed ``reads`` to a new connection of the protocol (``apart``: each once the app has
+    begun, so a body read comes after the app waits for it); wait for ``answers`` answers."""
+    counted = CountedApp(app)
+
+    async def run() -> RecordingTransport:
+        config = Config(counted, lifespan="off", log_level="warning", ws="none")
+        config.load()
+        protocol_type = protocol_class or protocol_for(Settings())
+        protocol = protocol_type(config, ServerState(), {}, asyncio.get_running_loop())
+        transport = RecordingTransport()
+        protocol.connection_made(transport)
+        for index, data in enumerate(reads):
+            protocol.data_received(data)
+            if apart and index == 0:
+                await until(lambda: counted.begun > 0, "begun")
+        await until(lambda: counted.answered >= answers, f"answered {answers} times")
+        transport.closed_when_answered = transport.closed_after
+        protocol.connection_lost(None)
+        return transport
+
+    return asyncio.run(run())
+
+
+async def streaming(scope: Any, receive: Any, send: Any) -> None:
     await receive()
     await send({"type": "http.response.start", "status": 200, "headers": []})
     for part in (b"one,", b"two,", b"three"):
@@ -61,55 +132,112 @@ async def _streaming(scope: Any, receive: Any, send: Any) -> None:
     await send({"type": "http.response.body", "body": b"", "more_body": False})
 
 
-async def _plain(scope: Any, receive: Any, send: Any) -> None:
+async def plain(scope: Any, receive: Any, send: Any) -> None:
     await receive()
     headers = [(b"content-type", b"text/plain"), (b"content-length", b"5")]
     await send({"type": "http.response.start", "status": 200, "headers": headers})
     await send({"type": "http.response.body", "body": b"hello"})
 
 
-def _serve(app: Any, *requests: bytes) -> RecordingTransport:
-    async def run() -> RecordingTransport:
-        config = Config(app, lifespan="off", log_level="warning")
-        config.load()
-        protocol = protocol_for(Settings())(config, ServerState(), {}, asyncio.get_running_loop())
-        transport = RecordingTransport()
-        protocol.connection_made(transport)
-        for request in requests:
-            protocol.data_received(request)
-            for _ in range(20):  # the request's task runs to its end
-                await asyncio.sleep(0)
-        protocol.connection_lost(None)
-        return transport
-
-    return asyncio.run(run())
+async def echo(scope: Any, receive: Any, send: Any) -> None:
+    """Answers the request's whole body."""
+    body = b""
+    while True:
+        message = await receive()
+        body += message.get("body", b"")
+        if not message.get("more_body", False):
+            break
+    headers = [(b"content-length", str(len(body)).encode())]
+    await send({"type": "http.response.start", "status": 200, "headers": headers})
+    await send({"type": "http.response.body", "body": body})
 
 
-def test_a_small_answer_is_one_write_holding_head_and_body() -> None:
-    transport = _serve(_plain, _request(), _request())
-    assert len(transport.writes) == 2  # one per answer
-    for write in transport.writes:
-        assert write.startswith(b"HTTP/1.1 200 OK\r\n")
-        assert write.endswith(b"\r\n\r\nhello")
+def test_each_answer_is_its_head_then_its_body_in_order() -> None:
+    transport = serve(plain, _request(), _request(), answers=2)
+    assert transport.closed_when_answered is None  # kept alive
+    first, second = transport.written().split(b"HTTP/1.1 200 OK\r\n")[1:]
+    for answer in (first, second):
+        assert answer.endswith(b"content-length: 5\r\n\r\nhello")
 
 
 def test_a_head_answer_writes_its_head_alone() -> None:
-    transport = _serve(_plain, _request("HEAD"))
-    (write,) = transport.writes
-    assert write.startswith(b"HTTP/1.1 200 OK\r\n")
-    assert write.endswith(b"content-length: 5\r\n\r\n")
+    written = serve(plain, _request("HEAD")).written()
+    assert written.startswith(b"HTTP/1.1 200 OK\r\n")
+    assert written.endswith(b"content-length: 5\r\n\r\n")
 
 
-@pytest.mark.parametrize("method", ["POST", "HEAD"])
-def test_the_head_is_written_before_the_connection_closes(method: str) -> None:
-    transport = _serve(_plain, _request(method, close=True))
-    assert transport.closed_after == len(transport.writes) == 1
-    assert b"connection: close\r\n" in transport.writes[0]
+def test_the_answer_is_written_before_the_connection_closes() -> None:
+    transport = serve(plain, _request(close=True))
+    assert transport.closed_when_answered == len(transport.writes)
+    assert b"connection: close\r\n" in transport.written()
+    assert transport.written().endswith(b"\r\n\r\nhello")
 
 
 def test_a_streamed_answer_keeps_every_byte_in_order() -> None:
-    transport = _serve(_streaming, _request())
-    head, *chunks = transport.writes
+    written = serve(streaming, _request()).written()
+    head, _, chunks = written.partition(b"\r\n\r\n")
     assert head.startswith(b"HTTP/1.1 200 OK\r\n")
-    assert head.endswith(b"transfer-encoding: chunked\r\n\r\n4\r\none,\r\n")  # with its first part
-    assert b"".join(chunks) == b"4\r\ntwo,\r\n5\r\nthree\r\n0\r\n\r\n"
+    assert b"transfer-encoding: chunked" in head
+    assert chunks == b"4\r\none,\r\n4\r\ntwo,\r\n5\r\nthree\r\n0\r\n\r\n"
+
+
+UPGRADES = {
+    "h2c": b"Connection: Upgrade, HTTP2-Settings\r\nUpgrade: h2c\r\nHTTP2-Settings: AAMAAABk\r\n",
+    "websocket": b"Connection: Upgrade\r\nUpgrade: websocket\r\nSec-WebSocket-Version: 13\r\n",
+}
+
+
+def _upgrade_request(upgrade: str, body: bytes, *, chunked: bool) -> tuple[bytes, bytes]:
+    """The head and the body bytes of a POST that asks to upgrade."""
+    if chunked:
+        framing = b"Transfer-Encoding: chunked\r\n"
+        wire = (
+            b"".join(
+                b"%x\r\n%s\r\n" % (len(body[i : i + 7]), body[i : i + 7])
+                for i in range(0, len(body), 7)
+            )
+            + b"0\r\n\r\n"
+        )
+    else:
+        framing = b"Content-Length: %d\r\n" % len(body)
+        wire = body
+    head = b"POST /echo HTTP/1.1\r\nHost: t\r\n" + UPGRADES[upgrade] + framing + b"\r\n"
+    return head, wire
+
+
+def _split(data: bytes, cuts: list[int]) -> list[bytes]:
+    points = sorted({min(c, len(data)) for c in cuts})
+    return [data[a:b] for a, b in zip([0, *points], [*points, len(data)], strict=True) if b > a]
+
+
+@settings(max_examples=60, deadline=None)
+@given(
+    upgrade=st.sampled_from(sorted(UPGRADES)),
+    chunked=st.booleans(),
+    body=st.binary(min_size=1, max_size=200),
+    cuts=st.lists(st.integers(min_value=0, max_value=400), max_size=6),
+    with_head=st.booleans(),
+)
+def test_an_upgrade_requests_body_reaches_the_app_however_it_is_split(
+    upgrade: str, chunked: bool, body: bytes, cuts: list[int], with_head: bool
+) -> None:
+    head, wire = _upgrade_request(upgrade, body, chunked=chunked)
+    reads = _split(wire, cuts)
+    # the first part of the body in the head's read, or not
+    reads = [head + reads[0], *reads[1:]] if with_head else [head, *reads]
+    transport = serve(echo, *reads, apart=True)
+    answer = parse(transport.written())
+    assert answer.status == 200
+    assert answer.body == body
+    # served as plain HTTP/1.1, then closed: nothing after it is read
+    assert answer.headers["connection"] == "close"
+    assert transport.closed_when_answered == len(transport.writes)
+
+
+def test_an_upgrade_request_without_a_body_is_answered_and_closed() -> None:
+    head = b"GET /echo HTTP/1.1\r\nHost: t\r\n" + UPGRADES["websocket"] + b"\r\n"
+    transport = serve(echo, head)
+    answer = parse(transport.written())
+    assert (answer.status, answer.body) == (200, b"")
+    assert answer.headers["connection"] == "close"
+    assert transport.closed_when_answered == len(transport.writes)

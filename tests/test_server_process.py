@@ -11,23 +11,35 @@ import signal
 import sys
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from pathlib import Path
+from typing import Any
 
 import httpx
 import pytest
 from fastapi import FastAPI, Request
 
 from scripts.processes import HOST, ServerProcess, free_port
-from scripts.raw_http import connect, parse, read_until_closed
+from scripts.raw_http import connect, parse, read_until_closed, unread_by_server
 from service.api.serving import offload
+from service.api.serving.middleware import answers_unanswered
 from service.app import create_app
 from service.logs import DropReported, JsonFormatter, log_config
 from service.settings import Settings
 from tests.conftest import serve
 
 MULTIPLY = "/v1/quaternions/multiply"
+PAIR = {"a": [1, 0, 0, 0], "b": [0, 1, 0, 0]}
 MIB = 1024 * 1024
+# Generous: each condition waited for here holds within milliseconds on an idle machine.
+DEADLINE = 30.0
+
+
+def _until(condition: Callable[[], bool], what: str) -> None:
+    deadline = time.monotonic() + DEADLINE
+    while not condition():
+        assert time.monotonic() < deadline, f"not {what} within {DEADLINE:g} s"
+        time.sleep(0.01)
 
 
 def _server(**settings: str) -> ServerProcess:
@@ -58,18 +70,24 @@ def test_bodies_announced_but_never_sent_reserve_no_memory(
         f"POST {MULTIPLY} HTTP/1.1\r\nHost: versor.test\r\nContent-Type: application/json\r\n"
         f"Content-Length: {64 * MIB}\r\n" + ("Expect: 100-continue\r\n" if expect else "") + "\r\n"
     ).encode()
+    # One request served first: its first-use costs are not what is measured.
+    assert httpx.post(server.base_url + MULTIPLY, json=PAIR, timeout=30).status_code == 200
     idle = _rss_mib(server.pid)
-    socks = [connect(server.base_url) for _ in range(16)]
+    socks = [connect(server.base_url, timeout=30) for _ in range(16)]
     try:
         for sock in socks:
             sock.sendall(head)
         if expect:
-            for sock in socks:  # the server asks for the body: it has taken the request
+            for sock in socks:  # the server asks for the body: the app is reading it
                 assert sock.recv(100).startswith(b"HTTP/1.1 100 Continue")
-        time.sleep(1.0)
-        # 16 x 64 MiB announced; before, the server reserved all of it (1 GiB) at once
+        else:
+            _until(lambda: unread_by_server(socks) == 0, "the server read the heads")
+        # The heads are read; a request answered after them means the loop has since run
+        # the tasks they started, which is where a body would be reserved.
+        assert httpx.get(server.base_url + "/ready", timeout=30).status_code == 200
+        # 16 x 64 MiB announced; before, the server reserved all of it (1 GiB) at once. The
+        # bound leaves room for what the allocator keeps, not for any body.
         assert _rss_mib(server.pid) - idle < 32
-        assert httpx.get(server.base_url + "/ready", timeout=5).status_code == 200
     finally:
         for sock in socks:
             sock.close()
@@ -81,10 +99,12 @@ def test_a_request_cut_by_the_shutdown_deadline_gets_a_503_problem() -> None:
         with sock:
             # a body that is still arriving when the server is told to stop
             sock.sendall(
-                f"POST {MULTIPLY} HTTP/1.1\r\nHost: versor.test\r\n"
-                "Content-Type: application/json\r\nContent-Length: 100\r\n\r\n{".encode()
+                f"POST {MULTIPLY} HTTP/1.1\r\nHost: versor.test\r\nExpect: 100-continue\r\n"
+                "Content-Type: application/json\r\nContent-Length: 100\r\n\r\n".encode()
             )
-            time.sleep(0.3)
+            # the server asks for the body: the app is waiting for it
+            assert sock.recv(100).startswith(b"HTTP/1.1 100 Continue")
+            sock.sendall(b"{")
             os.killpg(process.pid, signal.SIGTERM)
             answer = parse(read_until_closed(sock))
         assert answer.status == 503
@@ -154,7 +174,10 @@ def test_an_unhandled_exception_is_logged_once_with_its_request_id_and_not_its_m
         with serve(_echoing_failure()) as url, httpx.Client(base_url=url) as http:
             headers = {"x-request-id": "bug-1", "x-payload": "private-0.123456789"}
             response = http.get("/boom", headers=headers)
-            time.sleep(0.2)
+            # The server reports the exception in the step of the event loop that answered
+            # it: once a later request is answered, every report of the first has been made.
+            # (On a new connection: the server closes the one whose request failed.)
+            assert httpx.get(url + "/health").status_code == 200
     finally:
         loggers[1].removeFilter(drop)
         for logger in loggers:
@@ -173,3 +196,72 @@ def test_log_config_drops_uvicorns_second_report_of_a_logged_exception() -> None
     config = log_config("info")
     assert config["filters"]["drop_reported"]["()"] is DropReported
     assert config["loggers"]["uvicorn.error"]["filters"] == ["drop_reported"]
+
+
+class _Unanswering:
+    """An app that waits for a body that never comes, or fails, before answering; or answers
+    its start and then waits."""
+
+    def __init__(self, how: str) -> None:
+        self.how = how
+        self.waiting = False
+
+    @answers_unanswered
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] == "lifespan":
+            for event in ("startup", "shutdown"):
+                await receive()
+                await send({"type": f"lifespan.{event}.complete"})
+            return
+        if self.how == "fails":
+            raise RuntimeError("a bug")
+        if self.how == "started":
+            await send({"type": "http.response.start", "status": 200, "headers": []})
+        self.waiting = True
+        await asyncio.Event().wait()  # cut by the server
+
+
+def _cut(how: str) -> list[Any]:
+    """What the app sends when its task is cancelled, as uvicorn does at the deadline."""
+    sent: list[Any] = []
+
+    async def send(message: Any) -> None:
+        sent.append(message)
+
+    async def receive() -> Any:
+        raise AssertionError("not called")
+
+    async def run() -> None:
+        app = _Unanswering(how)
+        task = asyncio.create_task(app({"type": "http"}, receive, send))
+        deadline = time.monotonic() + DEADLINE
+        while not app.waiting:
+            assert time.monotonic() < deadline, "the app did not reach its wait"
+            assert not task.done()
+            await asyncio.sleep(0)
+        task.cancel()
+        with pytest.raises(asyncio.CancelledError):
+            await task  # raised on to the server
+
+    asyncio.run(run())
+    return sent
+
+
+def test_a_cut_request_not_yet_answered_gets_a_503_problem_and_the_cut_goes_on() -> None:
+    start, body = _cut("waiting")
+    assert start["status"] == 503
+    assert (b"content-type", b"application/problem+json") in start["headers"]
+    assert json.loads(body["body"])["type"] == "urn:versor:problem:shutting-down"
+
+
+def test_a_cut_request_already_answering_gets_nothing_more() -> None:
+    (start,) = _cut("started")
+    assert start["status"] == 200
+
+
+def test_an_exception_that_reaches_the_server_unanswered_is_a_500_problem() -> None:
+    with serve(_Unanswering("fails")) as url:
+        response = httpx.get(url + "/anything")
+    assert response.status_code == 500
+    assert response.headers["content-type"] == "application/problem+json"
+    assert response.json()["type"] == "urn:versor:problem:internal"

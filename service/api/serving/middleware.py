@@ -5,18 +5,30 @@ Each is a small object of its own (``begin`` and its ``Exchange``, ``Recorder``,
 take FastAPI's path, and by the direct path (fast_path.py), which serves the plain routes
 before FastAPI's stack.
 Pure ASGI rather than Starlette's BaseHTTPMiddleware, which runs the app in another task and
-breaks context propagation and streaming.
+breaks context propagation and streaming. ``answers_unanswered`` wraps the app's own
+``__call__``, so both paths are inside it.
 """
 
+import asyncio
+import functools
 import itertools
 import os
 import re
 import time
-from typing import Any
+from collections.abc import Callable, Coroutine
+from typing import Any, TypeVar
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from service.api.contract.problems import OVERLOADED, ProblemError, problem_response
+from service.api.contract.problems import (
+    INTERNAL,
+    OVERLOADED,
+    SHUTTING_DOWN,
+    ProblemError,
+    ProblemKind,
+    problem_document,
+    problem_response,
+)
 from service.logs import log_request
 from service.metrics import Metrics
 
@@ -218,3 +230,54 @@ class ConcurrencyLimitMiddleware:
             await self.app(scope, receive, send)
         finally:
             in_flight.count -= 1
+
+
+Owner = TypeVar("Owner")
+AsgiMethod = Callable[[Owner, Scope, Receive, Send], Coroutine[Any, Any, None]]
+CUT_DETAIL = "The server shut down before this request finished; retry it."
+FAILED_DETAIL = "The server failed to handle this request; it has been logged."
+
+
+def answers_unanswered(call: AsgiMethod[Owner]) -> AsgiMethod[Owner]:
+    """Wrap an app's ``__call__`` so a request it leaves unanswered gets a problem, not the
+    server's text/plain 500: a 503 ``shutting-down`` for one whose task the server cancels at
+    the graceful-shutdown deadline (uvicorn cancels the tasks still running then), a 500
+    ``internal`` for an exception that reaches the server before an answer began (Starlette's
+    error middleware and the direct path answer the app's own). The exception is raised on
+    to the server either way, which logs it and closes the connection."""
+
+    @functools.wraps(call)
+    async def answering(owner: Owner, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await call(owner, scope, receive, send)
+            return
+        started = False
+
+        async def watched(message: Message) -> None:
+            nonlocal started
+            started = True  # an answer's first message is its start
+            await send(message)
+
+        try:
+            await call(owner, scope, receive, watched)
+        except asyncio.CancelledError:
+            if not started:
+                await _send_problem(send, SHUTTING_DOWN, CUT_DETAIL)
+            raise
+        except Exception:
+            if not started:
+                await _send_problem(send, INTERNAL, FAILED_DETAIL)
+            raise
+
+    return answering
+
+
+async def _send_problem(send: Send, kind: ProblemKind, detail: str) -> None:
+    body = problem_document(ProblemError(kind, detail))
+    headers = [
+        (b"content-type", b"application/problem+json"),
+        (b"content-length", str(len(body)).encode("latin-1")),
+        (b"connection", b"close"),
+    ]
+    await send({"type": "http.response.start", "status": int(kind.status), "headers": headers})
+    await send({"type": "http.response.body", "body": body})
