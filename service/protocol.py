@@ -161,6 +161,13 @@ def host_problem(value: bytes) -> str | None:
     return "a port must be decimal digits"
 
 
+# Host values found valid, so that a client's next request with the same Host costs a dict
+# look-up, not the grammar: a few values, each at most a DNS name and a port long.
+REMEMBERED_HOSTS: dict[bytes, None] = {}
+MAX_REMEMBERED_HOSTS = 256
+MAX_REMEMBERED_HOST = 260
+
+
 # Names of the header lines the framing checks read, by their length: only a line of one of
 # these lengths is lowercased and compared (host, content-length, transfer-encoding).
 _FRAMING_NAME_LENGTHS = frozenset({4, 14, 17})
@@ -297,11 +304,8 @@ class ConnectionState:
                 "An HTTP/1.0 request cannot be framed by Transfer-Encoding (RFC 9112 section 6.1).",
             )
         if self.hosts == 1:
-            if b"," in self.host:
-                self.stop(BAD_REQUEST, "The Host header has more than one value.")
-            problem = host_problem(self.host)
-            if problem is not None:
-                self.stop(BAD_REQUEST, f"The Host header is not a valid host[:port]: {problem}.")
+            if self.host not in REMEMBERED_HOSTS:
+                self.check_host(self.host)
         elif self.hosts > 1:
             self.stop(BAD_REQUEST, "The request has more than one Host header.")
         elif version == "1.1":
@@ -314,6 +318,17 @@ class ConnectionState:
                     "The only transfer coding this server takes is chunked, given alone; "
                     f"got {b', '.join(codings).decode('latin-1')!r}.",
                 )
+
+    def check_host(self, host: bytes) -> None:
+        if b"," in host:
+            self.stop(BAD_REQUEST, "The Host header has more than one value.")
+        problem = host_problem(host)
+        if problem is not None:
+            self.stop(BAD_REQUEST, f"The Host header is not a valid host[:port]: {problem}.")
+        if len(host) <= MAX_REMEMBERED_HOST:
+            if len(REMEMBERED_HOSTS) >= MAX_REMEMBERED_HOSTS:
+                REMEMBERED_HOSTS.clear()
+            REMEMBERED_HOSTS[host] = None
 
     # -- the body of an upgrade request -----------------------------------------------------
 

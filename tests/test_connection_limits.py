@@ -24,7 +24,14 @@ from scripts.raw_http import (
     trickle,
     unread_by_server,
 )
-from service.protocol import host_problem
+from service.protocol import (
+    MAX_REMEMBERED_HOSTS,
+    REMEMBERED_HOSTS,
+    ConnectionState,
+    HeadLimits,
+    host_problem,
+)
+from service.settings import Settings
 from tests.conftest import ServerFactory
 
 HOST = ("Host", "versor.test")
@@ -439,3 +446,15 @@ def test_a_request_asking_to_upgrade_is_served_with_its_body_then_closed(
     assert answer.status == 200, answer.body
     assert answer.body == IDENTITY_MATRIX
     assert answer.headers["connection"] == "close"
+
+
+def test_valid_hosts_are_remembered_within_a_bound_and_invalid_ones_never() -> None:
+    state = ConnectionState(HeadLimits.of(Settings()))
+    for i in range(3 * MAX_REMEMBERED_HOSTS):
+        state.check_host(b"host-%d.example:8000" % i)
+        assert len(REMEMBERED_HOSTS) <= MAX_REMEMBERED_HOSTS
+    assert b"host-%d.example:8000" % (3 * MAX_REMEMBERED_HOSTS - 1) in REMEMBERED_HOSTS
+    for bad in (b"bad host", b"a, b"):
+        with pytest.raises(Exception, match="Host header"):
+            state.check_host(bad)
+        assert bad not in REMEMBERED_HOSTS
