@@ -335,11 +335,11 @@ class ConnectionState:
     def expect_upgrade_body(self, protocol: HttpProtocol) -> None:
         """After the head of a request that asks to upgrade: read its body, if it declares
         one, with a parser of its own, and answer it as plain HTTP."""
-        # upstream: httptools 0.9 answers llhttp's on_headers_complete with "skip
-        # the body" for a request that asks to upgrade: on_message_complete follows the head at
-        # once and HttpParserUpgrade carries the offset of the next byte, so a body is never
-        # parsed (uvicorn #2722). A second parser, primed with a head that declares the
-        # request's own framing, reads it instead. Pinned by tests/test_protocol_upstream.py::
+        # upstream: httptools 0.9 answers llhttp's on_headers_complete with "skip the body"
+        # for a request that asks to upgrade: on_message_complete follows the head at once and
+        # HttpParserUpgrade carries the offset of the next byte, so a body is never parsed
+        # (uvicorn #2722). A second parser, primed with a head that declares the request's own
+        # framing, reads it instead. Pinned by tests/test_protocol_upstream.py::
         # test_upstream_httptools_skips_the_body_of_a_request_that_asks_to_upgrade.
         if self.codings:  # chunked, alone (anything else was refused)
             framing = b"Transfer-Encoding: chunked"
