@@ -14,19 +14,20 @@ arrives in pieces, one timer. What it adds:
   ``header_timeout`` seconds (from when it connected, or from the first byte of a later
   request) is closed: with a 408 if part of a request came, silently if nothing did.
 - **Framing (RFC 9112)**: a version other than HTTP/1.1 or HTTP/1.0 that the parser reads
-  (HTTP/2.0, HTTP/0.9) is a 505; an HTTP/1.0 request with a Transfer-Encoding is a 400
-  (faulty framing, §6.1); no Host in an HTTP/1.1 request, more than one Host (two lines or a
-  comma-separated list), or a Host that is not ``host[:port]`` (a reg-name, an IPv4 address
-  or a bracketed IPv6 or future address, then digits; §3.2 with RFC 3986 §3.2.2) is a 400; a
-  transfer coding other than ``chunked`` alone is a 501. An empty Host is taken, as RFC 9112
-  allows for a target without an authority. Each refusal closes the connection.
+  (HTTP/2.0, HTTP/0.9; llhttp refuses the others, a 400) is a 505; an HTTP/1.0 request with a
+  Transfer-Encoding is a 400 (faulty framing, §6.1); no Host in an HTTP/1.1 request, more than
+  one Host (two lines or a comma-separated list), or a Host that is not ``host[:port]`` (a
+  reg-name, an IPv4 address or a bracketed IPv6 or future address, then digits; §3.2 with RFC
+  3986 §3.2.2) is a 400; a transfer coding other than ``chunked`` alone is a 501. An empty
+  Host is taken, as RFC 9112 allows for a target without an authority. Each refusal closes the
+  connection.
 - **Upgrade requests** (WebSocket, h2c) are served as plain HTTP/1.1, body and all, and the
   connection is closed after the answer: the server never switches protocols (uvicorn's
   WebSocket support is off, ``ws="none"``, see ``__main__``).
 - **Problems**: every refusal is ``application/problem+json``, with a status line built here
   from ``http.HTTPStatus``. (An app that fails, or a request cut by the shutdown deadline, is
   answered by the app: Starlette's error middleware and
-  ``service.api.serving.middleware.answer_unanswered``.)
+  ``service.api.serving.middleware.answers_unanswered``.)
 
 Upstream ground: uvicorn's HttpToolsProtocol is subclassed and passed as uvicorn's ``http=``
 setting; the overrides are the public parser callbacks and asyncio.Protocol's methods, each
