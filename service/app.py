@@ -21,12 +21,7 @@ from service.api.routes import (
     statistics,
 )
 from service.api.serving import offload
-from service.api.serving.middleware import (
-    ConcurrencyLimitMiddleware,
-    InFlight,
-    Recorder,
-    RequestContextMiddleware,
-)
+from service.api.serving.middleware import InFlight, Recorder, ServingMiddleware
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
@@ -101,11 +96,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     offload.set_heavy_threads(settings.heavy_threads, settings.workers)
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
-    recorder = Recorder(app.state.metrics)
-    in_flight = InFlight(settings.max_concurrency, operations.PROBE_PATHS)
-    # Added last is outermost: ids, logs and metrics see the 503s of the limit too.
-    app.add_middleware(ConcurrencyLimitMiddleware, in_flight=in_flight)
-    app.add_middleware(RequestContextMiddleware, recorder=recorder)
+    app.add_middleware(
+        ServingMiddleware,
+        recorder=Recorder(app.state.metrics),
+        in_flight=InFlight(settings.max_concurrency, operations.PROBE_PATHS),
+    )
     for router in ROUTERS:
         app.include_router(router)
     install_pages(app)

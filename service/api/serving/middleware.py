@@ -1,13 +1,14 @@
-"""Request ids, the access log and metrics, and the concurrency limit.
+"""Serving every request: its id, the concurrency limit, its metrics and access line, and an
+answer for one cut by the shutdown deadline; one pure ASGI middleware, ``ServingMiddleware``.
 
-Each is a small object of its own (``begin`` and its ``Exchange``, ``Recorder``,
-``InFlight``) used in two places: by the pure ASGI middleware here, for the requests that
-take FastAPI's path, and by the direct path (fast_path.py), which serves the plain routes
-before FastAPI's stack.
-Pure ASGI rather than Starlette's BaseHTTPMiddleware, which runs the app in another task and
-breaks context propagation and streaming.
+Each concern is a small object of its own (``begin`` and its ``Exchange``, ``Recorder``,
+``InFlight``); the middleware puts them in order around the app. Pure ASGI rather than
+Starlette's BaseHTTPMiddleware, which runs the app in another task and breaks context
+propagation and streaming; one layer rather than one per concern, since each layer wraps
+``receive`` and ``send`` again for every request.
 """
 
+import asyncio
 import itertools
 import os
 import re
@@ -16,7 +17,14 @@ from typing import Any
 
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
-from service.api.contract.problems import OVERLOADED, ProblemError, problem_response
+from service.api.contract.problems import (
+    OVERLOADED,
+    SHUTTING_DOWN,
+    ProblemError,
+    ProblemKind,
+    problem_document,
+    problem_response,
+)
 from service.logs import log_request
 from service.metrics import Metrics
 
@@ -159,25 +167,6 @@ def begin(scope: Scope, receive: Receive, send: Send) -> Exchange:
     return Exchange(request_id, receive, send)
 
 
-class RequestContextMiddleware:
-    """Gives every request an id (the client's X-Request-ID when well formed, else a new
-    one) echoed in the answer; logs one JSON line per request; records the metrics."""
-
-    def __init__(self, app: ASGIApp, recorder: Recorder) -> None:
-        self.app = app
-        self.recorder = recorder
-
-    async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
-        if scope["type"] != "http":
-            await self.app(scope, receive, send)
-            return
-        exchange = begin(scope, receive, send)
-        try:
-            await self.app(scope, exchange.receive, exchange.send)
-        finally:
-            self.recorder.record(scope, exchange)
-
-
 class InFlight:
     """The requests in flight, against the concurrency limit; ``exempt`` paths (the probes
     and the metrics) are neither limited nor counted."""
@@ -197,24 +186,55 @@ class InFlight:
         )
 
 
-class ConcurrencyLimitMiddleware:
-    """Answers a fast 503 problem with Retry-After once the limit of requests is in flight,
-    so overload sheds load instead of piling up timeouts."""
+CUT_DETAIL = "The server shut down before this request finished; retry it."
 
-    def __init__(self, app: ASGIApp, in_flight: InFlight) -> None:
+
+async def _send_problem(send: Send, kind: ProblemKind, detail: str) -> None:
+    body = problem_document(ProblemError(kind, detail))
+    headers = [
+        (b"content-type", b"application/problem+json"),
+        (b"content-length", str(len(body)).encode("latin-1")),
+        (b"connection", b"close"),
+    ]
+    await send({"type": "http.response.start", "status": int(kind.status), "headers": headers})
+    await send({"type": "http.response.body", "body": body})
+
+
+class ServingMiddleware:
+    """Around every HTTP request, outermost first: its id (the client's X-Request-ID when
+    well formed, else a new one, echoed in the answer), one JSON access line and its
+    metrics; the concurrency limit, past which a request gets a fast 503 problem with
+    Retry-After (overload sheds load instead of piling up timeouts); and, for a request
+    whose task the server cancels at the graceful-shutdown deadline before it answered, a
+    503 ``shutting-down`` problem rather than the server's text/plain 500 (the cancellation
+    goes on to the server, which says so once). An exception is Starlette's error
+    middleware's, outside this one, which answers it with the app's 500 problem."""
+
+    def __init__(self, app: ASGIApp, recorder: Recorder, in_flight: InFlight) -> None:
         self.app = app
+        self.recorder = recorder
         self.in_flight = in_flight
 
     async def __call__(self, scope: Scope, receive: Receive, send: Send) -> None:
+        if scope["type"] != "http":
+            await self.app(scope, receive, send)
+            return
+        exchange = begin(scope, receive, send)
         in_flight = self.in_flight
-        if scope["type"] != "http" or scope["path"] in in_flight.exempt:
-            await self.app(scope, receive, send)
-            return
-        if in_flight.count >= in_flight.limit:
-            await problem_response(in_flight.overloaded(scope))(scope, receive, send)
-            return
-        in_flight.count += 1
+        limited = scope["path"] not in in_flight.exempt
         try:
-            await self.app(scope, receive, send)
+            if limited and in_flight.count >= in_flight.limit:
+                error = in_flight.overloaded(scope)
+                await problem_response(error)(scope, exchange.receive, exchange.send)
+                return
+            in_flight.count += limited
+            try:
+                await self.app(scope, exchange.receive, exchange.send)
+            except asyncio.CancelledError:
+                if not exchange.response_started:
+                    await _send_problem(exchange.send, SHUTTING_DOWN, CUT_DETAIL)
+                raise
+            finally:
+                in_flight.count -= limited
         finally:
-            in_flight.count -= 1
+            self.recorder.record(scope, exchange)
