@@ -8,7 +8,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 from scipy.spatial.transform import RotationSpline, Slerp
 
-from service.core import interpolation
+from service.core import geodesic, interpolation
 from service.core.quaternion import multiply
 from service.core.representations import from_rotation_vector
 from tests.strategies import CORE_SETTINGS, FloatArray, unit_quaternions
@@ -101,23 +101,52 @@ def test_cubic_spline_whose_rates_converge_passes_through_its_keyframes(
     assert max_error_up_to_sign(got.quaternion, rotations) < 1e-12
 
 
-@pytest.mark.parametrize("m", [1, 2, 3, 6, 7, 8, 31, 64, 100])
-def test_block_tridiagonal_solve_matches_a_dense_solve(m: int) -> None:
-    rng = np.random.default_rng(m)
-    diagonal = 10 * np.eye(3) + rng.uniform(-1, 1, (m, 3, 3))
-    lower, upper = rng.uniform(-2, 2, (2, m, 3, 3))
-    lower[0] = upper[-1] = 0
-    rhs = rng.normal(size=(m, 3))
+def right_jacobian(rotvec: FloatArray) -> FloatArray:
+    """J(ρ) = I − (1 − cos θ)/θ²·[ρ]× + (θ − sin θ)/θ³·[ρ]×², for one ρ with θ > 0."""
+    theta = float(np.linalg.norm(rotvec))
+    x, y, z = rotvec
+    skew = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    result: FloatArray = (
+        np.eye(3)
+        - (1 - np.cos(theta)) / theta**2 * skew
+        + (theta - np.sin(theta)) / theta**3 * skew @ skew
+    )
+    return result
+
+
+def dense_rates_system(dt: FloatArray, rotvecs: FloatArray) -> FloatArray:
+    """RotationSpline's (3m, 3m) system for the inner keyframes' rates, built block by block
+    (the upper blocks inverted numerically, not from their formula)."""
+    m = len(dt) - 1
     dense = np.zeros((3 * m, 3 * m))
     for k in range(m):  # the reference, built item by item
-        dense[3 * k : 3 * k + 3, 3 * k : 3 * k + 3] = diagonal[k]
+        rows = slice(3 * k, 3 * k + 3)
+        dense[rows, rows] = 4 * (1 / dt[k] + 1 / dt[k + 1]) * np.eye(3)
         if k:
-            dense[3 * k : 3 * k + 3, 3 * k - 3 : 3 * k] = lower[k]
+            dense[rows, 3 * k - 3 : 3 * k] = 2 / dt[k] * right_jacobian(rotvecs[k])
         if k < m - 1:
-            dense[3 * k : 3 * k + 3, 3 * k + 3 : 3 * k + 6] = upper[k]
-    expected = np.linalg.solve(dense, rhs.ravel()).reshape(m, 3)
-    got = interpolation.solve_block_tridiagonal(lower, diagonal, upper, rhs)
-    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-13)
+            inverse = np.linalg.inv(right_jacobian(rotvecs[k + 1]))
+            dense[rows, 3 * k + 3 : 3 * k + 6] = 2 / dt[k + 1] * inverse
+    return dense
+
+
+@pytest.mark.parametrize("m", [1, 2, 3, 6, 7, 8, 9, 15, 16, 17, 31, 64, 100, 129])
+def test_rates_system_solve_matches_a_dense_solve(m: int) -> None:
+    # Every depth of the reduction, implicit and stored, with odd and even lengths; uneven
+    # steps and turns up to nearly a half turn per segment.
+    rng = np.random.default_rng(m)
+    dt = rng.uniform(0.05, 3.0, m + 1)
+    axes = rng.normal(size=(m + 1, 3))
+    rotvecs = (
+        axes / np.linalg.norm(axes, axis=1, keepdims=True) * rng.uniform(0.01, 3.1, (m + 1, 1))
+    )
+    rhs = rng.normal(size=(m, 3)) * 10
+    expected = np.linalg.solve(dense_rates_system(dt, rotvecs), rhs.ravel()).reshape(m, 3)
+    system = interpolation.factor_rates_system(dt, rotvecs)
+    assert len(system.levels) == max(1, m).bit_length()  # halved each round
+    got = interpolation.solve_rates_system(system, rhs)
+    scale = float(np.abs(expected).max())
+    np.testing.assert_allclose(got, expected, rtol=0, atol=1e-13 * scale)
 
 
 def test_cubic_spline_says_when_its_rates_do_not_converge() -> None:
@@ -127,3 +156,140 @@ def test_cubic_spline_says_when_its_rates_do_not_converge() -> None:
     times = np.cumsum(rng.uniform(0.05, 3.0, 200))
     spline = interpolation.cubic_spline(times, random_unit_quaternions(200, seed=1)[:200])
     assert not spline.converged
+
+
+# --- the unit of time --------------------------------------------------------------------
+
+UNEVEN_TIMES = np.array([0.0, 1.0, 2.5, 3.0, 4.2])
+UNEVEN_ROTATIONS = np.array(
+    [
+        [1, 0, 0, 0],
+        [0.9, 0.3, 0.3, 0.1],
+        [0.6, 0.5, -0.4, 0.3],
+        [0.3, 0.7, -0.5, 0.4],
+        [0, 0.6, 0, 0.8],
+    ]
+)
+UNEVEN_AT = np.array([0.5, 1.7, 2.7, 3.6])
+
+
+def unit_rows(q: FloatArray) -> FloatArray:
+    result: FloatArray = q / np.linalg.norm(q, axis=1, keepdims=True)
+    return result
+
+
+def assert_scaled(got: FloatArray, base: FloatArray, scale: float, power: int) -> None:
+    """got = base / scale^power to 1e-12 of the largest (absolutely, to a few subnormal ulps,
+    where that underflows), or non-finite where it is beyond the float64 range."""
+    with np.errstate(over="ignore", under="ignore"):
+        expected = base / scale if power == 1 else base / scale / scale
+        largest = (
+            np.max(np.abs(base)) / scale if power == 1 else np.max(np.abs(base)) / scale / scale
+        )
+        tolerance = 1e-12 * largest + 2.0**-1070
+    beyond = ~np.isfinite(expected)
+    assert not np.isfinite(got[beyond]).any()
+    assert np.max(np.abs(got[~beyond] - expected[~beyond]), initial=0.0) <= tolerance
+
+
+@pytest.mark.parametrize(
+    "scale", [1e-300, 1e-200, 1e-103, 1e-6, 3.0, 1e6, 1e9, 1e103, 1e200, 1e300]
+)
+def test_cubic_spline_does_not_depend_on_the_unit_of_time(scale: float) -> None:
+    # Nanosecond timestamps and the like: the same spline, its derivatives scaled by 1/s and
+    # 1/s² (SciPy's answers move by 1e-2 rad at 1e9, and by up to 0.9 rad at 1e103).
+    rotations = unit_rows(UNEVEN_ROTATIONS)
+    base = interpolation.evaluate_spline(
+        interpolation.cubic_spline(UNEVEN_TIMES, rotations), UNEVEN_AT
+    )
+    spline = interpolation.cubic_spline(UNEVEN_TIMES * scale, rotations)
+    assert spline.converged
+    got = interpolation.evaluate_spline(spline, UNEVEN_AT * scale)
+    assert max_error_up_to_sign(got.quaternion, base.quaternion) <= 1e-12
+    assert_scaled(got.angular_velocity, base.angular_velocity, scale, 1)
+    assert_scaled(got.angular_acceleration, base.angular_acceleration, scale, 2)
+
+
+@pytest.mark.parametrize("spacing", [1e-100, 1e-103, 1e-150, 1e-200, 1e-300, 1e-307])
+@pytest.mark.parametrize("method", ["slerp", "cubic"])
+def test_keyframes_very_close_together_give_the_right_rotations(
+    spacing: float, method: str
+) -> None:
+    quarter = np.array([[np.sqrt(0.5), 0.0, 0.0, np.sqrt(0.5)]])
+    times = np.array([0.0, spacing])
+    rotations = np.array([[1.0, 0, 0, 0], [0.0, 0, 0, 1]])
+    at = np.array([spacing / 2])
+    if method == "slerp":
+        got = interpolation.slerp_keyframes(times, rotations, at)
+    else:
+        spline = interpolation.cubic_spline(times, rotations)
+        assert spline.converged
+        got = interpolation.evaluate_spline(spline, at)
+    assert max_error_up_to_sign(got.quaternion, quarter) <= 1e-15
+    np.testing.assert_allclose(got.angular_velocity, [[0, 0, np.pi / spacing]], rtol=1e-14)
+
+
+def test_keyframe_slerp_between_times_whose_difference_overflows() -> None:
+    # 9e307 − (−9e307) is beyond the float64 range; the path between is not.
+    times = np.array([-9e307, 9e307])
+    rotations = np.array([[1.0, 0, 0, 0], [0.0, 0, 0, 1]])
+    got = interpolation.slerp_keyframes(times, rotations, np.array([0.0, 4.5e307]))
+    expected = from_rotation_vector(np.array([[0, 0, np.pi / 2], [0, 0, 3 * np.pi / 4]]))
+    assert max_error_up_to_sign(got.quaternion, expected) <= 1e-15
+    np.testing.assert_allclose(got.angular_velocity[:, 2], np.pi / 9e307 / 2, rtol=1e-13)
+    spline = interpolation.cubic_spline(times, rotations)
+    assert spline.converged
+    cubic = interpolation.evaluate_spline(spline, np.array([0.0, 4.5e307]))
+    assert max_error_up_to_sign(cubic.quaternion, expected) <= 1e-15
+
+
+def test_cubic_spline_of_keyframes_that_do_not_turn_is_constant() -> None:
+    rotations = np.tile(unit_rows(UNEVEN_ROTATIONS[1:2]), (5, 1))
+    spline = interpolation.cubic_spline(UNEVEN_TIMES, rotations)
+    assert spline.converged
+    got = interpolation.evaluate_spline(spline, UNEVEN_AT)
+    assert max_error_up_to_sign(got.quaternion, rotations[:4]) <= 1e-15
+    # r̄·r is the identity to rounding only: rates of that size.
+    assert np.abs(got.angular_velocity).max() <= 1e-15
+    assert np.abs(got.angular_acceleration).max() <= 1e-15
+
+
+# --- the sign at an exact half turn ----------------------------------------------------------
+
+
+def exact_ties() -> tuple[FloatArray, FloatArray]:
+    """Pairs of unit quaternions whose dot product is exactly 0 (a half turn apart either way
+    round): signed basis quaternions and half sums of two of them."""
+    c = np.sqrt(0.5)
+    basis = np.concatenate([np.eye(4), -np.eye(4)])
+    halves = np.array(
+        [c * (basis[i] + basis[j]) for i in range(8) for j in range(8) if i % 4 < j % 4]
+    )
+    candidates = np.concatenate([basis, halves])
+    dots = candidates @ candidates.T
+    i, j = np.nonzero(dots == 0)
+    return candidates[i], candidates[j]
+
+
+def test_slerp_and_interpolate_take_the_same_way_at_an_exact_tie() -> None:
+    start, end = exact_ties()
+    assert len(start) > 100
+    for t in (0.25, 0.5, 0.75):
+        direct = geodesic.slerp(start, end, np.full(len(start), t))
+        keyframes = np.stack([start, end], axis=1)  # (N, 2, 4): one path per pair
+        along = np.concatenate(
+            [
+                interpolation.slerp_keyframes(np.array([0.0, 1.0]), pair, np.array([t])).quaternion
+                for pair in keyframes
+            ]
+        )
+        np.testing.assert_allclose(direct, along, rtol=0, atol=1e-15)
+
+
+def test_the_tie_rule_is_scipys() -> None:
+    # start⁻¹·end = (0, −1, 0, 0) is read as (0, 1, 0, 0): a turn by +π about x.
+    start, end = np.array([[1.0, 0, 0, 0]]), np.array([[0.0, -1, 0, 0]])
+    expected = Slerp([0, 1], scipy_rotation(np.concatenate([start, end])))([0.5])
+    got = geodesic.slerp(start, end, np.array([0.5]))
+    np.testing.assert_allclose(got, expected.as_quat(scalar_first=True), atol=1e-16)
+    np.testing.assert_allclose(got, [[np.sqrt(0.5), np.sqrt(0.5), 0, 0]], atol=1e-16)

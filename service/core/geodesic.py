@@ -9,8 +9,9 @@ their leading axis.
 import numpy as np
 import numpy.typing as npt
 
-from service.core.quaternion import FloatArray, blockwise, components, conjugate
+from service.core.quaternion import FloatArray, blockwise, components, conjugate, multiply
 from service.core.representations import from_rotation_vector, to_rotation_vector
+from service.core.rotation import canonical
 
 # Below this angle between two unit quaternions (in R^4, half the rotation angle between them),
 # slerp weighs them 1 - t and t rather than by sines: the sines agree with that to below 1e-16
@@ -37,8 +38,12 @@ def power(q: FloatArray, exponent: npt.NDArray[np.float64]) -> FloatArray:
 def slerp(start: FloatArray, end: FloatArray, t: npt.NDArray[np.float64]) -> FloatArray:
     """The point at fraction t ∈ [0, 1] of the shortest arc from start to end.
 
-    end is first given the sign that makes its dot product with start non-negative (−end is
-    the same rotation, and this makes the arc the shorter one). With Ω the angle between the
+    end is first given the sign that makes the relative rotation start⁻¹·end canonical (−end
+    is the same rotation): the sign whose dot product with start is positive, which makes the
+    arc the shorter one, and at an exact tie (a dot product of 0: a half turn from start
+    either way) the sign that makes the first non-zero of the vector part of start⁻¹·end
+    positive. This is the rule of ``interpolation`` (and of SciPy's ``Slerp``), whose segments
+    are log(start⁻¹·end) read with the canonical sign. With Ω the angle between the
     two in R^4, computed as 2·atan2(‖a − b‖, ‖a + b‖) (accurate at every angle), the result is
     (sin((1 − t)Ω)·a + sin(tΩ)·b) / sin Ω; below SLERP_LINEAR_BELOW the weights are 1 − t and
     t. Either way t = 0 gives start and t = 1 the (sign-adjusted) end exactly, and start = end
@@ -51,7 +56,16 @@ def _slerp(a: FloatArray, b: FloatArray, t: FloatArray) -> FloatArray:
     n = 0 if 0 in (len(a), len(b), len(t)) else max(len(a), len(b), len(t))
     a, b = np.broadcast_to(a, (n, 4)), np.broadcast_to(b, (n, 4))
     t = np.broadcast_to(t[:, 0], (n,))
-    sign = np.where(np.einsum("ij,ij->i", a, b) < 0, -1.0, 1.0)
+    # The w of start⁻¹·end, summed in the order of the Hamilton product's so that its sign is
+    # the one ``interpolation`` sees.
+    aw, ax, ay, az = components(a)
+    bw, bx, by, bz = components(b)
+    dot = aw * bw + ax * bx + ay * by + az * bz
+    sign = np.where(dot < 0, -1.0, 1.0)
+    ties = np.flatnonzero(dot == 0)
+    if ties.size:  # rare: the canonical sign of start⁻¹·end itself
+        relative = multiply(conjugate(a[ties]), b[ties])
+        sign[ties] = np.sign(np.sum(canonical(relative) * relative, axis=1))
     b = b * sign[:, np.newaxis]
     difference, total = a - b, a + b
     omega = 2 * np.arctan2(
