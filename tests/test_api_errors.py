@@ -617,11 +617,12 @@ CATALOGUE += [
     Bad(
         "vectors too large to align",
         ALIGN,
-        doc({"a": [[1e200, 0, 0], [0, 1e200, 0]], "b": [[1e200, 0, 0], [0, 1e200, 0]]}),
+        # Opposite a, equal b: some residual is 2e308 whatever the rotation.
+        doc({"a": [[1e308, 0, 0], [-1e308, 0, 0]], "b": [[1e308, 0, 0], [1e308, 0, 0]]}),
         422,
         [
-            ("/a", "products are out of the float64 range"),
-            ("/b", "products are out of the float64 range"),
+            ("/a", "residuals are out of the float64 range"),
+            ("/b", "residuals are out of the float64 range"),
         ],
     ),
     Bad(

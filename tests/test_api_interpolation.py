@@ -202,3 +202,78 @@ def test_slerp_npy_takes_t_in_the_query_or_the_ninth_column(client: httpx.Client
         SLERP, content=npy_bytes(np.concatenate([nine, nine * [[1] * 8 + [3]]])), headers=headers
     )
     assert row_out.json()["errors"] == [{"pointer": "/1", "message": "t 1.5 is outside [0.0, 1.0]"}]
+
+
+UNEVEN = {
+    "times": [0, 1, 2.5, 3, 4.2],
+    "rotations": [
+        [1, 0, 0, 0],
+        [0.9, 0.3, 0.3, 0.1],
+        [0.6, 0.5, -0.4, 0.3],
+        [0.3, 0.7, -0.5, 0.4],
+        [0, 0.6, 0, 0.8],
+    ],
+    "at": [0.5, 1.7, 2.7, 3.6],
+    "method": "cubic",
+    "normalize": True,
+    "derivatives": 1,
+}
+
+
+def test_interpolate_cubic_does_not_depend_on_the_unit_of_time(client: httpx.Client) -> None:
+    seconds = ok(client, INTERPOLATE, UNEVEN)
+    for scale in (1e9, 1e103, 1e-150):
+        scaled = {
+            **UNEVEN,
+            "times": [t * scale for t in UNEVEN["times"]],  # type: ignore[attr-defined]
+            "at": [t * scale for t in UNEVEN["at"]],  # type: ignore[attr-defined]
+        }
+        got = ok(client, INTERPOLATE, scaled)
+        same_rotation(array(got["quaternion"]), array(seconds["quaternion"]))
+        np.testing.assert_allclose(
+            array(got["angular_velocity"]) * scale,
+            seconds["angular_velocity"],
+            rtol=0,
+            atol=1e-12,
+        )
+
+
+def test_interpolate_slerp_between_times_whose_difference_overflows(client: httpx.Client) -> None:
+    body = {
+        "times": [-9e307, 9e307],
+        "rotations": [[1, 0, 0, 0], [0, 0, 0, 1]],
+        "at": 0,
+        "method": "slerp",
+    }
+    got = ok(client, INTERPOLATE, body)
+    np.testing.assert_allclose(got["quaternion"], [np.sqrt(0.5), 0, 0, np.sqrt(0.5)], atol=1e-16)
+    close = {"times": [0, 1e-300], "rotations": [[1, 0, 0, 0], [0, 0, 0, 1]], "at": 5e-301}
+    for method in ("slerp", "cubic"):
+        got = ok(client, INTERPOLATE, {**close, "method": method})
+        np.testing.assert_allclose(
+            got["quaternion"], [np.sqrt(0.5), 0, 0, np.sqrt(0.5)], atol=1e-16
+        )
+
+
+def test_interpolate_cubic_refuses_gaps_too_uneven(client: httpx.Client) -> None:
+    body = {**UNEVEN, "times": [0, 1e-160, 1, 2, 4]}
+    document = problem(client, INTERPOLATE, 422, json=body)
+    assert document["errors"] == [
+        {"pointer": "/times", "message": "gaps too uneven for a cubic spline"}
+    ]
+
+
+def test_slerp_and_interpolate_agree_at_an_exact_half_turn_tie(client: httpx.Client) -> None:
+    direct = ok(client, SLERP, {"start": [1, 0, 0, 0], "end": [0, -1, 0, 0], "t": 0.5})
+    keyframes = ok(
+        client,
+        INTERPOLATE,
+        {
+            "times": [0, 1],
+            "rotations": [[1, 0, 0, 0], [0, -1, 0, 0]],
+            "at": 0.5,
+            "method": "slerp",
+        },
+    )
+    np.testing.assert_allclose(direct["quaternion"], keyframes["quaternion"], atol=1e-16)
+    np.testing.assert_allclose(direct["quaternion"], [np.sqrt(0.5), np.sqrt(0.5), 0, 0])

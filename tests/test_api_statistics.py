@@ -7,7 +7,7 @@ import pytest
 from scipy.spatial.transform import Rotation
 
 from tests.formats import NPY, BatchOk, npy_bytes, read_npy
-from tests.support import array, ok, unit_quaternions
+from tests.support import array, ok, problem, unit_quaternions
 from tests.test_api_rotations import ATOL, same_rotation, scipy
 
 pytestmark = pytest.mark.contract
@@ -134,3 +134,51 @@ def test_mean_npy_answers_one_quaternion_of_shape_4(client: httpx.Client) -> Non
     mean = read_npy(response.content)
     assert mean.shape == (4,)
     same_rotation(mean[None], scipy(q).mean().as_quat(scalar_first=True)[None])
+
+
+QUARTER_Z = [np.sqrt(0.5), 0.0, 0.0, np.sqrt(0.5)]
+
+
+@pytest.mark.parametrize("size", [1e-170, 2e-162, 2e154, 1e200])
+@pytest.mark.parametrize("primary", [False, True])
+def test_align_vectors_at_large_and_small_magnitudes(
+    client: httpx.Client, size: float, primary: bool
+) -> None:
+    body = {
+        "a": [[0, size, 0], [-size, 0, 0]],
+        "b": [[size, 0, 0], [0, size, 0]],
+        "primary": primary,
+    }
+    got = ok(client, ALIGN, body)
+    np.testing.assert_allclose(got["quaternion"], QUARTER_Z, rtol=0, atol=2.3e-16)
+    assert got["well_defined"] is True
+    assert got["rssd"] <= 1e-15 * size
+    one = ok(client, ALIGN, {"a": body["a"][:1], "b": body["b"][:1]})
+    np.testing.assert_allclose(one["quaternion"], QUARTER_Z, rtol=0, atol=2.3e-16)
+
+
+@pytest.mark.parametrize("weight", [1e-300, 1e103, 1e200])
+def test_align_vectors_sensitivity_does_not_depend_on_the_weights_scale(
+    client: httpx.Client, weight: float
+) -> None:
+    body = {
+        "a": [[0, 1, 0], [-1, 0, 0]],
+        "b": [[1, 0, 0], [0, 1, 0]],
+        "weights": [weight, weight],
+        "sensitivity": True,
+    }
+    got = ok(client, ALIGN, body)
+    np.testing.assert_allclose(got["sensitivity"], np.diag([1.0, 1.0, 0.5]), rtol=1e-15)
+
+
+def test_align_vectors_sensitivity_beyond_the_float64_range_is_a_422_saying_so(
+    client: httpx.Client,
+) -> None:
+    small = {
+        "a": [[0, 1e-170, 0], [-1e-170, 0, 0]],
+        "b": [[1e-170, 0, 0], [0, 1e-170, 0]],
+        "sensitivity": True,
+    }
+    document = problem(client, ALIGN, 422, json=small)
+    assert "beyond the float64 range" in document["detail"]
+    assert {e["pointer"] for e in document["errors"]} == {"/a", "/b"}

@@ -2,10 +2,14 @@
 RotationSpline (1e-10 on rotations, angular velocities and accelerations), and the block
 tridiagonal solver against a dense solve."""
 
+import zlib
+
+import mpmath
 import numpy as np
 import pytest
 from hypothesis import given
 from hypothesis import strategies as st
+from mpmath import mpf
 from scipy.spatial.transform import RotationSpline, Slerp
 
 from service.core import geodesic, interpolation
@@ -18,6 +22,9 @@ from tests.test_core_reference_scipy import (
     random_unit_quaternions,
     scipy_rotation,
 )
+from tests.test_extreme_magnitudes import canonical as canonical_exact
+from tests.test_extreme_magnitudes import hamilton, verdict
+from tests.test_extreme_magnitudes import norm as exact_norm
 
 SPLINE_TOLERANCE = 1e-10
 
@@ -293,3 +300,63 @@ def test_the_tie_rule_is_scipys() -> None:
     got = geodesic.slerp(start, end, np.array([0.5]))
     np.testing.assert_allclose(got, expected.as_quat(scalar_first=True), atol=1e-16)
     np.testing.assert_allclose(got, [[np.sqrt(0.5), np.sqrt(0.5), 0, 0]], atol=1e-16)
+
+
+# --- keyframe slerp against 256-bit references ---------------------------------------------
+
+TIME_BANDS = {
+    "huge": (1000, 1024),
+    "subnormal": (-1074, -1022),
+    "mixed": (-1074, 1024),
+}
+
+
+def _exact_keyframe_slerp(
+    times: FloatArray, rotations: FloatArray, at: float, segment: int
+) -> list[mpf]:
+    """r_k·exp(α·log(r̄_k·r_{k+1})), α = (at − t_k)/(t_{k+1} − t_k), from the very floats."""
+    start = [mpf(float(x)) for x in rotations[segment]]
+    end = [mpf(float(x)) for x in rotations[segment + 1]]
+    relative = canonical_exact(hamilton([start[0], *(-x for x in start[1:])], end))
+    sine = exact_norm(relative[1:])
+    angle = 2 * mpmath.atan2(sine, relative[0])
+    t0, t1 = mpf(float(times[segment])), mpf(float(times[segment + 1]))
+    alpha = (mpf(at) - t0) / (t1 - t0)
+    axis = [x / sine for x in relative[1:]] if sine else [mpf(0)] * 3
+    step = [mpmath.cos(alpha * angle / 2), *(mpmath.sin(alpha * angle / 2) * x for x in axis)]
+    return canonical_exact(hamilton(start, step))
+
+
+@pytest.mark.parametrize("band", list(TIME_BANDS))
+def test_keyframe_slerp_is_right_to_a_few_ulps_at_extreme_times(band: str) -> None:
+    # Times of random sign with binary exponents across the band (so differences that
+    # overflow, and subnormal ones), keyframes uniform on S³, at anywhere in between.
+    rng = np.random.default_rng(zlib.crc32(f"keyframe slerp {band}".encode()))
+    low, high = TIME_BANDS[band]
+    problems = []
+    for item in range(40):
+        raw = np.ldexp(rng.uniform(0.5, 1.0, 6), rng.integers(low, high, 6))
+        times = np.unique(raw * rng.choice([-1.0, 1.0], 6))
+        if len(times) < 2:
+            continue
+        rotations = unit_rows(np.random.default_rng(item).normal(size=(len(times), 4)))
+        segment = int(rng.integers(0, len(times) - 1))
+        at = float(times[segment] + rng.uniform(0, 1) * (times[segment + 1] - times[segment]))
+        if not times[segment] <= at <= times[segment + 1]:  # the difference overflowed
+            at = float(times[segment] / 2 + times[segment + 1] / 2)
+        got = interpolation.slerp_keyframes(times, rotations, np.array([at])).quaternion[0]
+        got = got if got[0] > 0 else -got
+        exact = _exact_keyframe_slerp(
+            times, rotations, at, int(np.searchsorted(times, at) - 1) if at > times[0] else 0
+        )
+        outcome = verdict(got.tolist(), exact, 8)
+        if outcome != "ok":
+            problems.append(f"item {item} times={times.tolist()} at={at!r}: {outcome}")
+    assert problems[:3] == []
+
+
+def test_cubic_spline_with_gaps_too_uneven_says_so() -> None:
+    times = np.array([0.0, 1e-160, 1.0, 2.0])
+    spline = interpolation.cubic_spline(times, unit_rows(UNEVEN_ROTATIONS[:4]))
+    assert not spline.well_spaced
+    assert not spline.converged

@@ -17,13 +17,14 @@ The angular velocity ω and acceleration are those of ``RotationSpline``: ω = J
 right Jacobian of exp, i.e. the angular velocity in the rotating (body) frame, in rad per unit
 of time; the acceleration is its time derivative.
 
-Both paths are computed in a normalised time: the times divided by a power of two near the
-keyframes' span (exactly), the derivatives scaled back. A change of the unit of time (seconds,
-nanoseconds) thus changes neither path, and no difference or cube of differences of times
-overflows or underflows. SciPy computes in the caller's unit with an absolute stopping rule
-for the spline's rates, so its spline depends on that unit (by 1e-2 rad between seconds and
-nanoseconds on uneven keyframes, and it fails outright for spans below about 1e-100 or above
-about 1e100); here it does not.
+Both paths are computed in a normalised time: the times divided by a power of two (exactly)
+near the keyframes' span for the spline, near each segment's duration for slerp, and the
+derivatives scaled back. A change of the unit of time (seconds, nanoseconds) thus changes
+neither path, and no difference of times overflows or underflows; the spline's cubic is
+evaluated in each segment's own fraction of time, so neither does a cube of one. SciPy
+computes in the caller's unit with an absolute stopping rule for the spline's rates, so its
+spline depends on that unit (by 1e-2 rad between seconds and nanoseconds on uneven keyframes,
+by up to 0.9 rad at 1e103), and fails for spans below about 1e-103; here it does not.
 """
 
 from typing import NamedTuple
@@ -105,14 +106,20 @@ def slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpola
 
 
 def _slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpolated:
-    exponent = time_exponent(times)
-    times, at = np.ldexp(times, -exponent), np.ldexp(at, -exponent)
     index = _segments(times, at, side="left")
+    start, end = times[index], times[index + 1]
+    # Each segment in its own unit, a power of two near its duration (exactly): neither the
+    # duration (−9e307 to 9e307) nor the fraction (1e-300 apart) over- or underflows.
+    duration = end - start
+    overflowed = np.isinf(duration)
+    duration[overflowed] = end[overflowed] / 2 - start[overflowed] / 2
+    exponent = np.frexp(duration)[1] + overflowed
+    start, end, at = np.ldexp(start, -exponent), np.ldexp(end, -exponent), np.ldexp(at, -exponent)
     rotvecs = log(multiply(conjugate(rotations[index]), rotations[index + 1]))
-    dt = times[index + 1] - times[index]
-    alpha = (at - times[index]) / dt
+    step = end - start
+    alpha = (at - start) / step
     q = multiply(rotations[index], exp(rotvecs * alpha[:, np.newaxis]))
-    velocity = np.ldexp(rotvecs / dt[:, np.newaxis], -exponent)
+    velocity = np.ldexp(rotvecs / step[:, np.newaxis], -exponent[:, np.newaxis])
     return Interpolated(q, velocity, np.zeros_like(velocity))
 
 
@@ -388,14 +395,23 @@ class Spline(NamedTuple):
     """Whether the angular rates settled within SPLINE_ITERATIONS. They do not where
     neighbouring keyframes turn far (towards a half turn) in little time compared with their
     neighbours' spacing; RotationSpline then returns what its last iteration gave, this
-    spline says so."""
+    spline says so. False too where the spline is not ``well_spaced``."""
+    well_spaced: bool
+    """Whether every gap between keyframes is at least SMALLEST_GAP of their span: the
+    spline's system has terms in 1/Δt², which smaller gaps (1e-160 s between keyframes an
+    hour apart) take beyond the float64 range. Such a spline is not computed."""
+
+
+#: The smallest gap between keyframes, relative to their span, of a cubic spline (see
+#: ``Spline.well_spaced``): about 3e-151.
+SMALLEST_GAP = 2.0**-500
 
 
 def cubic_spline(times: Times, rotations: FloatArray) -> Spline:
     """The C² rotation spline through the keyframes, as SciPy's ``RotationSpline``, in a
-    normalised unit of time (the same spline whatever the caller's unit). Keyframes too close
-    for the normalised time (below 2^−1022 of the span) give a spline that has not converged,
-    without warnings."""
+    normalised unit of time (the same spline whatever the caller's unit). Keyframes closer
+    than SMALLEST_GAP of their span give a spline that is not ``well_spaced`` (and not
+    converged), without warnings."""
     with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
         return _cubic_spline(times, rotations)
 
@@ -410,10 +426,11 @@ def _cubic_spline(times: Times, rotations: FloatArray) -> Spline:
     rates = np.empty((len(times), 3))
     np.divide(rotvecs, dt[:, np.newaxis], out=rates[:-1])
     rates[-1] = rates[-2]
-    converged = bool(np.isfinite(rates).all())
+    well_spaced = bool(np.min(dt) >= SMALLEST_GAP * (times[-1] - times[0]))
+    converged = well_spaced and bool(np.isfinite(rates).all())
     if converged and len(times) > 2:
         converged = _angular_rates(dt, rotvecs, rates)
-    return Spline(times, exponent, rotations, rotvecs, rates, converged)
+    return Spline(times, exponent, rotations, rotvecs, rates, converged, well_spaced)
 
 
 def _rhs_block(
@@ -494,12 +511,15 @@ def _evaluate(spline: Spline, segment: FloatArray, at: FloatArray) -> FloatArray
         end_rotvec_dot = _turn_block(
             rotvec, _jacobian_coefficients(rotvec, inverse=True).T, end_rate
         )
-    c0 = (-2 * rotvec + step * start_rate + step * end_rotvec_dot) / step**3
-    c1 = (3 * rotvec - 2 * step * start_rate - step * end_rotvec_dot) / step**2
-    s = (at - times[index])[:, np.newaxis]
-    rho = ((c0 * s + c1) * s + start_rate) * s
-    rho_dot = (3 * c0 * s + 2 * c1) * s + start_rate
-    rho_dot_dot = 6 * c0 * s + 2 * c1
+    # RotationSpline's cubic ((c0·s + c1)·s + rate)·s in the segment's own fraction u = s/Δt:
+    # ((a·u + b)·u + c)·u with a = c0·Δt³, b = c1·Δt², c = rate·Δt, which need no Δt³.
+    a = -2 * rotvec + step * start_rate + step * end_rotvec_dot
+    b = 3 * rotvec - 2 * step * start_rate - step * end_rotvec_dot
+    c = step * start_rate
+    u = (at - times[index])[:, np.newaxis] / step
+    rho = ((a * u + b) * u + c) * u
+    rho_dot = ((3 * a * u + 2 * b) * u + c) / step
+    rho_dot_dot = (6 * a * u + 2 * b) / step / step
     jacobian = _jacobian_coefficients(rho, inverse=False).T
     out = np.empty((len(index), 10))
     out[:, :4] = multiply(spline.rotations[index], exp(rho))

@@ -50,11 +50,35 @@ class Alignment(NamedTuple):
     """(4,) the rotation C, canonical sign."""
     rssd: float
     """sqrt(Σ wᵢ ‖aᵢ − C bᵢ‖²), without the primary pair; from the residuals themselves (SciPy
-    takes Σ wᵢ(‖aᵢ‖² + ‖bᵢ‖²) − 2 Σ σ, which loses half the digits where C fits well)."""
+    takes Σ wᵢ(‖aᵢ‖² + ‖bᵢ‖²) − 2 Σ σ, which loses half the digits where C fits well), scaled
+    so that no square overflows or underflows: inf only where the rssd itself is beyond the
+    float64 range."""
     well_defined: bool
     sensitivity: FloatArray | None
     """(3, 3) SciPy's sensitivity matrix, or None where it is not defined (a primary pair,
-    a single pair, or a rotation that is not well defined)."""
+    a single pair, or a rotation that is not well defined). It does not depend on the scale
+    of the weights and grows as 1/(‖a‖‖b‖): non-finite where that is beyond the float64
+    range (callers check)."""
+
+
+def _scaled(v: FloatArray, *, even: bool = False) -> tuple[FloatArray, int]:
+    """v·2^−e and e, with max |v·2^−e| in [0.5, 1) (in [0.25, 1) with an even e, whose
+    square root is exact): exactly, but for entries below 2^−1022 of the largest, which
+    lose bits no sum with the largest can see. An all-zero v has e = 0."""
+    largest = float(np.max(np.abs(v), initial=0.0))
+    exponent = int(np.frexp(largest)[1]) if np.isfinite(largest) else 0
+    if even:
+        exponent += exponent % 2
+    return np.ldexp(v, -exponent), exponent
+
+
+def _directions(v: FloatArray) -> FloatArray:
+    """The unit vectors of (N, 3) non-zero vectors of any finite magnitude, each scaled by a
+    power of two before its norm is taken (so its squares neither overflow nor underflow)."""
+    _, exponent = np.frexp(np.max(np.abs(v), axis=1))
+    scaled = np.ldexp(v, -exponent[:, np.newaxis])
+    result: FloatArray = scaled / np.linalg.norm(scaled, axis=1, keepdims=True)
+    return result
 
 
 def align_vectors(
@@ -68,16 +92,25 @@ def align_vectors(
     allows. The vectors need not be unit; the primary pair must be non-zero (callers check).
     ``well_defined`` is false where C is not unique: one pair, all vectors parallel, or no
     secondary pair with a direction off the primary axis.
+
+    C does not depend on the scale of a, of b or of the weights, and here it does not at any
+    finite magnitude: a, b and the weights are each scaled by a power of two (exactly) before
+    any product or norm is taken. (SciPy's sums of products overflow above about 1e154 and
+    underflow below about 1e-154, and answer the identity or a wrong angle there.)
     """
-    # Vectors so large that their products overflow give NaN (callers check), not warnings.
-    with np.errstate(over="ignore", invalid="ignore", divide="ignore"):
+    # NaN or inf input gives NaN (callers check), not warnings.
+    with np.errstate(over="ignore", invalid="ignore", divide="ignore", under="ignore"):
         if primary or len(a) == 1:
             return _align_primary(a, b, weights, primary=primary)
         return _align_kabsch(a, b, weights)
 
 
 def _align_kabsch(a: FloatArray, b: FloatArray, weights: Weights | None) -> Alignment:
-    matrix = (a if weights is None else a * weights[:, np.newaxis]).T @ b
+    a_scaled, a_exponent = _scaled(a)
+    b_scaled, b_exponent = _scaled(b)
+    w_scaled = None if weights is None else _scaled(weights)[0]
+    weighted = a_scaled if w_scaled is None else a_scaled * w_scaled[:, np.newaxis]
+    matrix = weighted.T @ b_scaled  # the scaled B = Σ wᵢ aᵢ bᵢᵀ: its entries are at most N
     if not np.isfinite(matrix).all():
         return Alignment(np.full(4, np.nan), float("nan"), False, None)
     u, s, vh = np.linalg.svd(matrix)
@@ -90,20 +123,20 @@ def _align_kabsch(a: FloatArray, b: FloatArray, weights: Weights | None) -> Alig
     well_defined = bool(s[1] + s[2] > WELL_DEFINED_RATIO * s[0])
     sensitivity = None
     if well_defined:
+        # SciPy's mean(w)/ζ·(κI + BBᵀ) of the scaled B and weights; the weights' scale
+        # cancels, the vectors' comes back as 1/(2^ea·2^eb).
         zeta = (s[0] + s[1]) * (s[1] + s[2]) * (s[2] + s[0])
         kappa = s[0] * s[1] + s[1] * s[2] + s[2] * s[0]
-        mean_weight = 1.0 if weights is None else float(np.mean(weights))
-        sensitivity = mean_weight / zeta * (kappa * np.eye(3) + matrix @ matrix.T)
-        if not np.isfinite(sensitivity).all():
-            sensitivity = None
+        mean_weight = 1.0 if w_scaled is None else float(np.mean(w_scaled))
+        scaled = mean_weight / zeta * (kappa * np.eye(3) + matrix @ matrix.T)
+        sensitivity = np.ldexp(scaled, -(a_exponent + b_exponent))
     return Alignment(q[0], rssd, well_defined, sensitivity)
 
 
 def _align_primary(
     a: FloatArray, b: FloatArray, weights: Weights | None, *, primary: bool
 ) -> Alignment:
-    a_pri = a[0] / np.linalg.norm(a[0])
-    b_pri = b[0] / np.linalg.norm(b[0])
+    a_pri, b_pri = _directions(np.stack([a[0], b[0]]))
     # The smallest rotation taking b_pri to a_pri: about b × a by the angle between them.
     cross = np.cross(b_pri, a_pri)
     cross_norm = float(np.linalg.norm(cross))
@@ -128,8 +161,10 @@ def _align_primary(
         rotvec = cross * theta / np.sin(theta)
     q_pri = multiply(exp(rotvec[np.newaxis]), flip[np.newaxis])
 
-    a_sec, b_sec = a[1:], b[1:]
-    w_sec = np.ones(len(a_sec)) if weights is None else weights[1:]
+    # The secondaries scaled (exactly): the angle below is that of weighted sums of their
+    # products, which do not depend on the scale of a, b or the weights.
+    a_sec, b_sec = _scaled(a[1:])[0], _scaled(b[1:])[0]
+    w_sec = np.ones(len(a_sec)) if weights is None else _scaled(weights[1:])[0]
     c_sec = rotate(q_pri, b_sec)
     # The angle about a_pri best aligning the secondaries' projections on its normal plane.
     sin_term = np.cross(c_sec, a_sec) @ a_pri
@@ -138,18 +173,21 @@ def _align_primary(
     phi = np.arctan2(pull_sin, pull_cos)
     q = multiply(exp((phi * a_pri)[np.newaxis]), q_pri)
 
-    residual = a - rotate(q, b)
-    squares = np.einsum("ij,ij->i", residual, residual)
     if primary or len(a) > 1:  # the primary pair's residual does not count (SciPy's)
-        rssd = float(np.sqrt(w_sec @ squares[1:]))
+        rssd = _rssd(a[1:], rotate(q, b[1:]), None if weights is None else weights[1:])
     else:  # one pair, aligned as well as it can be: its residual counts with its weight
-        rssd = float(np.sqrt(squares[0] * (1.0 if weights is None else weights[0])))
+        rssd = _rssd(a, rotate(q, b), weights)
     scale = float(w_sec @ (np.linalg.norm(a_sec, axis=1) * np.linalg.norm(b_sec, axis=1)))
     well_defined = bool(len(a) > 1 and np.hypot(pull_sin, pull_cos) > WELL_DEFINED_RATIO * scale)
     return Alignment(canonical(q)[0], rssd, well_defined, None)
 
 
 def _rssd(a: FloatArray, rotated: FloatArray, weights: Weights | None) -> float:
-    residual = a - rotated
+    """sqrt(Σ wᵢ ‖aᵢ − rotatedᵢ‖²), the residuals and weights scaled by powers of two first:
+    right to a few ulps at every magnitude where it is finite (inf beyond, NaN for NaN)."""
+    residual, exponent = _scaled(a - rotated)
     squares = np.einsum("ij,ij->i", residual, residual)
-    return float(np.sqrt(np.sum(squares) if weights is None else weights @ squares))
+    if weights is None:
+        return float(np.ldexp(np.sqrt(np.sum(squares)), exponent))
+    w, w_exponent = _scaled(weights, even=True)
+    return float(np.ldexp(np.sqrt(w @ squares), exponent + w_exponent // 2))

@@ -171,6 +171,14 @@ def interpolate(
         result = interpolation.slerp_keyframes(times, rotations, at)
     else:
         spline = interpolation.cubic_spline(times, rotations)
+        if not spline.well_spaced:
+            raise ProblemError(
+                INVALID,
+                "The keyframes' gaps are too uneven for a cubic spline: the smallest is below "
+                f"{interpolation.SMALLEST_GAP:.1e} of their span, and the spline's terms in "
+                '1/Δt² would be beyond the float64 range. Use "method": "slerp".',
+                [body.times.error("gaps too uneven for a cubic spline")],
+            )
         if not spline.converged:
             raise ProblemError(
                 INVALID,

@@ -214,10 +214,10 @@ def align_vectors(
     if not (np.isfinite(result.quaternion).all() and np.isfinite(result.rssd)):
         raise ProblemError(
             INVALID,
-            "The vectors are too large: their products are beyond the float64 range.",
+            "The vectors are too large: the rssd is beyond the float64 range.",
             [
-                body.a.error("products are out of the float64 range"),
-                body.b.error("products are out of the float64 range"),
+                body.a.error("residuals are out of the float64 range"),
+                body.b.error("residuals are out of the float64 range"),
             ],
         )
     document: dict[str, object] = {
@@ -228,6 +228,16 @@ def align_vectors(
     if body.sensitivity:
         if result.sensitivity is None:
             raise _sensitivity_refused("unbounded: the rotation is not well defined")
+        if not np.isfinite(result.sensitivity).all():
+            raise ProblemError(
+                INVALID,
+                "The sensitivity matrix is beyond the float64 range: it grows as "
+                "1/(‖a‖·‖b‖), and these vectors are too small.",
+                [
+                    body.a.error("too small: the sensitivity is out of the float64 range"),
+                    body.b.error("too small: the sensitivity is out of the float64 range"),
+                ],
+            )
         document["sensitivity"] = result.sensitivity
     # Fields of several kinds (a boolean among them): written here rather than by the reply.
     content = orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY)
