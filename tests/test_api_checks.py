@@ -5,6 +5,7 @@ import numpy as np
 from hypothesis import example, given
 from hypothesis import strategies as st
 
+from service.api.contract.checks import davenport_axes
 from service.api.contract.checks import unit_quaternions as checked_unit_quaternions
 from service.api.contract.problems import ProblemError
 from service.api.contract.schemas import Batch
@@ -61,3 +62,32 @@ def test_one_unit_quaternion_is_checked_and_divided_as_in_a_batch_to_the_bit(
     assert single.dtype == np.float64
     assert single.flags.c_contiguous
     assert np.array_equal(single[0].view(np.uint64), batch[0].view(np.uint64))
+
+
+def _davenport_errors(axes: object) -> list[tuple[str | None, str]]:
+    try:
+        davenport_axes(axes)  # type: ignore[arg-type]
+    except ProblemError as error:
+        return [(item.pointer, item.message) for item in error.errors]
+    raise AssertionError("accepted")
+
+
+def test_davenport_axes_of_one_triple_or_a_batch() -> None:
+    triple = [[2.0, 0, 0], [0, 0, 3.0], [0, 1.0, 0]]
+    one = davenport_axes(triple)
+    assert one.shape == (3, 3)
+    np.testing.assert_allclose(np.linalg.norm(one, axis=1), 1.0)
+    batch = davenport_axes([triple, [[0, 1.0, 0], [1.0, 0, 0], [0, 0, 5.0]]])
+    assert batch.shape == (2, 3, 3)
+    assert np.array_equal(batch[0], one)
+    assert _davenport_errors([[1, 0, 0], [0, 0, 0], [0, 1, 0]]) == [("/axes/1", "axis is zero")]
+    assert _davenport_errors([triple, [[0, 0, 0], [1, 0, 0], [0, 0, 0]]]) == [
+        ("/axes/1/0", "axis is zero"),
+        ("/axes/1/2", "axis is zero"),
+    ]
+    assert _davenport_errors([[1, 0, 0], [1, 1, 0], [0, 0, 1]]) == [
+        ("/axes/1", "axis is not orthogonal to /axes/0: |cos| is 0.7071067811865475")
+    ]
+    assert _davenport_errors([triple, triple, [[1, 0, 0], [0, 1, 0], [0, 1, 1]]]) == [
+        ("/axes/2/1", "axis is not orthogonal to /axes/2/2: |cos| is 0.7071067811865475")
+    ]

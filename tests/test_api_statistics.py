@@ -144,16 +144,12 @@ QUARTER_Z = [np.sqrt(0.5), 0.0, 0.0, np.sqrt(0.5)]
 def test_align_vectors_at_large_and_small_magnitudes(
     client: httpx.Client, size: float, primary: bool
 ) -> None:
-    body = {
-        "a": [[0, size, 0], [-size, 0, 0]],
-        "b": [[size, 0, 0], [0, size, 0]],
-        "primary": primary,
-    }
-    got = ok(client, ALIGN, body)
+    a, b = [[0, size, 0], [-size, 0, 0]], [[size, 0, 0], [0, size, 0]]
+    got = ok(client, ALIGN, {"a": a, "b": b, "primary": primary})
     np.testing.assert_allclose(got["quaternion"], QUARTER_Z, rtol=0, atol=2.3e-16)
     assert got["well_defined"] is True
     assert got["rssd"] <= 1e-15 * size
-    one = ok(client, ALIGN, {"a": body["a"][:1], "b": body["b"][:1]})
+    one = ok(client, ALIGN, {"a": a[:1], "b": b[:1]})
     np.testing.assert_allclose(one["quaternion"], QUARTER_Z, rtol=0, atol=2.3e-16)
 
 

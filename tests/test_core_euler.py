@@ -280,3 +280,87 @@ def test_davenport_with_the_basis_axes_is_the_euler_case(sequence: str) -> None:
     np.testing.assert_allclose(
         from_davenport(axes, some, extrinsic=extrinsic), from_euler(sequence, some), atol=1e-15
     )
+
+
+# --- Davenport axes per item -----------------------------------------------------------------
+
+
+def davenport_axes_per_item(n: int, seed: int) -> FloatArray:
+    """n random triples (n, 3, 3), each middle axis orthogonal to its first and third."""
+    rng = np.random.default_rng(seed)
+    middle = rng.normal(size=(n, 3))
+    middle /= np.linalg.norm(middle, axis=1, keepdims=True)
+
+    def orthogonal() -> FloatArray:
+        v = rng.normal(size=(n, 3))
+        v -= np.sum(v * middle, axis=1, keepdims=True) * middle
+        unit: FloatArray = v / np.linalg.norm(v, axis=1, keepdims=True)
+        return unit
+
+    return np.stack([orthogonal(), middle, orthogonal()], axis=1)
+
+
+@pytest.mark.parametrize("kind", ["extrinsic", "intrinsic"])
+def test_davenport_with_axes_per_item_matches_scipy(kind: str) -> None:
+    # SciPy 1.17 broadcasts the axes: one triple per rotation.
+    n = 3000
+    axes = davenport_axes_per_item(n, seed=11)
+    q = random_quaternions(n, seed=12)
+    extrinsic = kind == "extrinsic"
+    angles, locked = to_davenport(q, axes, extrinsic=extrinsic)
+    # SciPy broadcasts axes on its N-d path only: rotations (n, 1), axes (n, 1, 3, 3).
+    rotations = Rotation.from_quat(q[:, np.newaxis], scalar_first=True)
+    theirs = rotations.as_davenport(axes[:, np.newaxis], kind)[:, 0]
+    assert angle_error(angles, theirs) < TOLERANCE
+    assert not locked.any()
+    reference = Rotation.from_davenport(axes, kind, theirs).as_quat(scalar_first=True)
+    assert error_up_to_sign(from_davenport(axes, theirs, extrinsic=extrinsic), reference) < (
+        TOLERANCE
+    )
+    assert error_up_to_sign(from_davenport(axes, angles, extrinsic=extrinsic), q) < TOLERANCE
+
+
+@pytest.mark.parametrize("kind", ["extrinsic", "intrinsic"])
+def test_davenport_axes_broadcast_one_to_many_either_way(kind: str) -> None:
+    n = 40
+    extrinsic = kind == "extrinsic"
+    axes = davenport_axes_per_item(n, seed=13)
+    q = random_quaternions(n, seed=14)
+    angles = to_davenport(q, axes, extrinsic=extrinsic)[0]
+    # One triple, (3, 3) or (1, 3, 3), for many items: what it gives item by item.
+    for one in (axes[0], axes[:1]):
+        got, _ = to_davenport(q, one, extrinsic=extrinsic)
+        repeated = to_davenport(q, np.repeat(axes[:1], n, 0), extrinsic=extrinsic)[0]
+        np.testing.assert_allclose(got, repeated, rtol=0, atol=1e-14)
+        back = from_davenport(one, got, extrinsic=extrinsic)
+        assert error_up_to_sign(back, q) < TOLERANCE
+    # Many triples for one rotation, or for one row of angles.
+    single = to_davenport(q[:1], axes, extrinsic=extrinsic)[0]
+    assert np.array_equal(
+        single, to_davenport(np.repeat(q[:1], n, 0), axes, extrinsic=extrinsic)[0]
+    )
+    rotations = from_davenport(axes, angles[:1], extrinsic=extrinsic)
+    expected = from_davenport(axes, np.repeat(angles[:1], n, 0), extrinsic=extrinsic)
+    assert np.array_equal(rotations, expected)
+    # Triple i of a batch is triple i on its own.
+    for i in (0, 17, n - 1):
+        alone = to_davenport(q[i : i + 1], axes[i], extrinsic=extrinsic)[0]
+        np.testing.assert_allclose(alone, angles[i : i + 1], rtol=0, atol=1e-15)
+
+
+@pytest.mark.parametrize("kind", ["extrinsic", "intrinsic"])
+def test_davenport_of_orthonormal_triples_per_item_gives_the_angles_back(kind: str) -> None:
+    # SciPy's test_as_davenport_nd: rotation matrices' rows as the axes, second angle in
+    # (−π/2, π/2), first and third in (−π, π).
+    rng = np.random.default_rng(0)
+    n = 36
+    axes = Rotation.from_quat(rng.normal(size=(n, 4))).as_matrix()
+    angles = rng.uniform(-np.pi, np.pi, size=(n, 3))
+    angles[:, 1] /= 2
+    extrinsic = kind == "extrinsic"
+    if not extrinsic:
+        axes = axes[:, ::-1]
+    q = from_davenport(axes, angles, extrinsic=extrinsic)
+    got, locked = to_davenport(q, axes, extrinsic=extrinsic)
+    assert not locked.any()
+    assert angle_error(got, angles) < TOLERANCE

@@ -49,9 +49,19 @@ def from_euler(sequence: str, angles: FloatArray) -> FloatArray:
 
 def from_davenport(axes: FloatArray, angles: FloatArray, *, extrinsic: bool) -> FloatArray:
     """Unit quaternions (N, 4) of rotations by angles (N, 3) in radians about three unit
-    ``axes`` (3, 3), extrinsic (fixed axes, applied in order) or intrinsic (moving axes).
-    With the basis axes this is ``from_euler``."""
-    return _compose_about_axes(axes, angles, extrinsic=extrinsic)
+    axes, extrinsic (fixed axes, applied in order) or intrinsic (moving axes). ``axes`` is
+    one triple (3, 3) for every item, or one per item (N, 3, 3); axes and angles broadcast
+    their leading axis (1 with N, N with 1, N with N). With the basis axes this is
+    ``from_euler``."""
+    triples = _triples(axes)
+    q = from_axis_angle(triples[:, 0], angles[:, 0])
+    q = _then(q, triples[:, 1], angles[:, 1], extrinsic)
+    return _then(q, triples[:, 2], angles[:, 2], extrinsic)
+
+
+def _triples(axes: FloatArray) -> FloatArray:
+    """Davenport axes as (K, 3, 3): one triple (3, 3) becomes a batch of one."""
+    return axes[np.newaxis] if axes.ndim == 2 else axes
 
 
 def _compose_about_axes(axes: FloatArray, angles: FloatArray, *, extrinsic: bool) -> FloatArray:
@@ -100,32 +110,45 @@ def to_euler(q: FloatArray, sequence: str) -> tuple[FloatArray, npt.NDArray[np.b
 def to_davenport(
     q: FloatArray, axes: FloatArray, *, extrinsic: bool
 ) -> tuple[FloatArray, npt.NDArray[np.bool_]]:
-    """Davenport angles (N, 3) in radians of unit quaternions (N, 4) about three unit ``axes``
-    (3, 3), the middle one orthogonal to the others, and where each item is at gimbal lock.
+    """Davenport angles (N, 3) in radians of unit quaternions (N, 4) about three unit axes,
+    the middle one orthogonal to the others, and where each item is at gimbal lock. ``axes``
+    is one triple (3, 3) for every item, or one per item (N, 3, 3); quaternions and axes
+    broadcast their leading axis (1 with N, N with 1, N with N).
 
     The generalisation of ``to_euler`` (the same paper's, SciPy's): turn q by the angle λ
     between the first and third axes about the second, then read the angles as for Euler.
     """
-    n1, n2, n3 = axes if extrinsic else axes[::-1]
+    triples = _triples(axes)
+    if not extrinsic:
+        triples = triples[:, ::-1]
+    n1, n2, n3 = triples[:, 0], triples[:, 1], triples[:, 2]
     cross = np.cross(n1, n2)
-    lam = float(np.arctan2(n3 @ cross, n3 @ n1))
+    lam = np.arctan2(np.einsum("ij,ij->i", n3, cross), np.einsum("ij,ij->i", n3, n1))
     # The alternative set of angles of SciPy, so that basis axes give as_euler's angles.
-    flipped = lam < 0
-    if flipped:
-        n2, cross, lam = -n2, -cross, -lam
-    turn = np.concatenate([[np.cos(lam / 2)], np.sin(lam / 2) * n2])[np.newaxis]
-    basis = np.stack([n1, n2, cross], axis=1)  # (3, 3): v·n1, v·n2, v·(n1 × n2) in one product
+    flip = np.where(lam < 0, -1.0, 1.0)
+    n2, cross, lam = n2 * flip[:, np.newaxis], cross * flip[:, np.newaxis], lam * flip
+    turn = np.concatenate([np.cos(lam / 2)[:, np.newaxis], np.sin(lam / 2)[:, np.newaxis] * n2], 1)
+    # Columns n1, n2, n1 × n2: v·n1, v·n2, v·(n1 × n2) in one product.
+    basis = np.stack([n1, n2, cross], axis=2)
+    # Per triple: the turn, the basis, λ and the flip, as one (K, 18) row.
+    per_axes = np.concatenate(
+        [turn, basis.reshape(-1, 9), lam[:, np.newaxis], flip[:, np.newaxis]], 1
+    )
 
-    def kernel(block: FloatArray) -> FloatArray:
-        turned = multiply(turn, block)
+    def kernel(block: FloatArray, rows: FloatArray) -> FloatArray:
+        turned = multiply(rows[:, :4], block)
         a = np.ascontiguousarray(turned[:, 0])
-        b, c, d = components(turned[:, 1:] @ basis)
-        angles = _angles(a, b, c, d, extrinsic, 1, lam)
-        if flipped:
-            angles[1] = -angles[1]
+        matrices = rows[:, 4:13].reshape(-1, 3, 3)
+        if len(rows) == 1:  # one triple: one matrix product for the whole block
+            projected = turned[:, 1:] @ matrices[0]
+        else:
+            projected = np.einsum("ni,nij->nj", turned[:, 1:], matrices)
+        b, c, d = components(projected)
+        angles = _angles(a, b, c, d, extrinsic, 1, rows[:, 13])
+        angles[1] *= rows[:, 14]
         return items(angles)
 
-    return _split(blockwise(kernel, q))
+    return _split(blockwise(kernel, q, per_axes))
 
 
 def _angles(
@@ -135,7 +158,7 @@ def _angles(
     d: FloatArray,
     extrinsic: bool,
     sign: int,
-    shift: float,
+    shift: float | FloatArray,
 ) -> FloatArray:
     """(4, N) rows: the three angles in the written order, and 1.0 where at gimbal lock.
 

@@ -293,32 +293,51 @@ def increasing(batch: Batch, what: str) -> FloatArray:
 ORTHOGONALITY_TOLERANCE = 1e-7
 
 
-def davenport_axes(axes: list[list[float]]) -> FloatArray:
-    """Three Davenport axes as unit (3, 3) rows: each non-zero, the middle one orthogonal to
-    the first and to the third to ORTHOGONALITY_TOLERANCE. 422s point at /axes/i."""
+def davenport_axes(axes: npt.ArrayLike) -> FloatArray:
+    """Davenport axes as unit rows: one triple (3, 3), or a batch of triples (N, 3, 3), one
+    per item. Each axis non-zero, the middle one orthogonal to the first and to the third to
+    ORTHOGONALITY_TOLERANCE. 422s point at /axes/j for one triple, /axes/i/j in a batch."""
     values = np.asarray(axes, dtype=np.float64)
-    as_quaternions = np.concatenate([np.zeros((3, 1)), values], axis=1)
-    zero = ~values.any(axis=1)
+    batch = values.ndim == 3
+    if values.shape[-2:] != (3, 3) or values.ndim not in (2, 3):
+        raise _reject(
+            "Davenport axes are three axes of 3 components, or a batch of such triples.",
+            iter([ErrorItem(pointer="/axes", message=f"shape {list(values.shape)} given")]),
+            1,
+        )
+    triples = values if batch else values[np.newaxis]
+
+    def pointer(item: int, axis: int) -> str:
+        return f"/axes/{item}/{axis}" if batch else f"/axes/{axis}"
+
+    zero = ~triples.any(axis=2)  # (N, 3)
     if zero.any():
         raise _reject(
             "A rotation axis must be a non-zero vector.",
-            (ErrorItem(pointer=f"/axes/{i}", message="axis is zero") for i in _flagged(zero)),
+            (
+                ErrorItem(pointer=pointer(i, j), message="axis is zero")
+                for i, j in np.argwhere(zero).tolist()
+            ),
             int(zero.sum()),
         )
-    unit = quaternion.normalize(as_quaternions)[:, 1:]
-    cosines = np.abs(unit[[0, 2]] @ unit[1])
-    if (cosines > ORTHOGONALITY_TOLERANCE).any():
+    as_quaternions = np.zeros((triples.shape[0] * 3, 4))
+    as_quaternions[:, 1:] = triples.reshape(-1, 3)
+    unit = quaternion.normalize(as_quaternions)[:, 1:].reshape(triples.shape)
+    # |cos| between the middle axis and the first (column 0) and third (column 1).
+    cosines = np.abs(np.einsum("nkj,nj->nk", unit[:, [0, 2]], unit[:, 1]))
+    bad = cosines > ORTHOGONALITY_TOLERANCE
+    if bad.any():
         raise _reject(
             "The middle axis must be orthogonal to the first and to the third "
             f"(|cos| at most {ORTHOGONALITY_TOLERANCE!r}).",
             (
                 ErrorItem(
-                    pointer="/axes/1",
-                    message=f"axis is not orthogonal to /axes/{2 * k}: "
-                    f"|cos| is {float(cosines[k])!r}",
+                    pointer=pointer(i, 1),
+                    message=f"axis is not orthogonal to {pointer(i, 2 * k)}: "
+                    f"|cos| is {float(cosines[i, k])!r}",
                 )
-                for k in _flagged(cosines > ORTHOGONALITY_TOLERANCE)
+                for i, k in np.argwhere(bad).tolist()
             ),
-            int((cosines > ORTHOGONALITY_TOLERANCE).sum()),
+            int(bad.sum()),
         )
-    return unit
+    return unit if batch else unit[0]
