@@ -35,7 +35,6 @@ import numpy.typing as npt
 from service.core.quaternion import (
     FloatArray,
     blockwise,
-    components,
     conjugate,
     items,
     multiply,
@@ -155,25 +154,56 @@ def _turn(rotvecs: FloatArray, coefficients: FloatArray, vectors: FloatArray) ->
 
 
 def _turn_block(rotvecs: FloatArray, coefficients: FloatArray, vectors: FloatArray) -> FloatArray:
-    px, py, pz = components(rotvecs)
-    vx, vy, vz = components(vectors)
-    k1, k2 = components(coefficients)
-    cx, cy, cz = py * vz - pz * vy, pz * vx - px * vz, px * vy - py * vx
-    ccx, ccy, ccz = py * cz - pz * cy, pz * cx - px * cz, px * cy - py * cx
-    out = np.empty((3, len(px)))
-    out[0] = vx + k1 * cx + k2 * ccx
-    out[1] = vy + k1 * cy + k2 * ccy
-    out[2] = vz + k1 * cz + k2 * ccz
-    return items(out)
+    # On the (strided) columns of a block, in place: the block is in cache, so the strides
+    # cost less than copying each input into components would.
+    px, py, pz = rotvecs[:, 0], rotvecs[:, 1], rotvecs[:, 2]
+    vx, vy, vz = vectors[:, 0], vectors[:, 1], vectors[:, 2]
+    k1, k2 = coefficients[:, 0], coefficients[:, 1]
+    cx, cy, cz = _cross(px, py, pz, vx, vy, vz)
+    ccx, ccy, ccz = _cross(px, py, pz, cx, cy, cz)
+    out = np.empty((len(px), 3))
+    out[:, 0] = _combine(vx, cx, ccx, k1, k2)
+    out[:, 1] = _combine(vy, cy, ccy, k1, k2)
+    out[:, 2] = _combine(vz, cz, ccz, k1, k2)
+    return out
+
+
+def _combine(
+    v: FloatArray, c: FloatArray, cc: FloatArray, k1: FloatArray, k2: FloatArray
+) -> FloatArray:
+    """v + k1·c + k2·cc, in place of c and cc."""
+    c *= k1
+    c += v
+    cc *= k2
+    c += cc
+    return c
+
+
+def _cross(
+    ax: FloatArray, ay: FloatArray, az: FloatArray, bx: FloatArray, by: FloatArray, bz: FloatArray
+) -> tuple[FloatArray, FloatArray, FloatArray]:
+    """The components of a × b, from the components of a and b."""
+    x = ay * bz
+    x -= az * by
+    y = az * bx
+    y -= ax * bz
+    z = ax * by
+    z -= ay * bx
+    return x, y, z
 
 
 def _nonlinear_term(rotvecs: FloatArray, rotvecs_dot: FloatArray) -> FloatArray:
-    """The part of the angular acceleration quadratic in ρ' (RotationSpline's)."""
+    """The part of the angular acceleration quadratic in ρ' (RotationSpline's):
+    (ρ·ρ')(k1 ρ × ρ' + k2 ρ × (ρ × ρ')) + k3 ρ' × (ρ × ρ')."""
     angle, large = _angles(rotvecs)
-    dp = np.einsum("ij,ij->i", rotvecs, rotvecs_dot)[:, np.newaxis]
-    cp = np.cross(rotvecs, rotvecs_dot)
-    ccp = np.cross(rotvecs, cp)
-    dccp = np.cross(rotvecs_dot, cp)
+    px, py, pz = rotvecs[:, 0], rotvecs[:, 1], rotvecs[:, 2]
+    dx, dy, dz = rotvecs_dot[:, 0], rotvecs_dot[:, 1], rotvecs_dot[:, 2]
+    dp = px * dx
+    dp += py * dy
+    dp += pz * dz
+    cp = _cross(px, py, pz, dx, dy, dz)
+    ccp = _cross(px, py, pz, *cp)
+    dccp = _cross(dx, dy, dz, *cp)
     with np.errstate(divide="ignore", invalid="ignore"):
         sin, cos = np.sin(angle), np.cos(angle)
         k1 = np.where(large, (-angle * sin - 2 * (cos - 1)) / angle**4, 1 / 12 - angle**2 / 180)
@@ -183,8 +213,27 @@ def _nonlinear_term(rotvecs: FloatArray, rotvecs_dot: FloatArray) -> FloatArray:
             -1 / 60 + angle**2 / 12604,
         )
         k3 = np.where(large, (angle - sin) / angle**3, 1 / 6 - angle**2 / 120)
-    result: FloatArray = dp * (k1[:, None] * cp + k2[:, None] * ccp) + k3[:, None] * dccp
-    return result
+    out = np.empty((len(px), 3))
+    out[:, 0] = _nonlinear_component(dp, cp[0], ccp[0], dccp[0], k1, k2, k3)
+    out[:, 1] = _nonlinear_component(dp, cp[1], ccp[1], dccp[1], k1, k2, k3)
+    out[:, 2] = _nonlinear_component(dp, cp[2], ccp[2], dccp[2], k1, k2, k3)
+    return out
+
+
+def _nonlinear_component(
+    dp: FloatArray,
+    cp: FloatArray,
+    ccp: FloatArray,
+    dccp: FloatArray,
+    k1: FloatArray,
+    k2: FloatArray,
+    k3: FloatArray,
+) -> FloatArray:
+    term = k1 * cp
+    term += k2 * ccp
+    term *= dp
+    term += k3 * dccp
+    return term
 
 
 def _apply(matrices: FloatArray, vectors: FloatArray) -> FloatArray:
