@@ -46,10 +46,10 @@ Times = npt.NDArray[np.float64]
 
 # RotationSpline's iteration for the angular rates (its MAX_ITER and TOL): the rates enter the
 # linear system through a small non-linear term, so the system is solved again until the rates
-# settle. The loop runs at most SPLINE_ITERATIONS times whatever the number of keyframes. The
-# rule is relative: every rate has settled once it moved by less than SPLINE_TOLERANCE times
-# its size plus the largest mean rate of a segment (SciPy's ``1 +`` is in the caller's unit of
-# time, so it decides differently in seconds and in nanoseconds).
+# settle, within SPLINE_ITERATIONS solves whatever the number of keyframes. The rule is
+# relative: every rate has settled once it moved by less than SPLINE_TOLERANCE times its size
+# plus the largest mean rate of a segment (SciPy's ``1 +`` is in the caller's unit of time, so
+# it decides differently in seconds and in nanoseconds).
 SPLINE_ITERATIONS = 10
 SPLINE_TOLERANCE = 1e-9
 # Once settled, the rates are iterated on (up to SPLINE_ITERATIONS more times) while their
@@ -492,7 +492,8 @@ def _rhs_block(
 def _angular_rates(dt: Times, rotvecs: FloatArray, rates: FloatArray) -> bool:
     """RotationSpline's angular rates at the inner keyframes, into ``rates[1:-1]``, and
     whether they settled: they solve a block tridiagonal system whose right side depends on
-    them slightly, so it is solved up to SPLINE_ITERATIONS times."""
+    them slightly, so it is solved again until they settle (within SPLINE_ITERATIONS solves),
+    then on to rounding (SPLINE_ROUNDING, at most SPLINE_ITERATIONS solves more)."""
     system = factor_rates_system(dt, rotvecs)
     b0 = 6 * (rotvecs[:-1] / dt[:-1, np.newaxis] ** 2 + rotvecs[1:] / dt[1:, np.newaxis] ** 2)
     b0[0] -= 2 / dt[0] * _turn(rotvecs[:1], system.jacobian[:1], rates[:1])[0]
