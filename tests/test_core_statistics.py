@@ -172,6 +172,7 @@ MAGNITUDES = [
     1e200,
     1e300,
     LARGEST / 2,
+    LARGEST,
 ]
 
 
@@ -208,6 +209,9 @@ def test_align_vectors_rotation_does_not_depend_on_the_scales(
     w = np.linspace(0.5, 2.0, len(b))
     base = statistics.align_vectors(a, b, w, primary=primary)
     ka, kb, kw = shifts
+    for values, k in ((a, ka), (b, kb), (w, kw), (b, ka)):
+        if not np.array_equal(np.ldexp(np.ldexp(values, k), -k), values):
+            return  # tiny entries that the shift itself takes into the subnormals: inexact
     got = statistics.align_vectors(
         np.ldexp(a, ka), np.ldexp(b, kb), np.ldexp(w, kw), primary=primary
     )
