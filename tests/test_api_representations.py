@@ -352,3 +352,81 @@ def test_bad_npy_requests_get_their_problem(
     assert response.status_code == 422, response.text
     assert response.headers["content-type"] == "application/problem+json"
     assert response.json()["errors"] == errors
+
+
+def _random_axes(n: int, seed: int) -> Any:
+    """n triples of Davenport axes: the first and third random, the middle one orthogonal to
+    both (their cross product), as SciPy's broadcasting tests build them."""
+    rng = np.random.default_rng(seed)
+    first, third = rng.normal(size=(n, 3)), rng.normal(size=(n, 3))
+    middle = np.cross(first, third)
+    return np.stack([first, middle, third], axis=1)
+
+
+@pytest.mark.parametrize("kind", ["extrinsic", "intrinsic"])
+def test_davenport_axes_one_triple_per_item_match_scipy(client: httpx.Client, kind: str) -> None:
+    n = 12
+    axes, q = _random_axes(n, seed=11), unit_quaternions(n, seed=12)
+    unit = axes / np.linalg.norm(axes, axis=2, keepdims=True)
+    answer = ok(
+        client, TO_DAVENPORT, {"quaternion": q.tolist(), "axes": axes.tolist(), "kind": kind}
+    )
+    for i in range(n):  # SciPy 1.17 broadcasts too; one item at a time is the plain reference
+        theirs = scipy(q[i : i + 1]).as_davenport(unit[i], kind)
+        assert angle_error(array(answer["angles"])[i : i + 1], theirs) < TOLERANCE
+    back = ok(
+        client,
+        FROM_DAVENPORT,
+        {"axes": axes.tolist(), "kind": kind, "angles": answer["angles"]},
+    )
+    assert error_up_to_sign(array(back["quaternion"]), q) < TOLERANCE
+    # One quaternion with many triples, and the .npy forms: rows of quaternion then axes.
+    many = ok(
+        client, TO_DAVENPORT, {"quaternion": q[0].tolist(), "axes": axes.tolist(), "kind": kind}
+    )
+    assert len(many["angles"]) == n
+    rows = np.concatenate([q, axes.reshape(n, 9)], axis=1)
+    response = client.post(
+        TO_DAVENPORT,
+        content=npy_bytes(rows),
+        params={"kind": kind},
+        headers={"content-type": NPY},
+    )
+    assert response.status_code == 200, response.text
+    got = read_npy(response.content)
+    assert angle_error(got[:, :3], array(answer["angles"])) < TOLERANCE
+    one_triple = client.post(
+        FROM_DAVENPORT,
+        content=npy_bytes(array(answer["angles"])[:1]),
+        params={"kind": kind, "axes": ",".join(map(str, axes[0].ravel().tolist()))},
+        headers={"content-type": NPY},
+    )
+    assert one_triple.status_code == 200, one_triple.text
+    assert error_up_to_sign(read_npy(one_triple.content), q[:1]) < TOLERANCE
+
+
+def test_davenport_axes_per_item_must_pair_and_be_orthogonal(client: httpx.Client) -> None:
+    axes = _random_axes(3, seed=13)
+    document = problem(
+        client,
+        TO_DAVENPORT,
+        422,
+        json={
+            "quaternion": unit_quaternions(2, seed=1).tolist(),
+            "axes": axes.tolist(),
+            "kind": "e",
+        },
+    )
+    assert pointers(document) == ["/quaternion", "/axes"]
+    axes[1, 1] = axes[1, 0]  # the middle axis of item 1 along its first
+    document = problem(
+        client,
+        TO_DAVENPORT,
+        422,
+        json={"quaternion": [1, 0, 0, 0], "axes": axes.tolist(), "kind": "i"},
+    )
+    # (the middle axis is now along the first, so it is off the third as the first is)
+    assert [(e["pointer"], e["message"].split(":")[0]) for e in document["errors"]] == [
+        ("/axes/1/1", "axis is not orthogonal to /axes/1/0"),
+        ("/axes/1/1", "axis is not orthogonal to /axes/1/2"),
+    ]

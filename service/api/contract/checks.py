@@ -272,33 +272,42 @@ def increasing(batch: Batch, what: str) -> FloatArray:
 ORTHOGONALITY_TOLERANCE = 1e-7
 
 
-def davenport_axes(axes: list[list[float]]) -> FloatArray:
-    """Three Davenport axes as unit (3, 3) rows: each non-zero, the middle one orthogonal to
-    the first and to the third to ORTHOGONALITY_TOLERANCE. 422s point at /axes/i."""
-    values = np.asarray(axes, dtype=np.float64)
-    as_quaternions = np.concatenate([np.zeros((3, 1)), values], axis=1)
-    zero = ~values.any(axis=1)
+def davenport_axes(batch: Batch) -> FloatArray:
+    """The Davenport axes of a field as unit (N, 3, 3) triples (one triple, or one per item):
+    each axis non-zero, the middle one orthogonal to the first and to the third to
+    ORTHOGONALITY_TOLERANCE. 422s point at /axes/j for one triple, /axes/i/j in a batch."""
+    triples = batch.values
+    zero = ~triples.any(axis=2)  # (N, 3)
     if zero.any():
         raise _reject(
             "A rotation axis must be a non-zero vector.",
-            (ErrorItem(pointer=f"/axes/{i}", message="axis is zero") for i in _flagged(zero)),
+            (batch.error("axis is zero", i, j) for i, j in np.argwhere(zero).tolist()),
             int(zero.sum()),
         )
-    unit = quaternion.normalize(as_quaternions)[:, 1:]
-    cosines = np.abs(unit[[0, 2]] @ unit[1])
-    if (cosines > ORTHOGONALITY_TOLERANCE).any():
+    as_quaternions = np.zeros((triples.shape[0] * 3, 4))
+    as_quaternions[:, 1:] = triples.reshape(-1, 3)
+    unit = quaternion.normalize(as_quaternions)[:, 1:].reshape(triples.shape)
+    # |cos| between the middle axis and the first (column 0) and third (column 1).
+    cosines = np.abs(np.einsum("nkj,nj->nk", unit[:, [0, 2]], unit[:, 1]))
+    bad = cosines > ORTHOGONALITY_TOLERANCE
+    if bad.any():
+
+        def other(i: int, k: int) -> str:
+            item = batch.error("", i, 2 * k)
+            return f"?{item.parameter}" if item.parameter else item.pointer or f"axis {2 * k}"
+
         raise _reject(
             "The middle axis must be orthogonal to the first and to the third "
             f"(|cos| at most {ORTHOGONALITY_TOLERANCE!r}).",
             (
-                ErrorItem(
-                    pointer="/axes/1",
-                    message=f"axis is not orthogonal to /axes/{2 * k}: "
-                    f"|cos| is {float(cosines[k])!r}",
+                batch.error(
+                    f"axis is not orthogonal to {other(i, k)}: |cos| is {float(cosines[i, k])!r}",
+                    i,
+                    1,
                 )
-                for k in _flagged(cosines > ORTHOGONALITY_TOLERANCE)
+                for i, k in np.argwhere(bad).tolist()
             ),
-            int((cosines > ORTHOGONALITY_TOLERANCE).sum()),
+            int(bad.sum()),
         )
     return unit
 

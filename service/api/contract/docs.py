@@ -71,6 +71,10 @@ DAVENPORT = (
     "about the fixed axes in order (R = R_3 R_2 R_1), intrinsic about the moving body's "
     "(R = R_1 R_2 R_3). With the basis axes this is the Euler case."
 )
+AXES_PER_ITEM = (
+    " axes is one triple for every item or one per item (SciPy's broadcasting), pairing with "
+    "the other field like NumPy broadcasting."
+)
 PAIRING = " The fields pair up like NumPy broadcasting (equal lengths, or one item)."
 
 NPY_SCHEMA = {

@@ -104,13 +104,16 @@ class Batch:
             return f"?{self.parameter}"
         return self.pointer or "the body"
 
-    def error(self, message: str, index: int | None = None) -> ErrorItem:
-        """An error about item ``index`` of this field (about the whole field if None)."""
+    def error(self, message: str, index: int | None = None, *within: int) -> ErrorItem:
+        """An error about item ``index`` of this field (about the whole field if None), or
+        about the part ``within`` it (an axis of a triple, say) where the item is JSON."""
         if self.parameter is not None:
             return ErrorItem(parameter=self.parameter, message=message)
         path = self.pointer
         if index is not None and not self.single:
             path = f"{path}/{index}"
+        if path and within:  # (a row of a .npy body has no parts to point at)
+            path += "".join(f"/{part}" for part in within)
         return ErrorItem(pointer=path, message=message)
 
 

@@ -263,15 +263,21 @@ KindField = Annotated[
         "intrinsic (or i): about the axes of the moving body."
     ),
 ]
-DavenportAxes = Annotated[
+AxisTriple = Annotated[
     list[Vector],
     Field(
         min_length=3,
         max_length=3,
+        title="Axes",
         description="Three non-zero axes (normalized by the service), the middle one "
         "orthogonal to the first and to the third.",
         examples=[[[0, 0, 1], [0, 1, 0], [1, 0, 0]]],
     ),
+]
+DavenportAxes = Annotated[
+    Batch,
+    OneOrMany(AxisTriple, depth=2, item_shape=(3, 3)),
+    Field(description="One triple of axes for every item, or one triple per item."),
 ]
 
 

@@ -11,7 +11,7 @@ import numpy as np
 from fastapi import APIRouter
 
 from service.api.contract import docs
-from service.api.contract.checks import davenport_axes, finite
+from service.api.contract.checks import broadcast, davenport_axes, finite
 from service.api.contract.docs import C
 from service.api.contract.problems import INVALID, ProblemError
 from service.api.contract.schemas import (
@@ -116,7 +116,8 @@ def _extrinsic(kind: str) -> bool:
         summary="Unit quaternion of angles about three axes",
         description="The rotation by three angles about three axes (Davenport angles)."
         + docs.DAVENPORT
-        + docs.RADIANS,
+        + docs.RADIANS
+        + docs.AXES_PER_ITEM,
         example={
             "axes": [[0, 0, 1], [1, 0, 0], [0, 0, 1]],
             "kind": "intrinsic",
@@ -126,7 +127,13 @@ def _extrinsic(kind: str) -> bool:
         answer={"quaternion": [0.5000000000000001, 0.5, 0.4999999999999999, 0.5]},
     ),
 )
-def from_davenport(body: FromDavenportRequest) -> Answer:
+def from_davenport(
+    body: Annotated[
+        FromDavenportRequest,
+        Npy((Rows(("angles",), query=("axes",)), Rows(("axes", "angles")))),
+    ],
+) -> Answer:
+    broadcast(body.axes, body.angles)
     axes = davenport_axes(body.axes)
     angles = _radians(body.angles.values, body.degrees)
     q = euler.from_davenport(axes, angles, extrinsic=_extrinsic(body.kind))
@@ -144,7 +151,8 @@ def from_davenport(body: FromDavenportRequest) -> Answer:
         + docs.DAVENPORT
         + docs.GIMBAL.replace("Tait-Bryan ones", "Tait-Bryan ones when the axes are the basis")
         + docs.RADIANS
-        + docs.UNIT,
+        + docs.UNIT
+        + docs.AXES_PER_ITEM,
         example={
             "quaternion": [0.5, 0.5, 0.5, 0.5],
             "axes": [[0, 0, 1], [1, 0, 0], [0, 0, 1]],
@@ -154,7 +162,13 @@ def from_davenport(body: FromDavenportRequest) -> Answer:
         answer={"angles": [90.0, 90.0, 0.0], "gimbal_lock": False},
     ),
 )
-def to_davenport(body: ToDavenportRequest) -> Answer:
+def to_davenport(
+    body: Annotated[
+        ToDavenportRequest,
+        Npy((Rows(("quaternion",), query=("axes",)), Rows(("quaternion", "axes")))),
+    ],
+) -> Answer:
+    broadcast(body.quaternion, body.axes)
     axes = davenport_axes(body.axes)
     angles, locked = euler.to_davenport(
         body.quaternion.values, axes, extrinsic=_extrinsic(body.kind)

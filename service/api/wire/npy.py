@@ -216,9 +216,14 @@ class Npy:
         column = 0
         for name in form.fields:
             width = _width(specs[name], array)
-            part = array[:, column : column + width] if array.ndim == 2 else array
-            if array.ndim == 2 and not specs[name].item_shape:
-                part = part[:, 0]
+            part = array
+            if array.ndim == 2:  # columns of the rows, as the field's items
+                shape = (
+                    specs[name].item_shape
+                    if width == math.prod(specs[name].item_shape)
+                    else (width,)
+                )
+                part = array[:, column : column + width].reshape((len(array), *shape))
             values[name] = Batch(np.ascontiguousarray(part), pointer="")
             column += width
         rows = " and ".join(form.fields)
