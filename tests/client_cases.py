@@ -1,5 +1,6 @@
 """What the client tests share: every method's arguments for a batch, the core's answer for
-them, and ASGI stubs to put in front of a real server (a flaky one answering 503 first)."""
+them, and ASGI stubs to put in front of a real server (a flaky one answering 503 first) or in
+its place (one answering the wrong number of items)."""
 
 import dataclasses
 import json
@@ -9,6 +10,7 @@ from typing import Any
 
 import numpy as np
 import numpy.typing as npt
+import versor_client._wire as vc_wire
 from starlette.types import ASGIApp, Receive, Scope, Send
 
 from service.core import (
@@ -43,6 +45,16 @@ class Case:
     # How many leading arguments are plain lists (compose's rotations, keyframes), which
     # stay lists in the one-item call.
     lists: int = 0
+    # The names to pass ``args`` by, as keywords (else positionally).
+    names: tuple[str, ...] = ()
+
+    def call(self, client: Any) -> Any:
+        """The method of ``client`` called with this case's arguments (awaitable for an
+        AsyncClient)."""
+        method = getattr(client, self.method)
+        if self.names:
+            return method(**dict(zip(self.names, self.args, strict=True)), **self.options)
+        return method(*self.args, **self.options)
 
     @property
     def id(self) -> str:
@@ -113,12 +125,14 @@ def representation_cases(n: int, rng: np.random.Generator, q: FloatArray) -> lis
             (angles,),
             {"sequence": "ZXZ"},
             lambda: euler.from_euler("ZXZ", angles),
+            names=("angles",),
         ),
         Case(
             "from_euler",
             (angles[:, :2],),
             {"sequence": "xy", "degrees": True},
             lambda: euler.from_euler("xy", np.deg2rad(angles[:, :2])),
+            names=("angles",),
         ),
         Case(
             "to_euler", (locked,), {"sequence": "xyz"}, lambda: euler.to_euler(unit(locked), "xyz")
@@ -154,6 +168,7 @@ def representation_cases(n: int, rng: np.random.Generator, q: FloatArray) -> lis
             (angles,),
             {"axes": axes, "kind": "intrinsic"},
             lambda: euler.from_davenport(unit_axes, angles, extrinsic=False),
+            names=("angles",),
         ),
         Case(
             "to_davenport",
@@ -281,7 +296,7 @@ def one_of(case: Case) -> Case:
         return item
 
     args = case.args[: case.lists] + tuple(a[0] for a in case.args[case.lists :])
-    return Case(case.method, args, case.options, first, case.lists)
+    return Case(case.method, args, case.options, first, case.lists, case.names)
 
 
 def fields_of(result: Any) -> tuple[Any, ...]:
@@ -358,3 +373,52 @@ class Flaky:
             headers.append((b"retry-after", self.retry_after.encode()))
         await send({"type": "http.response.start", "status": 503, "headers": headers})
         await send({"type": "http.response.body", "body": body})
+
+
+class Shortchanging:
+    """A versor-like server on a real socket that answers to-matrix with identity matrices,
+    ``wrong`` more (or, negative, fewer) than the quaternions it was sent from its
+    ``from_request``-th request on, in the format asked for; its /health reports
+    ``max_items``."""
+
+    def __init__(self, wrong: int, max_items: int | None = None, from_request: int = 0) -> None:
+        self.wrong = wrong
+        self.max_items = max_items
+        self.from_request = from_request
+        self.requests = 0
+
+    async def __call__(self, scope: Any, receive: Any, send: Any) -> None:
+        if scope["type"] == "lifespan":
+            while (message := await receive())["type"] != "lifespan.shutdown":
+                await send({"type": message["type"] + ".complete"})
+            await send({"type": "lifespan.shutdown.complete"})
+            return
+        body, more = b"", True
+        while more:
+            message = await receive()
+            body += message.get("body", b"")
+            more = message.get("more_body", False)
+        headers = dict(scope["headers"])
+        if scope["path"] == "/health":
+            limits = {"max_items": self.max_items} if self.max_items else {}
+            await self.answer(send, "application/json", json.dumps({"limits": limits}).encode())
+            return
+        if headers.get(b"content-type") == b"application/x-npy":
+            sent = len(vc_wire.load_npy(body))
+        else:
+            quaternion = json.loads(body)["quaternion"]
+            sent = len(quaternion) if isinstance(quaternion[0], list) else 1
+        self.requests += 1
+        count = sent + (self.wrong if self.requests > self.from_request else 0)
+        matrices = np.tile(np.eye(3), (max(count, 0), 1, 1))
+        if headers.get(b"accept") == b"application/x-npy":
+            await self.answer(send, "application/x-npy", vc_wire.npy_bytes(matrices))
+        else:
+            content = json.dumps({"matrix": matrices.tolist()}).encode()
+            await self.answer(send, "application/json", content)
+
+    @staticmethod
+    async def answer(send: Any, content_type: str, content: bytes) -> None:
+        headers = [(b"content-type", content_type.encode())]
+        await send({"type": "http.response.start", "status": 200, "headers": headers})
+        await send({"type": "http.response.body", "body": content})

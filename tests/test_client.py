@@ -2,24 +2,37 @@
 item and with a batch, in both wire formats, the errors it raises, its retries, and batches
 split past the server's limits. Results are checked against service.core."""
 
+import inspect
 import json
 import math
+import pydoc
 import socket
 import threading
 import time
-from collections.abc import Iterator
+import typing
+from collections.abc import Callable, Iterator
 from typing import Any
 
 import httpx
 import numpy as np
+import numpy.typing as npt
 import pytest
 import versor_client as vc
+from scipy.spatial.transform import Rotation, RotationSpline, Slerp
 
-from scripts.processes import free_port
+from scripts.processes import PROJECT_DIR, free_port
 from service.app import create_app
 from service.core import euler, geodesic, quaternion, rotation
 from service.settings import Settings
-from tests.client_cases import Case, Flaky, assert_close, cases, fields_of, one_of
+from tests.client_cases import (
+    Case,
+    Flaky,
+    Shortchanging,
+    assert_close,
+    cases,
+    fields_of,
+    one_of,
+)
 from tests.conftest import ServerFactory, serve
 from tests.support import unit_quaternions
 
@@ -31,7 +44,7 @@ QUARTER_Z = [C, 0, 0, C]
 
 
 def call(client: vc.Client, case: Case) -> Any:
-    return getattr(client, case.method)(*case.args, **case.options)
+    return case.call(client)
 
 
 class Recorder:
@@ -208,14 +221,6 @@ def test_a_query_parameter_error_names_the_parameter(base_url: str) -> None:
         client.rotate([2.0, 0, 0, 0], np.zeros((100, 3)))
     assert caught.value.errors[0].parameter == "quaternion"
     assert "?quaternion: norm 2.0" in str(caught.value)
-
-
-@pytest.mark.contract
-def test_non_finite_numbers_are_a_bad_request_in_json(base_url: str) -> None:
-    with vc.Client(base_url, wire="json") as client, pytest.raises(vc.BadRequest) as caught:
-        client.norm([math.nan, 0, 0, 0])
-    assert caught.value.type == "urn:versor:problem:invalid-json"
-    assert "NaN is not a JSON number" in str(caught.value)
 
 
 def test_a_body_over_the_limit_that_cannot_be_split_is_payload_too_large(
@@ -416,11 +421,12 @@ def test_a_connection_closed_without_an_answer_is_retried_then_raised() -> None:
 
 
 def test_a_refused_connection_is_retried_within_the_time_bound() -> None:
-    with vc.Client(f"http://127.0.0.1:{free_port()}", retries=3) as client:
-        started = time.monotonic()
-        with pytest.raises(httpx.ConnectError):
-            client.norm([1, 0, 0, 0])
-    assert 0.7 <= time.monotonic() - started < 5  # waited 0.1 + 0.2 + 0.4 s
+    with (
+        vc.Client(f"http://127.0.0.1:{free_port()}", retries=3, retry_time=0.5) as client,
+        pytest.raises(httpx.ConnectError) as caught,
+    ):
+        client.norm([1, 0, 0, 0])
+    assert str(caught.value).endswith("(3 attempts in 0.3 s)")  # 0.1 + 0.2; 0.4 more is over 0.5
 
 
 # -- batches past the server's limits -----------------------------------------------------------
@@ -438,7 +444,7 @@ def test_a_batch_over_the_item_limit_is_split_and_joined_in_order(
         assert_close(client.rotate(q, points), rotation.rotate(q, points))
         assert_close(client.rotate(q[0], points), rotation.rotate(q[:1], points))
         assert_close(client.to_axis_angle(q), rotation.to_axis_angle(q))
-        assert client.limits == vc.Limits(100, Settings().max_body_bytes)
+        assert client.limits() == vc.Limits(100, Settings().max_body_bytes)
     health = [r for r in recorder.requests if r[1] == "/health"]
     assert len(health) == 1  # the limits are read once
     assert len(recorder.posts()) == 3 * 11
@@ -504,7 +510,7 @@ def test_a_server_that_reports_no_limits_gets_one_request(client_with: ServerFac
         client, recorder = recording(url)
         with client:
             assert client.rotate(QUARTER_Z, np.zeros((5000, 3))).shape == (5000, 3)
-            assert client.limits == vc.Limits(None, None)
+            assert client.limits() == vc.Limits(None, None)
     assert len(recorder.posts()) == 1
 
 
@@ -571,9 +577,9 @@ def test_representation_arguments_of_the_wrong_shape_raise_before_sending() -> N
     client, recorder = recording(f"http://127.0.0.1:{free_port()}")  # nothing listens there
     with client:
         with pytest.raises(ValueError, match=r"angles: expected shape \(N, 2\) or \(2,\)"):
-            client.from_euler([0.1, 0.2, 0.3], sequence="xy")
+            client.from_euler("xy", [0.1, 0.2, 0.3])
         with pytest.raises(ValueError, match=r"axes: expected shape \(3, 3\), got \(2, 3\)"):
-            client.from_davenport([0, 0, 0], axes=np.eye(3)[:2], kind="extrinsic")
+            client.from_davenport(np.eye(3)[:2], "extrinsic", [0, 0, 0])
     assert recorder.requests == []
 
 
@@ -588,7 +594,7 @@ def test_new_batches_over_the_item_limit_are_split_and_joined_in_order(
     with client:
         euler_angles = client.to_euler(q, sequence="ZYZ")
         assert_close(euler_angles, euler.to_euler(q, "ZYZ"))
-        assert_close(client.from_euler(angles, sequence="XYZ"), euler.from_euler("XYZ", angles))
+        assert_close(client.from_euler("XYZ", angles), euler.from_euler("XYZ", angles))
         assert_close(client.slerp(q, r, 0.5), geodesic.slerp(q, r, np.array([0.5])))
         assert_close(client.power(q, 0.3), geodesic.power(q, np.array([0.3])))
     assert len(recorder.posts()) == 4 * 5
@@ -614,3 +620,447 @@ def test_calls_that_are_not_split_over_the_item_limit_raise_the_servers_error(
         with pytest.raises(vc.InvalidInput, match="over the limit of 100"):
             client.group("D75")
     assert len(recorder.posts()) == 5  # one request each, not split
+
+
+# -- answers that do not hold what was asked for ------------------------------------------------
+
+
+@pytest.mark.parametrize("wire", WIRES)
+@pytest.mark.parametrize("wrong", [-1, 1])
+def test_an_answer_with_another_number_of_items_than_were_sent_raises(
+    wire: vc.Wire, wrong: int
+) -> None:
+    with (
+        serve(Shortchanging(wrong)) as url,
+        vc.Client(url, wire=wire) as client,
+        pytest.raises(vc.MalformedAnswer) as caught,
+    ):
+        client.to_matrix(unit_quaternions(2, 40))
+    detail = caught.value.detail
+    assert f"matrix has shape ({2 + wrong}, 3, 3), not (2, 3, 3) for the 2 items" in detail
+
+
+@pytest.mark.parametrize("wire", WIRES)
+def test_a_split_batch_with_a_part_answered_short_raises_instead_of_shifting_items(
+    wire: vc.Wire,
+) -> None:
+    stub = Shortchanging(-1, max_items=100, from_request=2)
+    q = unit_quaternions(450, 41)
+    with serve(stub) as url, vc.Client(url, wire=wire) as client:
+        assert client.to_matrix(q[:200]).shape == (200, 3, 3)  # two parts, answered right
+        with pytest.raises(vc.MalformedAnswer, match=r"\(99, 3, 3\), not \(100, 3, 3\)"):
+            client.to_matrix(q)
+    assert stub.requests == 3  # the first part of the second call, then it stopped
+
+
+# -- NumPy scalars, non-finite numbers, a server that is down -----------------------------------
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", [*WIRES, "auto"])
+def test_numpy_integers_floats_and_flags_are_taken_wherever_python_ones_are(
+    base_url: str, wire: vc.Wire
+) -> None:
+    q = unit_quaternions(100, 42)
+    # Flags and the like are annotated as Python's (bool, a Literal): NumPy's are taken at
+    # run time all the same.
+    yes: Any = np.True_
+    no: Any = np.False_
+    one: Any = np.int8(1)
+    axis: Any = np.str_("Z")
+    with vc.Client(base_url, wire=wire) as client:
+        assert np.array_equal(
+            client.random(np.int64(5), seed=np.uint32(42)), client.random(5, seed=42)
+        )
+        assert_close(
+            client.to_matrix(q * 1.5, normalize=yes),
+            rotation.to_matrix(quaternion.normalize(q)),
+        )
+        assert_close(client.rotate(q[0], np.eye(3), inverse=no), rotation.rotate(q[:1], np.eye(3)))
+        assert_close(
+            client.from_rotation_vector([0, 0, 90], yes),
+            rotation.from_axis_angle(np.array([[0.0, 0, 1]]), np.array([np.pi / 2]))[0],
+        )
+        got = client.interpolate([0, 1], q[:2], np.float64(0.5), method="slerp", derivatives=one)
+        assert got.angular_velocity is not None
+        assert client.group(np.str_("C4"), axis).shape == (4, 4)
+        assert_close(client.slerp(q, q, np.float64(0.25)), quaternion.normalize(q))
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", [*WIRES, "auto"])
+@pytest.mark.parametrize("n", [10, vc.NPY_MIN_ITEMS, 200])
+def test_a_non_finite_number_raises_invalid_input_naming_it_whatever_the_wire_format(
+    base_url: str, wire: vc.Wire, n: int
+) -> None:
+    q = unit_quaternions(n, 43)
+    q[7, 2] = math.nan
+    q[n - 1, 0] = -math.inf
+    client, recorder = recording(base_url, wire=wire)
+    with client:
+        with pytest.raises(vc.InvalidInput) as caught:
+            client.to_matrix(q)
+        error = caught.value
+        assert [item.pointer for item in error.errors] == [
+            "/quaternion/7/2",
+            f"/quaternion/{n - 1}/0",
+        ]
+        assert (error.status, error.type, error.error_count) == (
+            422,
+            "urn:versor:problem:invalid",
+            2,
+        )
+        assert "/quaternion/7/2: nan is not a finite number" in str(error)
+        # One item, a number, an item in the query with .npy, an option: named alike.
+        points = np.zeros((n, 3))
+        calls: list[tuple[str, tuple[Any, ...], dict[str, Any], str]] = [
+            ("norm", ([math.inf, 0, 0, 0],), {}, "/quaternion/0"),
+            ("rotate", ([math.nan, 0, 0, 0], points), {}, "/quaternion/0"),
+            ("slerp", (q[:1], q[:1], math.nan), {}, "/t"),
+            (
+                "from_davenport",
+                (np.eye(3)[[0, 1, 0]] * [[math.nan], [1], [1]], "e", [0, 0, 0]),
+                {},
+                "/axes/0/0",
+            ),
+        ]
+        for method, args, options, pointer in calls:
+            with pytest.raises(vc.InvalidInput) as caught:
+                getattr(client, method)(*args, **options)
+            assert caught.value.errors[0].pointer == pointer
+    assert recorder.requests == []  # refused before anything was sent
+
+
+@pytest.mark.contract
+def test_finite_numbers_whose_sum_overflows_are_sent(base_url: str) -> None:
+    big = np.finfo(np.float64).max
+    with vc.Client(base_url) as client:  # no warning either: the suite makes warnings errors
+        assert_close(client.add([big, big, 0, 0], [-big, -big, 0, 0]), np.zeros(4))
+
+
+def test_a_server_that_is_down_raises_an_error_naming_the_url() -> None:
+    url = f"http://127.0.0.1:{free_port()}"  # nothing listens there
+    with vc.Client(url, retries=3) as client:
+        with pytest.raises(httpx.ConnectError) as caught:
+            client.norm([1, 0, 0, 0])
+        message = str(caught.value)
+        assert message.startswith(f"POST {url}/v1/quaternions/norm: ")
+        assert message.endswith("(4 attempts in 0.7 s)")  # waited 0.1 + 0.2 + 0.4 s
+        with pytest.raises(httpx.ConnectError, match=f"GET {url}/health: "):
+            client.limits()
+
+
+# -- for SciPy users ----------------------------------------------------------------------------
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("wire", WIRES)
+def test_a_client_made_with_an_order_uses_it_in_every_call_that_names_none(
+    base_url: str, wire: vc.Wire
+) -> None:
+    q, r = unit_quaternions(80, 44), unit_quaternions(80, 45)
+    points = np.random.default_rng(44).normal(size=(80, 3))
+
+    def last(x: Any) -> Any:  # [w, x, y, z] -> [x, y, z, w]
+        return np.roll(x, -1, axis=-1)
+
+    with vc.Client(base_url, wire=wire, order="xyzw") as s, vc.Client(base_url, wire=wire) as w:
+        assert (s.order, w.order) == ("xyzw", "wxyz")
+        assert_close(s.to_matrix(last(q)), rotation.to_matrix(q))
+        assert_close(s.rotate(last(q), points), rotation.rotate(q, points))
+        assert_close(s.multiply(last(q), last(r)), last(quaternion.multiply(q, r)))
+        assert_close(
+            s.from_matrix(rotation.to_matrix(q)), last(w.from_matrix(rotation.to_matrix(q)))
+        )
+        assert_close(s.from_euler("xyz", points), last(w.from_euler("xyz", points)))
+        assert_close(s.to_euler(last(q), "ZYX"), fields_of(w.to_euler(q, "ZYX")))
+        assert_close(s.slerp(last(q), last(r), 0.3), last(w.slerp(q, r, 0.3)))
+        assert_close(s.mean(last(q)), last(w.mean(q)))
+        assert_close(s.random(5, seed=1), last(w.random(5, seed=1)))
+        assert_close(s.group("T"), last(w.group("T")))
+        # A call that names an order uses it.
+        assert_close(s.to_matrix(q, order="wxyz"), rotation.to_matrix(q))
+        assert_close(w.to_matrix(last(q), order="xyzw"), rotation.to_matrix(q))
+    with pytest.raises(ValueError, match="order: expected 'wxyz' or 'xyzw', got 'zyxw'"):
+        vc.Client(base_url, order="zyxw")  # type: ignore[arg-type]
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("order", ["wxyz", "xyzw"])
+def test_a_scipy_rotation_is_taken_wherever_a_quaternion_is_in_either_order(
+    base_url: str, order: vc.Order
+) -> None:
+    many = Rotation.random(70, rng=np.random.default_rng(46))
+    one = Rotation.from_rotvec([0.3, -0.2, 1.1])
+    points = np.random.default_rng(46).normal(size=(70, 3))
+    with vc.Client(base_url, order=order) as client:
+        np.testing.assert_allclose(client.rotate(many, points), many.apply(points), atol=1e-12)
+        np.testing.assert_allclose(client.rotate(one, points), one.apply(points), atol=1e-12)
+        assert client.rotate(one, points[0]).shape == (3,)  # one Rotation is one item
+        np.testing.assert_allclose(client.to_matrix(many), many.as_matrix(), rtol=0, atol=1e-12)
+        product = client.multiply(many, one, order="xyzw")
+        assert_same_rotations(product, (many * one).as_quat())
+        assert_same_rotations(client.compose(many, order="xyzw"), reduce_product(many))
+
+
+def assert_same_rotations(got: Any, expected: Any) -> None:
+    """Quaternions of the same rotations to 1e-12 (q and −q alike)."""
+    got, expected = np.atleast_2d(got), np.atleast_2d(expected)
+    assert got.shape == expected.shape
+    sign = np.where(np.sum(got * expected, axis=-1, keepdims=True) < 0, -1.0, 1.0)
+    np.testing.assert_allclose(got * sign, expected, rtol=0, atol=1e-12)
+
+
+def reduce_product(rotations: Any) -> Any:
+    """r[-1] * ... * r[0]: the rotation applying ``rotations`` in order, as SciPy's quaternion."""
+    product = rotations[0]
+    for r in rotations[1:]:
+        product = r * product
+    return product.as_quat()
+
+
+@pytest.mark.contract
+def test_scipy_argument_order_and_spellings_are_taken(base_url: str) -> None:
+    angles = np.random.default_rng(47).uniform(-3, 3, size=(20, 3))
+    q = unit_quaternions(20, 47)
+    axes = np.eye(3)[[2, 0, 2]]
+    with vc.Client(base_url) as client:
+        by_keyword = client.from_euler(sequence="zxz", angles=angles, degrees=True)
+        assert_close(client.from_euler("zxz", angles, True), by_keyword)
+        assert_close(
+            client.to_euler(q, "ZYX", True),
+            fields_of(client.to_euler(q, sequence="ZYX", degrees=True)),
+        )
+        assert_close(client.from_davenport(axes, "e", angles), client.from_euler("zxz", angles))
+        assert_close(client.from_davenport(axes, "i", angles), client.from_euler("ZXZ", angles))
+        assert_close(
+            client.to_davenport(q, axes, "i"),
+            fields_of(client.to_davenport(q, axes=axes, kind="intrinsic")),
+        )
+        assert_close(client.group("C4", "Z"), client.group("C4", axis="z"))
+        assert_close(client.group("D3", "X"), client.group("D3", "x"))
+        with pytest.raises(TypeError, match="sequence must be a str, got ndarray"):
+            client.from_euler(angles, "xyz")  # type: ignore[arg-type]
+        with pytest.raises(TypeError, match="kind must be a str"):
+            client.from_davenport(axes, angles, "e")  # type: ignore[arg-type]
+
+
+def scipy_table() -> dict[str, tuple[str, ...]]:
+    """The client README's table of SciPy calls: each row's SciPy cell and client cells."""
+    text = (PROJECT_DIR / "clients" / "python" / "README.md").read_text()
+    section = text.split("\n## From SciPy\n", 1)[1].split("\n## ", 1)[0]
+    rows = [line for line in section.splitlines() if line.startswith("| `")]
+    table = {}
+    for row in rows:
+        first, *rest = (cell.strip() for cell in row.strip().strip("|").split("|"))
+        table[first] = tuple(rest)
+    return table
+
+
+# Each SciPy call of the client README's table, as SciPy computes it and as the client does
+# (``versor``: a client with order="xyzw"; r, r2: Rotations; keyframes at ``times``).
+SCIPY_RNG = np.random.default_rng(48)
+R1 = Rotation.random(40, rng=SCIPY_RNG)
+R2 = Rotation.random(40, rng=SCIPY_RNG)
+MATRICES = R1.as_matrix()
+POINTS = SCIPY_RNG.normal(size=(40, 3))
+VECTORS = SCIPY_RNG.normal(size=(40, 3))
+ANGLES = SCIPY_RNG.uniform(-3, 3, size=(40, 3))
+WEIGHTS = SCIPY_RNG.uniform(0.5, 2, size=40)
+AXES = np.array([[1.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]) / [[2**0.5], [1], [1]]
+TIMES = np.array([0.0, 1.0, 2.5, 3.0, 4.5, 6.0])
+KEYS = Rotation.from_rotvec(
+    np.arange(6)[:, None] * [0.4, -0.3, 0.2] + SCIPY_RNG.normal(size=(6, 3)) * 0.1
+)
+AT = SCIPY_RNG.uniform(0, 6, size=40)
+Check = Callable[[vc.Client], tuple[Any, Any, str]]
+SCIPY_CALLS: dict[str, Check] = {
+    "`Rotation.from_quat(q)`": lambda v: (v.normalize(R1.as_quat()), R1.as_quat(), "quaternion"),
+    "`r.as_quat(canonical=True)`": lambda v: (v.canonical(R1), R1.as_quat(canonical=True), "array"),
+    "`Rotation.from_matrix(m)`": lambda v: (v.from_matrix(MATRICES), R1.as_quat(), "quaternion"),
+    "`r.as_matrix()`": lambda v: (v.to_matrix(R1), R1.as_matrix(), "array"),
+    "`Rotation.from_rotvec(v, degrees)`": lambda v: (
+        v.from_rotation_vector(VECTORS * 50, True),
+        Rotation.from_rotvec(VECTORS * 50, True).as_quat(),
+        "quaternion",
+    ),
+    "`r.as_rotvec(degrees)`": lambda v: (
+        v.to_rotation_vector(R1, True),
+        R1.as_rotvec(True),
+        "array",
+    ),
+    "`Rotation.from_mrp(p)`": lambda v: (
+        v.from_mrp(VECTORS),
+        Rotation.from_mrp(VECTORS).as_quat(),
+        "quaternion",
+    ),
+    "`r.as_mrp()`": lambda v: (v.to_mrp(R1), R1.as_mrp(), "array"),
+    "`Rotation.from_euler(seq, angles, degrees)`": lambda v: (
+        v.from_euler("ZXZ", ANGLES),
+        Rotation.from_euler("ZXZ", ANGLES).as_quat(),
+        "quaternion",
+    ),
+    "`r.as_euler(seq, degrees)`": lambda v: (
+        v.to_euler(R1, "xyz", True).angles,
+        R1.as_euler("xyz", True),
+        "array",
+    ),
+    "`Rotation.from_davenport(axes, order, angles, degrees)`": lambda v: (
+        v.from_davenport(AXES, "e", ANGLES),
+        Rotation.from_davenport(AXES, "e", ANGLES).as_quat(),
+        "quaternion",
+    ),
+    "`r.as_davenport(axes, order, degrees)`": lambda v: (
+        v.to_davenport(R1, AXES, "i", True).angles,
+        R1.as_davenport(AXES, "i", True),
+        "array",
+    ),
+    "`r.apply(points, inverse)`": lambda v: (
+        v.rotate(R1, POINTS, inverse=True),
+        R1.apply(POINTS, True),
+        "array",
+    ),
+    "`r * r2`": lambda v: (v.multiply(R1, R2), (R1 * R2).as_quat(), "quaternion"),
+    "`r[-1] * ... * r[0]`": lambda v: (v.compose(R1), reduce_product(R1), "quaternion"),
+    "`r.inv()`": lambda v: (v.inverse(R1), R1.inv().as_quat(), "quaternion"),
+    "`r.magnitude()`": lambda v: (v.to_axis_angle(R1).angle, R1.magnitude(), "array"),
+    "`(r.inv() * r2).magnitude()`": lambda v: (
+        v.angle_between(R1, R2),
+        (R1.inv() * R2).magnitude(),
+        "array",
+    ),
+    "`r.approx_equal(r2, atol)`": lambda v: (
+        v.angle_between(R1, R2) < 1.0,
+        R1.approx_equal(R2, atol=1.0),
+        "flags",
+    ),
+    "`r ** p`": lambda v: (v.power(R1, 0.3), (R1**0.3).as_quat(), "quaternion"),
+    "`r.mean(weights)`": lambda v: (v.mean(R1, WEIGHTS), R1.mean(WEIGHTS).as_quat(), "quaternion"),
+    "`Rotation.align_vectors(a, b, weights, return_sensitivity)`": lambda v: (
+        (lambda got: (got.quaternion, got.rssd, got.sensitivity))(
+            v.align_vectors(POINTS, VECTORS, WEIGHTS, sensitivity=True)
+        ),
+        (lambda r, rssd, s: (r.as_quat(), rssd, s))(
+            *Rotation.align_vectors(POINTS, VECTORS, WEIGHTS, return_sensitivity=True)
+        ),
+        "alignment",
+    ),
+    "`Rotation.random(num, rng=np.random.default_rng(seed))`": lambda v: (
+        v.random(30, seed=7),
+        Rotation.random(30, rng=np.random.default_rng(7)).as_quat(canonical=True),
+        "array",
+    ),
+    "`Rotation.create_group(group, axis)`": lambda v: (
+        v.group("D6", "X"),
+        Rotation.create_group("D6", "X").as_quat(),
+        "set",
+    ),
+    "`Slerp(times, r)(t)`": lambda v: (
+        v.interpolate(TIMES, KEYS, AT, method="slerp").quaternion,
+        Slerp(TIMES, KEYS)(AT).as_quat(),
+        "quaternion",
+    ),
+    "`RotationSpline(times, r)(t)`": lambda v: (
+        v.interpolate(TIMES, KEYS, AT, method="cubic").quaternion,
+        RotationSpline(TIMES, KEYS)(AT).as_quat(),
+        "quaternion",
+    ),
+    "`RotationSpline(times, r)(t, 1)`": lambda v: (
+        v.interpolate(TIMES, KEYS, AT, method="cubic", derivatives=1).angular_velocity,
+        RotationSpline(TIMES, KEYS)(AT, 1),
+        "array",
+    ),
+    "`RotationSpline(times, r)(t, 2)`": lambda v: (
+        v.interpolate(TIMES, KEYS, AT, method="cubic", derivatives=2).angular_acceleration,
+        RotationSpline(TIMES, KEYS)(AT, 2),
+        "array",
+    ),
+}
+
+
+def test_the_readme_table_of_scipy_calls_is_the_one_checked_here() -> None:
+    table = scipy_table()
+    assert set(table) == set(SCIPY_CALLS)
+    for scipy_call, (client_call, *_) in table.items():
+        assert client_call.startswith("`versor."), scipy_call
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("scipy_call", list(SCIPY_CALLS))
+def test_each_scipy_call_of_the_readme_table_agrees_with_scipy(
+    base_url: str, scipy_call: str
+) -> None:
+    with vc.Client(base_url, order="xyzw") as versor:
+        got, expected, kind = SCIPY_CALLS[scipy_call](versor)
+    if kind == "quaternion":
+        assert_same_rotations(got, expected)
+    elif kind == "set":  # the same rotations, in any order
+        got, expected = np.atleast_2d(got), np.atleast_2d(expected)
+        assert got.shape == expected.shape
+        closeness = np.abs(np.abs(got @ expected.T) - 1)
+        assert (closeness.min(axis=1) <= 1e-12).all()
+        assert (closeness.min(axis=0) <= 1e-12).all()
+    elif kind == "flags":
+        assert np.array_equal(got, expected)
+    elif kind == "alignment":
+        assert_same_rotations(got[0], expected[0])
+        assert abs(got[1] - expected[1]) <= 1e-12
+        np.testing.assert_allclose(got[2], expected[2], rtol=0, atol=1e-12)
+    else:
+        assert np.shape(got) == np.shape(expected)
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-12)
+
+
+# -- what help() and IDEs show ------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("cls", [vc.Client, vc.AsyncClient])
+def test_every_method_shows_its_real_signature_and_a_docstring(cls: type[Any]) -> None:
+    methods = sorted(n for n in dir(cls) if not n.startswith("_") and callable(getattr(cls, n)))
+    assert len(methods) == 31  # 29 endpoints, limits, close or aclose
+    assert "limits" in methods
+    returns = {
+        "NDArray[np.float64]",
+        "EulerAngles",
+        "AxisAngle",
+        "Interpolation",
+        "Alignment",
+        "versor_client._wire.Limits",
+        "None",
+    }
+    for name in methods:
+        method = getattr(cls, name)
+        assert inspect.getdoc(method), name
+        signature = inspect.signature(method)
+        assert next(iter(signature.parameters)) == "self", name
+        assert str(signature).split(" -> ")[1] in returns, (name, signature)
+        for parameter in signature.parameters.values():
+            assert len(str(parameter)) < 50, (name, str(parameter))  # ArrayLike, not its expansion
+    shown = str(inspect.signature(cls.rotate))
+    assert shown == (
+        "(self, quaternion: QuaternionLike, points: ArrayLike, *, order: Order | None = None, "
+        "normalize: bool = False, inverse: bool = False) -> NDArray[np.float64]"
+    )
+    assert "rotate(self, quaternion: QuaternionLike" in pydoc.plain(pydoc.render_doc(cls.rotate))
+    assert cls.rotate.__qualname__ == f"{cls.__name__}.rotate"
+    hints = typing.get_type_hints(cls.rotate)  # the annotations resolve to the real types
+    assert hints["return"] == npt.NDArray[np.float64]
+    assert hints["points"] == npt.ArrayLike
+
+
+def test_the_limits_are_read_on_first_use_then_kept(base_url: str) -> None:
+    client, recorder = recording(base_url)
+    with client:
+        limits = client.limits()
+        assert limits == vc.Limits(Settings().max_items, Settings().max_body_bytes)
+        assert client.limits() is limits
+        client.to_matrix(unit_quaternions(5, 49))
+    assert [path for _, path, _ in recorder.requests] == ["/health", "/v1/rotations/to-matrix"]
+
+
+@pytest.mark.contract
+def test_the_readme_scipy_example_runs(base_url: str) -> None:
+    text = (PROJECT_DIR / "clients" / "python" / "README.md").read_text()
+    section = text.split("\n## From SciPy\n", 1)[1].split("\n## ", 1)[0]
+    example = section.split("```python\n", 1)[1].split("```", 1)[0]
+    exec(example.replace("http://127.0.0.1:8000", base_url), {})  # its asserts are the test

@@ -9,12 +9,13 @@ import httpx
 import numpy as np
 import pytest
 import versor_client as vc
+from scipy.spatial.transform import Rotation
 
 from scripts.processes import free_port
 from service.app import create_app
 from service.core import rotation
 from service.settings import Settings
-from tests.client_cases import Case, Flaky, assert_close, cases, one_of
+from tests.client_cases import Case, Flaky, Shortchanging, assert_close, cases, one_of
 from tests.conftest import ServerFactory, serve
 from tests.support import unit_quaternions
 
@@ -34,7 +35,7 @@ def run(url: str, work: Callable[[vc.AsyncClient], Awaitable[T]], **options: Any
 
 def calling(case: Case) -> Callable[[vc.AsyncClient], Awaitable[Any]]:
     async def work(client: vc.AsyncClient) -> Any:
-        return await getattr(client, case.method)(*case.args, **case.options)
+        return await case.call(client)
 
     return work
 
@@ -102,9 +103,57 @@ def test_a_batch_over_the_item_limit_is_split_and_joined_in_order(
     q = unit_quaternions(1000, 23)
 
     async def convert(client: vc.AsyncClient) -> Any:
-        return await client.to_matrix(q), client.limits
+        return await client.to_matrix(q), await client.limits()
 
     matrices, limits = run(url, convert, wire=wire)
     assert_close(matrices, rotation.to_matrix(q))
     assert limits is not None
     assert limits.max_items == 64
+
+
+def test_an_answer_with_fewer_items_than_were_sent_raises_malformed_answer() -> None:
+    async def convert(client: vc.AsyncClient) -> Any:
+        return await client.to_matrix(unit_quaternions(2, 24))
+
+    with serve(Shortchanging(-1)) as url, pytest.raises(vc.MalformedAnswer) as caught:
+        run(url, convert)
+    assert "matrix has shape (1, 3, 3), not (2, 3, 3)" in caught.value.detail
+
+
+@pytest.mark.contract
+@pytest.mark.parametrize("n", [10, 200])
+def test_a_non_finite_number_raises_invalid_input_before_sending(base_url: str, n: int) -> None:
+    q = unit_quaternions(n, 25)
+    q[3, 1] = np.nan
+
+    async def convert(client: vc.AsyncClient) -> Any:
+        return await client.to_matrix(q)
+
+    with pytest.raises(vc.InvalidInput) as caught:
+        run(base_url, convert)
+    assert [item.pointer for item in caught.value.errors] == ["/quaternion/3/1"]
+
+
+def test_a_server_that_is_down_raises_an_error_naming_the_url() -> None:
+    url = f"http://127.0.0.1:{free_port()}"
+
+    async def norm(client: vc.AsyncClient) -> Any:
+        return await client.norm([1, 0, 0, 0])
+
+    with pytest.raises(httpx.ConnectError, match=f"^POST {url}/v1/quaternions/norm: "):
+        run(url, norm, retries=1)
+
+
+@pytest.mark.contract
+def test_the_order_of_the_client_and_scipy_rotations_and_the_limits(base_url: str) -> None:
+    many = Rotation.random(80, rng=np.random.default_rng(26))
+    points = np.random.default_rng(26).normal(size=(80, 3))
+
+    async def work(client: vc.AsyncClient) -> Any:
+        limits = await client.limits()
+        return limits, await client.rotate(many, points), await client.from_matrix(many.as_matrix())
+
+    limits, rotated, quaternions = run(base_url, work, order="xyzw")
+    assert limits == vc.Limits(Settings().max_items, Settings().max_body_bytes)
+    np.testing.assert_allclose(rotated, many.apply(points), rtol=0, atol=1e-12)
+    np.testing.assert_allclose(quaternions, many.as_quat(canonical=True), rtol=0, atol=1e-12)

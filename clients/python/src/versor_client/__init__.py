@@ -5,6 +5,9 @@
     with Client("http://127.0.0.1:8000") as versor:
         rotated = versor.rotate([0.7071067811865476, 0, 0, 0.7071067811865476], points)
 
+    with Client("http://127.0.0.1:8000", order="xyzw") as versor:  # SciPy's order
+        rotated = versor.rotate(scipy_rotation, points)  # or anything with as_quat()
+
 See the package README for the conventions, the wire formats, limits, retries and errors.
 """
 
@@ -14,6 +17,7 @@ from versor_client._errors import (
     ClientError,
     ErrorItem,
     InvalidInput,
+    MalformedAnswer,
     MethodNotAllowed,
     NotAcceptable,
     NotFound,
@@ -24,15 +28,27 @@ from versor_client._errors import (
     UnsupportedMediaType,
     VersorError,
 )
-from versor_client._methods import Alignment, AxisAngle, EulerAngles, Interpolation, Kind, Order
-from versor_client._wire import NPY_MIN_ITEMS, Limits, Wire
+from versor_client._methods import (
+    Alignment,
+    ArrayLike,
+    Axis,
+    AxisAngle,
+    EulerAngles,
+    Interpolation,
+    Kind,
+    QuaternionLike,
+    SupportsAsQuat,
+)
+from versor_client._wire import NPY_MIN_ITEMS, Limits, Order, Wire
 
 __version__ = "0.1.0"
 
 __all__ = [
     "NPY_MIN_ITEMS",
     "Alignment",
+    "ArrayLike",
     "AsyncClient",
+    "Axis",
     "AxisAngle",
     "BadRequest",
     "Client",
@@ -43,14 +59,17 @@ __all__ = [
     "InvalidInput",
     "Kind",
     "Limits",
+    "MalformedAnswer",
     "MethodNotAllowed",
     "NotAcceptable",
     "NotFound",
     "Order",
     "PayloadTooLarge",
+    "QuaternionLike",
     "RequestTimeout",
     "Retry",
     "ServerError",
+    "SupportsAsQuat",
     "Unavailable",
     "UnsupportedMediaType",
     "VersorError",

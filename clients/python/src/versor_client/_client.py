@@ -5,17 +5,23 @@ request. Sending retries what is safe and worth retrying: a 503 that carries Ret
 (the server is over its concurrency limit and says when to come back) and a connection that
 failed, a bounded number of times within a bounded total wait. Every endpoint of the service
 is a pure function of its request, so sending a request twice is harmless. Other errors are
-not retried: sending the same request again would get the same answer.
+not retried: sending the same request again would get the same answer. A request that gets
+no answer raises httpx's exception of that failure, its message naming the URL.
+
+Each method is made from its builder in _methods.py, and shows the builder's signature as
+written there, with ``self`` and the type it returns (not the builder's ``Call``).
 """
 
 import asyncio
 import email.utils
 import functools
+import inspect
+import re
 import time
 from collections.abc import AsyncIterator, Awaitable, Callable, Generator, Iterable
 from dataclasses import dataclass
 from types import TracebackType
-from typing import Any, Concatenate, ParamSpec, Self, TypeVar, cast
+from typing import Any, Concatenate, ParamSpec, Self, TypeVar, cast, get_args
 
 import httpx
 
@@ -24,12 +30,14 @@ from versor_client._wire import (
     Answer,
     Call,
     Limits,
+    Order,
     Request,
     Session,
     Wire,
     aread_into,
     exchange,
     read_into,
+    read_limits,
 )
 
 P = ParamSpec("P")
@@ -96,59 +104,135 @@ def _async_content(request: Request) -> bytes | AsyncIterator[bytes] | None:
     return stream()
 
 
-def _sync(make: Callable[P, Call[T]]) -> Callable[Concatenate["Client", P], T]:
-    @functools.wraps(make)
-    def method(self: "Client", /, *args: P.args, **kwargs: P.kwargs) -> T:
-        return self._run(make(*args, **kwargs))
+def _naming_url(
+    error: httpx.TransportError, base_url: httpx.URL, request: Request, attempts: int, waited: float
+) -> httpx.TransportError:
+    """``error`` (a connection refused, reset, timed out...) again, its message naming the URL
+    and the attempts made: the same class, so that ``except httpx.ConnectError`` still holds."""
+    url = str(base_url).rstrip("/") + request.path
+    tries = f" ({attempts} attempts in {waited:.1f} s)" if attempts > 1 else ""
+    message = f"{request.method} {url}: {error or type(error).__name__}{tries}"
+    try:
+        sent: httpx.Request | None = error.request
+    except RuntimeError:  # raised before httpx had built the request
+        sent = None
+    return type(error)(message, request=sent)
 
+
+class _Shown:
+    """An annotation shown as it is written (inspect would quote a string, and spell out an
+    alias such as ArrayLike in full)."""
+
+    __slots__ = ("text",)
+
+    def __init__(self, text: str) -> None:
+        self.text = text
+
+    def __repr__(self) -> str:
+        return self.text
+
+
+# How the names of the builders' annotations read in the methods' signatures.
+_SPELLED = {"FloatArray": "NDArray[np.float64]", "BoolArray": "NDArray[np.bool_]"}
+_CALL = re.compile(r"Call\[(?P<result>.*)\]")
+
+
+def _shown(annotation: str) -> _Shown:
+    return _Shown(re.sub(r"\w+", lambda name: _SPELLED.get(name[0], name[0]), annotation))
+
+
+def _method(method: Callable[..., Any], make: Callable[..., Any], owner: str) -> None:
+    """Give a client's ``method`` its builder's name, docstring and signature, with ``self``
+    first and the Call's result type as what it returns."""
+    functools.update_wrapper(method, make)
+    method.__module__ = __name__
+    method.__qualname__ = f"{owner}.{make.__name__}"
+    built = inspect.signature(make)  # the annotations as written (postponed, so strings)
+    result = _CALL.fullmatch(str(built.return_annotation))
+    if result is None:  # a builder not annotated as returning a Call: a bug of this package
+        raise AssertionError(f"{make.__name__} does not return a Call")
+    parameters = [
+        inspect.Parameter("self", inspect.Parameter.POSITIONAL_OR_KEYWORD),
+        *(p.replace(annotation=_shown(p.annotation)) for p in built.parameters.values()),
+    ]
+    vars(method)["__signature__"] = built.replace(
+        parameters=parameters, return_annotation=_shown(result["result"])
+    )
+    method.__annotations__ = {**make.__annotations__, "return": result["result"]}
+
+
+def _sync(make: Callable[P, Call[T]]) -> Callable[Concatenate["Client", P], T]:
+    def method(self: "Client", /, *args: P.args, **kwargs: P.kwargs) -> T:
+        return self._run(exchange(make(*args, **kwargs), self._session))
+
+    _method(method, make, "Client")
     return method
 
 
 def _async(make: Callable[P, Call[T]]) -> Callable[Concatenate["AsyncClient", P], Awaitable[T]]:
-    @functools.wraps(make)
     async def method(self: "AsyncClient", /, *args: P.args, **kwargs: P.kwargs) -> T:
-        return await self._run(make(*args, **kwargs))
+        return await self._run(exchange(make(*args, **kwargs), self._session))
 
+    _method(method, make, "AsyncClient")
     return method
 
 
 class _Base:
-    def __init__(self, retries: int, retry_time: float, wire: Wire) -> None:
+    def __init__(
+        self, base_url: str, retries: int, retry_time: float, wire: Wire, order: Order
+    ) -> None:
+        if order not in get_args(Order):
+            raise ValueError(f"order: expected 'wxyz' or 'xyzw', got {order!r}")
+        if wire not in get_args(Wire):
+            raise ValueError(f"wire: expected 'auto', 'json' or 'npy', got {wire!r}")
         self.retry = Retry(retries, retry_time)
-        self._session = Session(wire=wire)
+        self._session = Session(wire=wire, order=order)
 
     @property
-    def limits(self) -> Limits | None:
-        """The server's limits as read from /health (None until a call needed them)."""
-        return self._session.limits
+    def order(self) -> Order:
+        """The order of quaternions in calls that do not name one: "wxyz" (scalar first, the
+        default) or "xyzw" (scalar last, SciPy's)."""
+        return self._session.order
 
 
 class Client(_Base):
     """A blocking client of a versor server.
 
-    ``base_url``: where the server is. ``timeout``: seconds for each request (httpx's
-    timeout). ``retries`` and ``retry_time``: how often and for how long in all a request is
-    retried after a 503 with Retry-After or a connection failure. ``wire``: ``"auto"`` picks
-    .npy or JSON by batch size, ``"json"`` or ``"npy"`` force one (``"npy"`` where the
-    endpoint takes it). Further keyword arguments go to ``httpx.Client`` (headers, auth,
-    transport, ...). Use it as a context manager, or call ``close()``.
+    ``base_url``: where the server is. ``order``: the order of quaternions, given and
+    returned, in every call that does not name one: ``"wxyz"`` (scalar first) or ``"xyzw"``
+    (scalar last, SciPy's). ``timeout``: seconds for each request (httpx's timeout).
+    ``retries`` and ``retry_time``: how often and for how long in all a request is retried
+    after a 503 with Retry-After or a connection failure. ``wire``: ``"auto"`` picks .npy or
+    JSON by batch size, ``"json"`` or ``"npy"`` force one (``"npy"`` where the endpoint
+    takes it). Further keyword arguments go to ``httpx.Client`` (headers, auth, transport,
+    ...). Use it as a context manager, or call ``close()``.
     """
 
     def __init__(
         self,
         base_url: str = DEFAULT_URL,
         *,
+        order: Order = "wxyz",
         timeout: float = 60.0,
         retries: int = 3,
         retry_time: float = 30.0,
         wire: Wire = "auto",
         **httpx_options: Any,
     ) -> None:
-        super().__init__(retries, retry_time, wire)
+        super().__init__(base_url, retries, retry_time, wire, order)
         self.http = httpx.Client(base_url=base_url, timeout=timeout, **httpx_options)
 
     def close(self) -> None:
+        """Close the client's connections to the server; leaving a ``with`` block does it.
+        The client cannot be used afterwards."""
         self.http.close()
+
+    def limits(self) -> Limits:
+        """The server's limits, ``max_items`` and ``max_body_bytes`` (each None where the
+        server reports none), which batches are split to fit. Asked of the server
+        (``GET /health``) on first use, by this method or by the first call that sends more
+        than one item, then kept for the life of the client."""
+        return self._run(read_limits(self._session))
 
     def __enter__(self) -> Self:
         return self
@@ -161,8 +245,7 @@ class Client(_Base):
     ) -> None:
         self.close()
 
-    def _run(self, call: Call[T]) -> T:
-        steps = exchange(call, self._session)
+    def _run(self, steps: Generator[Request, Answer, T]) -> T:
         try:
             request = next(steps)
             while True:
@@ -191,10 +274,13 @@ class Client(_Base):
                 wait = self.retry.delay(attempt, waited, retry_after)
                 if wait is None:
                     return response
-            except RETRIED_ERRORS:
-                wait = self.retry.delay(attempt, waited, None)
+            except httpx.TransportError as error:
+                retried = isinstance(error, RETRIED_ERRORS)
+                wait = self.retry.delay(attempt, waited, None) if retried else None
                 if wait is None:
-                    raise
+                    raise _naming_url(
+                        error, self.http.base_url, request, attempt, waited
+                    ) from error
             time.sleep(wait)
             waited += wait
 
@@ -237,17 +323,25 @@ class AsyncClient(_Base):
         self,
         base_url: str = DEFAULT_URL,
         *,
+        order: Order = "wxyz",
         timeout: float = 60.0,
         retries: int = 3,
         retry_time: float = 30.0,
         wire: Wire = "auto",
         **httpx_options: Any,
     ) -> None:
-        super().__init__(retries, retry_time, wire)
+        super().__init__(base_url, retries, retry_time, wire, order)
         self.http = httpx.AsyncClient(base_url=base_url, timeout=timeout, **httpx_options)
 
     async def aclose(self) -> None:
+        """Close the client's connections to the server; leaving an ``async with`` block
+        does it. The client cannot be used afterwards."""
         await self.http.aclose()
+
+    async def limits(self) -> Limits:
+        """The server's limits (see ``Client.limits``): asked of the server on first use,
+        by this method or by the first call that sends more than one item, then kept."""
+        return await self._run(read_limits(self._session))
 
     async def __aenter__(self) -> Self:
         return self
@@ -260,8 +354,7 @@ class AsyncClient(_Base):
     ) -> None:
         await self.aclose()
 
-    async def _run(self, call: Call[T]) -> T:
-        steps: Generator[Request, Answer, T] = exchange(call, self._session)
+    async def _run(self, steps: Generator[Request, Answer, T]) -> T:
         try:
             request = next(steps)
             while True:
@@ -290,10 +383,13 @@ class AsyncClient(_Base):
                 wait = self.retry.delay(attempt, waited, retry_after)
                 if wait is None:
                     return response
-            except RETRIED_ERRORS:
-                wait = self.retry.delay(attempt, waited, None)
+            except httpx.TransportError as error:
+                retried = isinstance(error, RETRIED_ERRORS)
+                wait = self.retry.delay(attempt, waited, None) if retried else None
                 if wait is None:
-                    raise
+                    raise _naming_url(
+                        error, self.http.base_url, request, attempt, waited
+                    ) from error
             await asyncio.sleep(wait)
             waited += wait
 

@@ -16,13 +16,20 @@ class Array:
     A request's array fields take one item or a list, and pair up like NumPy broadcasting;
     ``many_only`` marks a plain list that is never one item (compose's ``rotations``; in a
     response, a list whatever the request held). ``dtype``: how a result field is read
-    (``"bool"`` for flags).
+    (``"bool"`` for flags). ``optional``: a result field the answer holds only where the
+    call asks for it (interpolate's rates, align-vectors' sensitivity).
     """
 
     name: str
     item: tuple[int, ...]
     many_only: bool = False
     dtype: str = "float64"
+    optional: bool = False
+
+    @property
+    def is_quaternion(self) -> bool:
+        """A field of quaternions: it also takes objects with ``as_quat()`` (SciPy's Rotation)."""
+        return self.item == Q
 
 
 @dataclass(frozen=True, slots=True)
@@ -194,7 +201,11 @@ INTERPOLATE = Endpoint(
         Array("at", SCALAR),
     ),
     ("method", "derivatives", "order", "normalize"),
-    (Array("quaternion", Q), Array("angular_velocity", V), Array("angular_acceleration", V)),
+    (
+        Array("quaternion", Q),
+        Array("angular_velocity", V, optional=True),
+        Array("angular_acceleration", V, optional=True),
+    ),
     split="none",
 )
 POWER = Endpoint(
@@ -232,7 +243,7 @@ ALIGN_VECTORS = Endpoint(
         Array("quaternion", Q),
         Array("rssd", SCALAR),
         Array("well_defined", SCALAR, dtype="bool"),
-        Array("sensitivity", M),
+        Array("sensitivity", M, optional=True),
     ),
     Npy(("a", "b"), answers_npy=False),
     split="none",

@@ -32,7 +32,8 @@ class ErrorItem:
 
 
 class VersorError(Exception):
-    """An error answer from the service; a subclass per status (``InvalidInput`` for 422...).
+    """An error answer from the service; a subclass per status (``InvalidInput`` for 422...),
+    and ``MalformedAnswer`` for a success answer that does not hold what was asked for.
 
     ``errors`` names the offending items by JSON pointer into the request as the client sent
     it: ``/points/7`` is item 7 of ``points``. For a batch split into several requests, the
@@ -110,9 +111,29 @@ class ServerError(VersorError):
     """A 5xx answer."""
 
 
+class MalformedAnswer(VersorError):
+    """A 2xx answer that does not hold what the request asked for: another number of items
+    than were sent, items of another shape, a result field missing, numbers that are not
+    numbers or not finite, a body that is not JSON or .npy. The server, or a proxy in front of
+    it, is at fault; no part of the answer is returned. ``status`` is the answer's, ``detail``
+    says what was wrong."""
+
+
 class Unavailable(ServerError):
     """503: the server is overloaded (it said so with Retry-After, and the retries ran out)
     or not ready."""
+
+
+def malformed(status: int, headers: httpx.Headers, detail: str) -> MalformedAnswer:
+    """The exception for a success answer that is not what was asked for."""
+    return MalformedAnswer(
+        status, "about:blank", "Malformed answer", detail, request_id=headers.get("x-request-id")
+    )
+
+
+# The service's type and title for a request that breaks the contract (a 422).
+INVALID_TYPE = "urn:versor:problem:invalid"
+INVALID_TITLE = "Request does not satisfy the contract"
 
 
 _BY_STATUS: dict[int, type[VersorError]] = {

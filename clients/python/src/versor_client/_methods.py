@@ -4,27 +4,49 @@ Each returns a ``Call`` that ``Client`` runs blocking and ``AsyncClient`` awaits
 _client.py), so the signature and docstring written here are those of both clients' method.
 
 Conventions (those of the service): quaternions are [w, x, y, z] (``order="xyzw"`` for
-scalar-last, for the inputs and the outputs of that call); rotation matrices act on column
-vectors (p' = R p); angles are radians. Array arguments take one item or an (N, ...) batch;
-two arguments pair up like NumPy broadcasting; the result is one item when every argument
-was one item, else a batch.
+scalar-last, for the inputs and the outputs of that call; ``order=None``, the default, is
+the client's order, itself [w, x, y, z] unless the client was made with another); rotation
+matrices act on column vectors (p' = R p); angles are radians. Array arguments take one item
+or an (N, ...) batch, and a quaternion argument also an object with ``as_quat()`` (SciPy's
+``Rotation``), read as SciPy writes it; two arguments pair up like NumPy broadcasting; the
+result is one item when every argument was one item, else a batch. Where SciPy's
+``Rotation`` has the same operation, the arguments come in its order and take its spellings
+(``from_euler("xyz", angles)``, ``group("C4", "Z")``, ``kind="e"``).
+
+The annotations are kept as written (``from __future__ import annotations``): the clients
+show them in their methods' signatures, for help() and IDEs.
 """
 
+from __future__ import annotations
+
 import dataclasses
+import operator
+import re
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal, NamedTuple
+from typing import Any, Literal, NamedTuple, Protocol, SupportsIndex, TypeAlias, cast
 
 import numpy as np
 import numpy.typing as npt
 
 from versor_client import _endpoints as e
-from versor_client._wire import Call, FloatArray, Option, Results, read_array
+from versor_client._wire import Call, FloatArray, Option, Order, Results, read_array
 
-Order = Literal["wxyz", "xyzw"]
-Kind = Literal["extrinsic", "intrinsic"]
-ArrayLike = npt.ArrayLike
+Kind = Literal["extrinsic", "intrinsic", "e", "i"]
+Axis = Literal["x", "y", "z", "X", "Y", "Z"]
+ArrayLike: TypeAlias = npt.ArrayLike
 BoolArray = npt.NDArray[np.bool_]
+
+
+class SupportsAsQuat(Protocol):
+    """An object with ``as_quat()`` giving scalar-last quaternions [x, y, z, w], (4,) or
+    (N, 4): SciPy's ``Rotation``."""
+
+    def as_quat(self) -> Any: ...
+
+
+# Quaternions: [w, x, y, z] arrays (or in the call's order), or a SciPy Rotation.
+QuaternionLike: TypeAlias = ArrayLike | SupportsAsQuat
 
 
 class AxisAngle(NamedTuple):
@@ -71,38 +93,40 @@ def _one(name: str) -> Callable[[Results], FloatArray]:
     return lambda results: results[name]
 
 
-def multiply(a: ArrayLike, b: ArrayLike, *, order: Order = "wxyz") -> Call[FloatArray]:
+def multiply(
+    a: QuaternionLike, b: QuaternionLike, *, order: Order | None = None
+) -> Call[FloatArray]:
     """The Hamilton product a·b of any finite quaternions: (N, 4) or (4,)."""
     return Call(e.MULTIPLY, {"a": a, "b": b}, {"order": order}, _one("product"))
 
 
-def add(a: ArrayLike, b: ArrayLike) -> Call[FloatArray]:
+def add(a: QuaternionLike, b: QuaternionLike) -> Call[FloatArray]:
     """The component-wise sum a + b: (N, 4) or (4,)."""
     return Call(e.ADD, {"a": a, "b": b}, {}, _one("sum"))
 
 
-def conjugate(quaternion: ArrayLike, *, order: Order = "wxyz") -> Call[FloatArray]:
+def conjugate(quaternion: QuaternionLike, *, order: Order | None = None) -> Call[FloatArray]:
     """The conjugate (w, −x, −y, −z): (N, 4) or (4,)."""
     return Call(e.CONJUGATE, {"quaternion": quaternion}, {"order": order}, _one("conjugate"))
 
 
-def norm(quaternion: ArrayLike) -> Call[FloatArray]:
+def norm(quaternion: QuaternionLike) -> Call[FloatArray]:
     """The Euclidean norm ‖q‖, correct at every finite magnitude: (N,) or a 0-d array."""
     return Call(e.NORM, {"quaternion": quaternion}, {}, _one("norm"))
 
 
-def inverse(quaternion: ArrayLike, *, order: Order = "wxyz") -> Call[FloatArray]:
+def inverse(quaternion: QuaternionLike, *, order: Order | None = None) -> Call[FloatArray]:
     """The inverse q̄ / ‖q‖² (a zero quaternion is an InvalidInput): (N, 4) or (4,)."""
     return Call(e.INVERSE, {"quaternion": quaternion}, {"order": order}, _one("inverse"))
 
 
-def normalize(quaternion: ArrayLike, *, order: Order = "wxyz") -> Call[FloatArray]:
+def normalize(quaternion: QuaternionLike, *, order: Order | None = None) -> Call[FloatArray]:
     """The unit quaternion q / ‖q‖ (a zero quaternion is an InvalidInput): (N, 4) or (4,)."""
     return Call(e.NORMALIZE, {"quaternion": quaternion}, {"order": order}, _one("quaternion"))
 
 
 def compose(
-    rotations: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    rotations: QuaternionLike, *, order: Order | None = None, normalize: bool = False
 ) -> Call[FloatArray]:
     """The one rotation equal to applying ``rotations`` ((N, 4), N ≥ 1) in order:
     [q1, q2, q3] gives q3·q2·q1. A (4,) unit quaternion."""
@@ -111,7 +135,7 @@ def compose(
 
 
 def to_matrix(
-    quaternion: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    quaternion: QuaternionLike, *, order: Order | None = None, normalize: bool = False
 ) -> Call[FloatArray]:
     """The rotation matrices R_q of unit quaternions: (N, 3, 3) or (3, 3).
 
@@ -122,7 +146,7 @@ def to_matrix(
 
 
 def from_matrix(
-    matrix: ArrayLike, *, order: Order = "wxyz", orthonormalize: bool = False
+    matrix: ArrayLike, *, order: Order | None = None, orthonormalize: bool = False
 ) -> Call[FloatArray]:
     """The canonical unit quaternions (w ≥ 0) of rotation matrices: (N, 4) or (4,).
 
@@ -133,10 +157,10 @@ def from_matrix(
 
 
 def rotate(
-    quaternion: ArrayLike,
+    quaternion: QuaternionLike,
     points: ArrayLike,
     *,
-    order: Order = "wxyz",
+    order: Order | None = None,
     normalize: bool = False,
     inverse: bool = False,
 ) -> Call[FloatArray]:
@@ -149,7 +173,7 @@ def rotate(
 
 
 def from_axis_angle(
-    axis: ArrayLike, angle: ArrayLike, *, order: Order = "wxyz"
+    axis: ArrayLike, angle: ArrayLike, *, order: Order | None = None
 ) -> Call[FloatArray]:
     """The unit quaternions of the rotations by ``angle`` (radians, (N,) or one) about
     ``axis`` (any non-zero vectors, (N, 3) or (3,)): (N, 4) or (4,)."""
@@ -159,7 +183,7 @@ def from_axis_angle(
 
 
 def to_axis_angle(
-    quaternion: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    quaternion: QuaternionLike, *, order: Order | None = None, normalize: bool = False
 ) -> Call[AxisAngle]:
     """The unit axis and the angle in [0, π] of unit quaternions, the same for q and −q (the
     identity gives angle 0 about [1, 0, 0]): ``(axis, angle)``."""
@@ -176,36 +200,45 @@ def to_axis_angle(
 
 
 def from_euler(
-    angles: ArrayLike, *, sequence: str, degrees: bool = False, order: Order = "wxyz"
+    sequence: str, angles: ArrayLike, degrees: bool = False, *, order: Order | None = None
 ) -> Call[FloatArray]:
     """The unit quaternions of Euler angles, (N, k) or (k,) for a sequence of k letters (1 to
-    3): (N, 4) or (4,).
+    3): (N, 4) or (4,). SciPy's ``Rotation.from_euler(seq, angles, degrees)``.
 
     ``sequence``: x, y, z letters for extrinsic rotations (about the fixed axes, in the written
     order: "xyz" with [a, b, c] is R_z(c) R_y(b) R_x(a)), X, Y, Z for intrinsic ones (about
     the moving body's axes: "XYZ" is R_X(a) R_Y(b) R_Z(c)), no letter repeated consecutively.
     Angles are radians, or degrees with ``degrees=True``."""
+    _text("from_euler", "sequence", sequence, "the sequence comes first, as in SciPy")
     # One item of angles holds one angle per letter of the sequence.
     endpoint = dataclasses.replace(e.FROM_EULER, arrays=(e.Array("angles", (len(sequence),)),))
-    options: dict[str, Option] = {"sequence": sequence, "degrees": degrees, "order": order}
+    options: dict[str, Option | None] = {"sequence": sequence, "degrees": degrees, "order": order}
     return Call(endpoint, {"angles": angles}, options, _one("quaternion"))
 
 
+def _text(method: str, name: str, value: object, hint: str) -> None:
+    """A TypeError for a text argument that is not text (an argument order mixed up)."""
+    if not isinstance(value, str):
+        raise TypeError(f"{method}: {name} must be a str, got {type(value).__name__} ({hint})")
+
+
 def to_euler(
-    quaternion: ArrayLike,
-    *,
+    quaternion: QuaternionLike,
     sequence: str,
     degrees: bool = False,
-    order: Order = "wxyz",
+    *,
+    order: Order | None = None,
     normalize: bool = False,
 ) -> Call[EulerAngles]:
     """The Euler angles about the axes of a 3-letter ``sequence`` (see ``from_euler``) that
-    give unit quaternions, as SciPy's ``as_euler``: ``EulerAngles(angles, gimbal_lock)``.
+    give unit quaternions, as SciPy's ``Rotation.as_euler(seq, degrees)``:
+    ``EulerAngles(angles, gimbal_lock)``.
 
     First and third angles are in [−π, π], the second in [0, π] for proper Euler sequences
     (first letter = third) and in [−π/2, π/2] for Tait-Bryan ones. At gimbal lock the third
     angle is 0 and that item's ``gimbal_lock`` is True."""
-    options: dict[str, Option] = {
+    _text("to_euler", "sequence", sequence, "it comes after the quaternions")
+    options: dict[str, Option | None] = {
         "sequence": sequence,
         "degrees": degrees,
         "order": order,
@@ -228,19 +261,21 @@ def _axes(axes: ArrayLike) -> list[list[float]]:
 
 
 def from_davenport(
-    angles: ArrayLike,
-    *,
     axes: ArrayLike,
     kind: Kind,
+    angles: ArrayLike,
     degrees: bool = False,
-    order: Order = "wxyz",
+    *,
+    order: Order | None = None,
 ) -> Call[FloatArray]:
     """The unit quaternions of three angles, (N, 3) or (3,), about three ``axes`` (a (3, 3)
     array of non-zero vectors, normalized by the service, the middle one orthogonal to the
-    others): (N, 4) or (4,). ``kind="extrinsic"`` rotates about the fixed axes in order
-    (R = R_3 R_2 R_1), ``"intrinsic"`` about the moving body's (R = R_1 R_2 R_3). Angles are
-    radians, or degrees with ``degrees=True``."""
-    options: dict[str, Option] = {
+    others): (N, 4) or (4,). SciPy's ``Rotation.from_davenport(axes, order, angles,
+    degrees)``, whose ``order`` is ``kind`` here: ``"extrinsic"`` (or ``"e"``) rotates about
+    the fixed axes in order (R = R_3 R_2 R_1), ``"intrinsic"`` (or ``"i"``) about the moving
+    body's (R = R_1 R_2 R_3). Angles are radians, or degrees with ``degrees=True``."""
+    _text("from_davenport", "kind", kind, "the arguments are axes, kind, angles, as in SciPy")
+    options: dict[str, Option | None] = {
         "axes": _axes(axes),
         "kind": kind,
         "degrees": degrees,
@@ -250,17 +285,19 @@ def from_davenport(
 
 
 def to_davenport(
-    quaternion: ArrayLike,
-    *,
+    quaternion: QuaternionLike,
     axes: ArrayLike,
     kind: Kind,
     degrees: bool = False,
-    order: Order = "wxyz",
+    *,
+    order: Order | None = None,
     normalize: bool = False,
 ) -> Call[EulerAngles]:
     """The three angles about ``axes`` (see ``from_davenport``) that give unit quaternions,
-    as SciPy's ``as_davenport``: ``EulerAngles(angles, gimbal_lock)``, (N, 3) and (N,)."""
-    options: dict[str, Option] = {
+    as SciPy's ``Rotation.as_davenport(axes, order, degrees)`` (``order`` is ``kind`` here):
+    ``EulerAngles(angles, gimbal_lock)``, (N, 3) and (N,)."""
+    _text("to_davenport", "kind", kind, "the arguments are quaternions, axes, kind")
+    options: dict[str, Option | None] = {
         "axes": _axes(axes),
         "kind": kind,
         "degrees": degrees,
@@ -271,10 +308,11 @@ def to_davenport(
 
 
 def from_rotation_vector(
-    rotation_vector: ArrayLike, *, degrees: bool = False, order: Order = "wxyz"
+    rotation_vector: ArrayLike, degrees: bool = False, *, order: Order | None = None
 ) -> Call[FloatArray]:
     """The unit quaternions of rotation vectors (axis times angle, radians or degrees with
-    ``degrees=True``; the zero vector is the identity): (N, 4) or (4,)."""
+    ``degrees=True``; the zero vector is the identity): (N, 4) or (4,). SciPy's
+    ``Rotation.from_rotvec(rotvec, degrees)``."""
     options = {"degrees": degrees, "order": order}
     return Call(
         e.FROM_ROTATION_VECTOR, {"rotation_vector": rotation_vector}, options, _one("quaternion")
@@ -282,22 +320,27 @@ def from_rotation_vector(
 
 
 def to_rotation_vector(
-    quaternion: ArrayLike, *, degrees: bool = False, order: Order = "wxyz", normalize: bool = False
+    quaternion: QuaternionLike,
+    degrees: bool = False,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
 ) -> Call[FloatArray]:
     """The rotation vectors (unit axis times the angle in [0, π]; the same for q and −q) of
-    unit quaternions: (N, 3) or (3,), radians or degrees with ``degrees=True``."""
+    unit quaternions: (N, 3) or (3,), radians or degrees with ``degrees=True``. SciPy's
+    ``Rotation.as_rotvec(degrees)``."""
     options = {"degrees": degrees, "order": order, "normalize": normalize}
     return Call(e.TO_ROTATION_VECTOR, {"quaternion": quaternion}, options, _one("rotation_vector"))
 
 
-def from_mrp(mrp: ArrayLike, *, order: Order = "wxyz") -> Call[FloatArray]:
+def from_mrp(mrp: ArrayLike, *, order: Order | None = None) -> Call[FloatArray]:
     """The unit quaternions (w ≥ 0) of modified Rodrigues parameters, the rotation by
     4·atan(‖p‖) about p: (N, 4) or (4,)."""
     return Call(e.FROM_MRP, {"mrp": mrp}, {"order": order}, _one("quaternion"))
 
 
 def to_mrp(
-    quaternion: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    quaternion: QuaternionLike, *, order: Order | None = None, normalize: bool = False
 ) -> Call[FloatArray]:
     """The modified Rodrigues parameters (‖p‖ ≤ 1: tan(θ/4) times the unit axis) of unit
     quaternions: (N, 3) or (3,)."""
@@ -309,11 +352,11 @@ def to_mrp(
 
 
 def slerp(
-    start: ArrayLike,
-    end: ArrayLike,
+    start: QuaternionLike,
+    end: QuaternionLike,
     t: ArrayLike,
     *,
-    order: Order = "wxyz",
+    order: Order | None = None,
     normalize: bool = False,
 ) -> Call[FloatArray]:
     """The rotations at fractions ``t`` in [0, 1] of the shortest arcs from ``start`` to
@@ -326,12 +369,12 @@ def slerp(
 
 def interpolate(
     times: ArrayLike,
-    rotations: ArrayLike,
+    rotations: QuaternionLike,
     at: ArrayLike,
     *,
     method: Literal["slerp", "cubic"],
     derivatives: Literal[0, 1, 2] = 0,
-    order: Order = "wxyz",
+    order: Order | None = None,
     normalize: bool = False,
 ) -> Call[Interpolation]:
     """The rotations at the times ``at`` (each within [times[0], times[-1]]) of a path
@@ -350,6 +393,7 @@ def interpolate(
         "normalize": normalize,
     }
     arrays = {"times": times, "rotations": rotations, "at": at}
+    rates = ("angular_velocity", "angular_acceleration")
     return Call(
         e.INTERPOLATE,
         arrays,
@@ -359,11 +403,16 @@ def interpolate(
             results.get("angular_velocity"),
             results.get("angular_acceleration"),
         ),
+        asks=rates[: derivatives if derivatives in {0, 1, 2} else 0],
     )
 
 
 def power(
-    quaternion: ArrayLike, exponent: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    quaternion: QuaternionLike,
+    exponent: ArrayLike,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
 ) -> Call[FloatArray]:
     """q^p, the rotation by p times the angle of q (taken in [0, π]) about the same axis
     (SciPy's ``Rotation.__pow__``): (N, 4) or (4,). quaternion and exponent pair up like
@@ -377,10 +426,10 @@ def power(
 
 
 def mean(
-    rotations: ArrayLike,
+    rotations: QuaternionLike,
     weights: ArrayLike | None = None,
     *,
-    order: Order = "wxyz",
+    order: Order | None = None,
     normalize: bool = False,
 ) -> Call[FloatArray]:
     """The weighted chordal L2 mean of unit quaternions ((N, 4), N ≥ 1; ``weights`` (N,),
@@ -394,7 +443,7 @@ def mean(
 
 
 def angle_between(
-    a: ArrayLike, b: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    a: QuaternionLike, b: QuaternionLike, *, order: Order | None = None, normalize: bool = False
 ) -> Call[FloatArray]:
     """The angle in [0, π] of the rotation taking unit quaternion a to b (the same for q and
     −q): (N,) or a 0-d array. a and b pair up like NumPy broadcasting."""
@@ -409,7 +458,7 @@ def align_vectors(
     *,
     primary: bool = False,
     sensitivity: bool = False,
-    order: Order = "wxyz",
+    order: Order | None = None,
 ) -> Call[Alignment]:
     """The rotation C minimizing ½ Σ wᵢ ‖aᵢ − C bᵢ‖² over pairs of non-zero vectors a and
     b ((N, 3) each, N ≥ 1; ``weights`` (N,), default all 1), as SciPy's
@@ -422,7 +471,8 @@ def align_vectors(
     raises PayloadTooLarge (413)."""
     options = {"primary": primary, "sensitivity": sensitivity, "order": order}
     arrays = {"a": a, "b": b, "weights": weights}
-    return Call(e.ALIGN_VECTORS, arrays, options, _alignment)
+    asks = ("sensitivity",) if isinstance(sensitivity, bool | np.bool_) and sensitivity else ()
+    return Call(e.ALIGN_VECTORS, arrays, options, _alignment, asks=asks)
 
 
 def _alignment(results: Results) -> Alignment:
@@ -437,27 +487,56 @@ def _alignment(results: Results) -> Alignment:
 # --- sets of rotations -------------------------------------------------------------------------
 
 
-def random(count: int, *, seed: int | None = None, order: Order = "wxyz") -> Call[FloatArray]:
+def random(
+    count: SupportsIndex, *, seed: SupportsIndex | None = None, order: Order | None = None
+) -> Call[FloatArray]:
     """``count`` rotations drawn uniformly (SciPy's ``Rotation.random(count,
     rng=numpy.random.default_rng(seed))``, canonical sign): (count, 4). A seed (an integer
-    in [0, 2^53 − 1]) gives the same rotations every time, no seed fresh ones. One request:
-    a count over the server's item limit raises InvalidInput (422)."""
-    options = {"count": count, "seed": seed, "order": order}
-    return Call(e.RANDOM, {}, options, _one("quaternion"))
+    in [0, 2^53 − 1]) gives the same rotations every time, no seed fresh ones; a NumPy
+    integer is taken as the integer it holds. One request: a count over the server's item
+    limit raises InvalidInput (422)."""
+    number = _integer(count)
+    options = {"count": number, "seed": None if seed is None else _integer(seed), "order": order}
+    items = number if type(number) is int and number >= 0 else None
+    return Call(e.RANDOM, {}, options, _one("quaternion"), items=items)
 
 
-def group(
-    group: str, *, axis: Literal["x", "y", "z"] | None = None, order: Order = "wxyz"
-) -> Call[FloatArray]:
-    """The rotations of a finite rotation group (SciPy's ``Rotation.create_group``), each
-    once, canonical: (M, 4). ``group``: "I" (60), "O" (24), "T" (12), "Cn" (n) or "Dn"
-    (2n); ``axis`` (x, y or z, default z) only with Cn and Dn. One request: a group larger
-    than the server's item limit raises InvalidInput (422)."""
-    return Call(e.GROUP, {}, {"group": group, "axis": axis, "order": order}, _one("quaternion"))
+def _integer(value: SupportsIndex) -> Option:
+    """An integer argument as a Python int (from a NumPy integer, say); a flag, or anything
+    that is not an integer, as it is, for the service to refuse."""
+    if isinstance(value, bool | np.bool_) or not hasattr(type(value), "__index__"):
+        return cast(Option, value)
+    return operator.index(value)
+
+
+# A point group's name and its order (how many rotations it has).
+_GROUP = re.compile(r"([CD])([1-9][0-9]*)")
+_GROUP_ORDERS = {"I": 60, "O": 24, "T": 12}
+
+
+def _group_order(name: object) -> int | None:
+    if not isinstance(name, str):
+        return None
+    if name in _GROUP_ORDERS:
+        return _GROUP_ORDERS[name]
+    match = _GROUP.fullmatch(name)
+    if match is None:
+        return None  # the service says what is wrong with it
+    n = int(match[2])
+    return n if match[1] == "C" else 2 * n
+
+
+def group(group: str, axis: Axis | None = None, *, order: Order | None = None) -> Call[FloatArray]:
+    """The rotations of a finite rotation group (SciPy's ``Rotation.create_group(group,
+    axis)``), each once, canonical: (M, 4). ``group``: "I" (60), "O" (24), "T" (12), "Cn" (n)
+    or "Dn" (2n); ``axis`` (x, y or z, or SciPy's X, Y, Z; default z) only with Cn and Dn.
+    One request: a group larger than the server's item limit raises InvalidInput (422)."""
+    options: dict[str, Option | None] = {"group": group, "axis": axis, "order": order}
+    return Call(e.GROUP, {}, options, _one("quaternion"), items=_group_order(group))
 
 
 def canonical(
-    quaternion: ArrayLike, *, order: Order = "wxyz", normalize: bool = False
+    quaternion: QuaternionLike, *, order: Order | None = None, normalize: bool = False
 ) -> Call[FloatArray]:
     """q or −q, whichever has w > 0 (where w = 0: the first non-zero of x, y, z positive), of
     unit quaternions: (N, 4) or (4,)."""
