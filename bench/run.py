@@ -9,7 +9,8 @@ Measures, side by side in one run on this machine, and prints as a table with ev
 4. peak server memory during one large JSON and one large ``.npy`` request;
 5. the Python client: ``rotate`` end to end against the raw ``.npy`` request it makes and
    against its JSON path, and its JSON/``.npy`` crossover at small N.
-6. one-item requests to versor, with its defaults, against a plain FastAPI peer.
+6. one-item requests to versor, with its defaults, against a plain FastAPI peer;
+7. the rigid-transform kernels against SciPy's ``RigidTransform``, in-process.
 
 Writes everything to ``bench/results/<UTC timestamp>.json`` and, when every section ran,
 ``bench/results/latest.json`` (``-quick`` in both names in quick mode). Exits 0 whether or
@@ -46,7 +47,9 @@ from bench.servers import (
 )
 from scripts.processes import PROJECT_DIR
 
-SECTIONS = ("core", "small", "batch", "memory", "client", "peer")
+SECTIONS = ("core", "small", "batch", "memory", "client", "peer", "transforms")
+# Sections that run in this process, without servers.
+IN_PROCESS = ("core", "transforms")
 # Limits of the servers under test: the 1 M-point JSON body is about 60 MB with full-precision
 # numbers, close to the default 64 MiB limit, so the limit is raised to keep the measurement
 # independent of how many digits the random points happen to need.
@@ -235,6 +238,17 @@ def core_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
     return goals
 
 
+def transforms_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
+    """Every rigid-transform operation at least SciPy's speed on large batches."""
+    by = {(r["operation"], r["n"]): r["ratio"] for r in rows}
+    operations = list(dict.fromkeys(r["operation"] for r in rows))
+    return [
+        at_least("transforms", f"{operation} vs SciPy, N={fmt_n(n)}", 1.0, by.get((operation, n)))
+        for operation in operations
+        for n in config.core_1_to_n_goal_ns
+    ]
+
+
 CONVERSIONS = (
     "quaternion → Euler ZYX",
     "Euler ZYX → quaternion",
@@ -405,6 +419,42 @@ def core_table(rows: list[dict[str, Any]], scipy_from_matrix: str) -> str:
         "kernels (SciPy: Rotation(q, normalize=False), from_matrix(m, assume_valid=True)). "
         "÷ copy = versor rotate time ÷ np.copyto of the (N, 3) points, the memory-bandwidth "
         "reference."
+    )
+    return table(headers, body) + "\n" + wrap(notes)
+
+
+def transforms_table(rows: list[dict[str, Any]]) -> str:
+    body = [
+        [
+            r["operation"],
+            fmt_n(r["n"]),
+            fmt_rate(r["versor_per_s"]),
+            fmt_rate(r["scipy_per_s"]),
+            fmt_ratio(r["ratio"]),
+            fmt_rate(r["versor_kernel_per_s"]),
+            fmt_rate(r["scipy_kernel_per_s"]),
+            fmt_ratio(r["kernel_ratio"]),
+        ]
+        for r in rows
+    ]
+    headers = [
+        "operation",
+        "N",
+        "versor/s",
+        "SciPy/s",
+        "ratio",
+        "versor kernel/s",
+        "SciPy kernel/s",
+        "kernel ratio",
+    ]
+    notes = (
+        "Transforms (points for apply) per second. ratio = SciPy time ÷ versor time for the "
+        "same work, from a quaternion and a translation (or a matrix, exponential coordinates, "
+        "a dual quaternion) to the answer's arrays: versor normalizes like SciPy's from_quat, "
+        "SciPy builds RigidTransform.from_components and reads transforms back with "
+        "as_components; matrices and dual quaternions are validated on both sides. kernel "
+        "ratio = the bare operations (SciPy on a RigidTransform built beforehand, which stores "
+        "4×4 matrices: its as_matrix is a copy)."
     )
     return table(headers, body) + "\n" + wrap(notes)
 
@@ -685,7 +735,7 @@ def benchmark(
     blas_threads: int | None,
     baseline: Path | None = None,
 ) -> None:
-    from bench import core_bench, http_bench
+    from bench import core_bench, http_bench, transforms_bench
 
     config = run.config
     env = server_env(blas_threads, SERVER_SETTINGS)
@@ -712,6 +762,14 @@ def benchmark(
         run.results["core"] = {"rows": rows, "scipy_from_matrix": core_bench.SCIPY_FROM_MATRIX}
         run.goals.extend(core_goals(rows, config))
         return core_table(rows, core_bench.SCIPY_FROM_MATRIX)
+
+    def transforms() -> str:
+        rows = transforms_bench.run(
+            config.core_ns, repeats=config.core_repeats, min_sample=config.core_min_sample
+        )
+        run.results["transforms"] = {"rows": rows}
+        run.goals.extend(transforms_goals(rows, config))
+        return transforms_table(rows)
 
     def small() -> str:
         wrk = http_bench.find_wrk(wrk_path)
@@ -793,10 +851,12 @@ def benchmark(
         "memory": ("4. Peak server RSS during one large request", memory),
         "client": ("5. The Python client (versor_client) over HTTP", client),
         "peer": ("6. One-item requests: versor vs a plain FastAPI peer (wrk)", peer),
+        "transforms": ("7. Rigid transforms vs SciPy's RigidTransform, in-process", transforms),
     }
-    http_sections = [s for s in sections if s != "core"]
-    if "core" in sections:
-        run.section("core", *bodies["core"])
+    http_sections = [s for s in sections if s not in IN_PROCESS]
+    for key in IN_PROCESS:
+        if key in sections:
+            run.section(key, *bodies[key])
     if not http_sections:
         return
     try:

@@ -37,6 +37,8 @@ ALLOWED_LOOPS: dict[tuple[str, str], Counter[str]] = {
     ("interpolation.py", "solve_block_tridiagonal"): Counter({"While": 1, "For": 1}),
     # at most SPLINE_ITERATIONS (10) solves of the spline's rates, whatever the keyframes
     ("interpolation.py", "_angular_rates"): Counter({"For": 1}),
+    # pairwise over the k elements of one composition (a handful), ceil(log2 k) rounds
+    ("transforms.py", "compose"): Counter({"While": 1, "comprehension": 1}),
 }
 LOOP_NODES = (ast.For, ast.AsyncFor, ast.While, ast.comprehension)
 #: NumPy helpers that are Python loops per item in disguise.

@@ -58,13 +58,23 @@ def slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpola
         return _slerp_keyframes(times, rotations, at)
 
 
-def _slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpolated:
-    rotvecs = _segment_rotvecs(rotations)
+def segments(times: Times, at: Times) -> tuple[npt.NDArray[np.intp], Times]:
+    """The segment of each time of ``at`` (index k: from keyframe k to k + 1) and the fraction
+    of it elapsed, (at − times[k]) / (times[k + 1] − times[k]), SciPy's ``Slerp`` rule: a time
+    equal to an inner keyframe's time ends the segment before it (fraction 1), the first
+    keyframe's time starts the first segment (fraction 0). Call under the caller's errstate:
+    times whose differences overflow give non-finite fractions."""
     dt = np.diff(times)
     index = np.searchsorted(times, at) - 1
     index[at == times[0]] = 0
     index = np.clip(index, 0, len(dt) - 1)  # only reached by times out of range
-    alpha = (at - times[index]) / dt[index]
+    return index, (at - times[index]) / dt[index]
+
+
+def _slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpolated:
+    rotvecs = _segment_rotvecs(rotations)
+    dt = np.diff(times)
+    index, alpha = segments(times, at)
     q = multiply(rotations[index], exp(rotvecs[index] * alpha[:, np.newaxis]))
     velocity = rotvecs[index] / dt[index][:, np.newaxis]
     return Interpolated(q, velocity, np.zeros_like(velocity))

@@ -193,7 +193,7 @@ def _redo_overflowed(
 ) -> FloatArray:
     """``rotated`` with each non-finite item recomputed as ``kernel(items, scaled points)``
     on its point scaled to a largest component in [0.5, 1), then scaled back (exact, being
-    powers of two).
+    powers of two). Any kernel linear in its (N, k) ``points`` can use it, whatever k.
 
     A partial sum can overflow where the rotated point is in range (partial sums reach
     ‖p‖, up to √3 times the largest component). One sum of the result tells whether any
@@ -210,7 +210,7 @@ def _redo_overflowed(
                 return rotated
     bad = np.flatnonzero(~np.isfinite(rotated).all(axis=1))
     if bad.size:
-        p = np.broadcast_to(points, (len(rotated), 3))[bad]
+        p = np.broadcast_to(points, (len(rotated), points.shape[1]))[bad]
         _, exponent = np.frexp(np.max(np.abs(p), axis=1))
         with np.errstate(over="ignore"):
             redone = kernel(bad, np.ldexp(p, -exponent[:, np.newaxis]))
