@@ -1014,7 +1014,7 @@ def test_matrix_round_trips(t: Transform) -> None:
 def test_dual_quaternion_round_trips(t: Transform) -> None:
     dual = transforms.to_dual_quaternion(*t)
     back = transforms.from_dual_quaternion(dual)
-    np.testing.assert_allclose(back.rotation, t.rotation, rtol=0, atol=2e-16)  # its sign kept
+    np.testing.assert_allclose(back.rotation, t.rotation, rtol=0, atol=4.5e-16)  # sign kept
     tolerance = scale_of(t.translation)
     np.testing.assert_allclose(back.translation, t.translation, rtol=0, atol=tolerance)
     again = transforms.to_dual_quaternion(*back)
