@@ -67,13 +67,6 @@ def _full(a: FloatArray, n: int) -> FloatArray:
     return np.ascontiguousarray(np.broadcast_to(a, (n, *a.shape[1:])))
 
 
-def identity(n: int) -> Transform:
-    """n identity transforms: q = (1, 0, 0, 0), t = 0."""
-    q = np.zeros((n, 4))
-    q[:, 0] = 1.0
-    return Transform(q, np.zeros((n, 3)))
-
-
 # -- homogeneous matrices -----------------------------------------------------------------------
 
 # Where the entries of t go in a row-major 4×4 matrix (R's rows are entries 0-2, 4-6, 8-10).
@@ -171,9 +164,11 @@ def _compose_pair(later: Transform, earlier: Transform) -> Transform:
 
 
 def inverse(q: FloatArray, t: FloatArray) -> Transform:
-    """T⁻¹ = (q̄, −R⁻¹ t): p ↦ R⁻¹ (p − t) (SciPy's ``inv``)."""
+    """T⁻¹ = (q̄, −R⁻¹ t): p ↦ R⁻¹ (p − t) (SciPy's ``inv``). −R⁻¹ t is R_q̄ (−t), the same
+    bits as rotating t by q̄ and negating (the rotation is linear, negation exact)."""
     n = broadcast_length(q, t)
-    return Transform(_full(conjugate(q), n), -rotation.rotate(q, t, inverse=True))
+    inverse_q = conjugate(q)
+    return Transform(_full(inverse_q, n), rotation.rotate(inverse_q, -t))
 
 
 def apply(q: FloatArray, t: FloatArray, points: FloatArray, *, inverse: bool = False) -> FloatArray:
