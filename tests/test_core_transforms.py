@@ -305,6 +305,37 @@ def test_from_dual_quaternion_normalizes_as_scipy_does() -> None:
         assert_same_transform(transforms.from_dual_quaternion(d), expected, TOLERANCE)
 
 
+def test_from_dual_quaternion_reproduces_scipys_reference_values() -> None:
+    only_translation = np.array([[1.0, 0, 0, 0, 0, 0.25, 0.15, -0.7]])
+    got = transforms.from_dual_quaternion(only_translation)
+    assert np.array_equal(got.rotation, [[1.0, 0, 0, 0]])
+    np.testing.assert_allclose(got.translation, [[0.5, 0.3, -1.4]], rtol=0, atol=1e-15)
+    # real part, then dual part, each [w, x, y, z]
+    real = np.array([[0.94508498, 0.0617101, -0.06483886, 0.31432811]])
+    real = np.concatenate([real, [[0.8450749, 0.19507259, 0.49404931, -0.06091285]]])
+    dual_part = np.array([[-0.07743254, 0.04985168, -0.26119618, 0.1691491]])
+    dual_part = np.concatenate([dual_part, [[0.04174544, 0.65049656, -0.30782513, 0.16566752]]])
+    dual = np.concatenate([real, dual_part], axis=1)
+    expected = np.array(
+        [
+            [
+                [0.79398752, -0.60213598, -0.08376202, 0.24605262],
+                [0.58613113, 0.79477941, -0.15740392, -0.4932833],
+                [0.16135089, 0.07588122, 0.98397557, 0.34262676],
+                [0.0, 0.0, 0.0, 1.0],
+            ],
+            [
+                [0.50440981, 0.2957028, 0.81125249, 1.20934468],
+                [0.08979911, 0.91647262, -0.3898898, -0.70540077],
+                [-0.8587822, 0.26951399, 0.43572393, -0.47776265],
+                [0.0, 0.0, 0.0, 1.0],
+            ],
+        ]
+    )
+    got_matrix = transforms.to_matrix(*transforms.from_dual_quaternion(dual))
+    np.testing.assert_allclose(got_matrix, expected, rtol=1e-7, atol=1e-12)
+
+
 def test_dual_quaternion_check_measures_norm_and_orthogonality() -> None:
     unit = transforms.to_dual_quaternion(HARD, T_HARD)
     check = transforms.dual_quaternion_check(unit)
