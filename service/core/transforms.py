@@ -261,8 +261,9 @@ class DualQuaternionCheck(NamedTuple):
     real_dot_dual: FloatArray
     """(N,) real·dual (the dual part of the norm, halved): 0 for a unit dual quaternion.
     Computed without spurious overflow; it scales with the translation (a dual quaternion
-    rounded to float64 has |real·dual| of about 1e-16·‖t‖), so an absolute tolerance of
-    1e-6 rejects exact transforms whose translations exceed about 1e9."""
+    rounded to float64 has |real·dual| up to about 1e-16·‖t‖), so an absolute tolerance of
+    1e-6 starts rejecting ``to_dual_quaternion``'s own output from ‖t‖ ≈ 1e10 (about half
+    of it at ‖t‖ = 1e11)."""
     orthogonality: FloatArray
     """(N,) |real·dual| / (‖real‖ ‖dual‖), the cosine of the angle between the two parts
     (0 where either is 0): the same condition, independent of the translation's scale."""
