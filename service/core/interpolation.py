@@ -81,7 +81,7 @@ def time_exponent(times: Times) -> int:
     return int(np.frexp(span)[1]) + extra
 
 
-def _segment_rotvecs(rotations: FloatArray) -> FloatArray:
+def segment_rotvecs(rotations: FloatArray) -> FloatArray:
     """log(r̄_k·r_{k+1}): the rotation vector of each of the K − 1 segments."""
     return log(multiply(conjugate(rotations[:-1]), rotations[1:]))
 
@@ -104,16 +104,35 @@ def slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpola
         return _slerp_keyframes(times, rotations, at)
 
 
-def _slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpolated:
+def segments(times: Times, at: Times) -> tuple[npt.NDArray[np.intp], Times]:
+    """The segment of each time of ``at`` (index k: from keyframe k to k + 1) and the fraction
+    of it elapsed, (at − times[k]) / (times[k + 1] − times[k]), by SciPy's ``Slerp`` rule: a
+    time equal to an inner keyframe's time ends the segment before it (fraction 1), the first
+    keyframe's time starts the first segment (fraction 0). The fraction is computed in each
+    segment's own unit, as ``slerp_keyframes`` computes it."""
+    index, start, end, at, _ = _in_segment_units(times, at)
+    return index, (at - start) / (end - start)
+
+
+def _in_segment_units(
+    times: Times, at: Times
+) -> tuple[npt.NDArray[np.intp], Times, Times, Times, npt.NDArray[np.intp]]:
+    """The segment of each time of ``at``, its start, its end and the time itself, in the
+    segment's own unit (a power of two near its duration: exact), and that unit's exponent:
+    neither the duration (−9e307 to 9e307) nor the fraction (keyframes 1e-300 apart) over-
+    or underflows. Call under an errstate that ignores overflow."""
     index = _segments(times, at, side="left")
     start, end = times[index], times[index + 1]
-    # Each segment in its own unit, a power of two near its duration (exactly): neither the
-    # duration (−9e307 to 9e307) nor the fraction (1e-300 apart) over- or underflows.
     duration = end - start
     overflowed = np.isinf(duration)
     duration[overflowed] = end[overflowed] / 2 - start[overflowed] / 2
     exponent = np.frexp(duration)[1] + overflowed
     start, end, at = np.ldexp(start, -exponent), np.ldexp(end, -exponent), np.ldexp(at, -exponent)
+    return index, start, end, at, exponent
+
+
+def _slerp_keyframes(times: Times, rotations: FloatArray, at: Times) -> Interpolated:
+    index, start, end, at, exponent = _in_segment_units(times, at)
     rotvecs = log(multiply(conjugate(rotations[index]), rotations[index + 1]))
     step = end - start
     alpha = (at - start) / step
@@ -468,7 +487,7 @@ def cubic_spline(times: Times, rotations: FloatArray) -> Spline:
 def _cubic_spline(times: Times, rotations: FloatArray) -> Spline:
     exponent = time_exponent(times)
     times = np.ldexp(times, -exponent)
-    rotvecs = _segment_rotvecs(rotations)
+    rotvecs = segment_rotvecs(rotations)
     dt = np.diff(times)
     # The first and last keyframes' rates are their segments' mean rates; the inner ones
     # start from the mean rate of the segment after them.
