@@ -968,12 +968,12 @@ SCIPY_CALLS: dict[str, Check] = {
     "`RotationSpline(times, r)(t, 1)`": lambda v: (
         v.interpolate(TIMES, KEYS, AT, method="cubic", derivatives=1).angular_velocity,
         RotationSpline(TIMES, KEYS)(AT, 1),
-        "array",
+        "spline rates",
     ),
     "`RotationSpline(times, r)(t, 2)`": lambda v: (
         v.interpolate(TIMES, KEYS, AT, method="cubic", derivatives=2).angular_acceleration,
         RotationSpline(TIMES, KEYS)(AT, 2),
-        "array",
+        "spline rates",
     ),
 }
 
@@ -1002,6 +1002,10 @@ def test_each_scipy_call_of_the_readme_table_agrees_with_scipy(
         assert (closeness.min(axis=0) <= 1e-12).all()
     elif kind == "flags":
         assert np.array_equal(got, expected)
+    elif kind == "spline rates":
+        # SciPy stops iterating the spline's rates at an absolute tolerance, some 1e-11 short of
+        # where they settle; versor iterates them to rounding (README, "Working with rotations").
+        np.testing.assert_allclose(got, expected, rtol=0, atol=1e-9)
     elif kind == "alignment":
         assert_same_rotations(got[0], expected[0])
         assert abs(got[1] - expected[1]) <= 1e-12
