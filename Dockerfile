@@ -21,10 +21,12 @@ SHELL ["/bin/bash", "-o", "pipefail", "-c"]
 # Debian's python3 3.11 meta packages (their version is fixed for bookworm's life; the
 # interpreter under them gets Debian's security updates). python3-venv brings ensurepip's
 # pip and, through it, ca-certificates for PyPI.
+# binutils: strip, to drop the debug information some wheels ship (below); build stage only.
 RUN apt-get update \
     && apt-get install -y --no-install-recommends \
         python3=3.11.2-1+b1 \
         python3-venv=3.11.2-1+b1 \
+        binutils=2.40-2 \
     && apt-get clean \
     && rm -rf /var/lib/apt/lists/*
 
@@ -39,6 +41,22 @@ COPY requirements/runtime.lock requirements/
 RUN python3 -m venv /opt/venv \
     && /opt/venv/bin/pip install --require-hashes --only-binary=:all: -r requirements/runtime.lock
 
+# What the server never reads leaves the environment (about 45 MB): the packages' own test
+# suites, the C, C++ and Cython sources and headers that wheels ship beside their compiled
+# modules, and the debug information in compiled modules that carry it (uvloop and pysimdjson:
+# 13.6 and 7.5 MB, 1.9 and 0.7 MB without). Libraries that auditwheel bundled (*.libs/) are
+# left as they are. The import checks here and after versor's install keep this honest.
+RUN site=$(/opt/venv/bin/python -c 'import sysconfig; print(sysconfig.get_paths()["purelib"])') \
+    && du -sk /opt/venv | sed 's/^/before (kB): /' \
+    && find "$site" -depth -type d -name tests -exec rm -rf {} + \
+    && find "$site" -type f \( -name '*.c' -o -name '*.cpp' -o -name '*.h' -o -name '*.hpp' \
+        -o -name '*.pyx' -o -name '*.pxd' \) -delete \
+    && find "$site" -type f -name '*.so' -not -path '*.libs/*' -exec sh -c \
+        'for so; do if readelf -S "$so" | grep -q "\.debug_info"; then strip --strip-debug "$so"; fi; done' \
+        sh {} + \
+    && du -sk /opt/venv | sed 's/^/after (kB): /' \
+    && /opt/venv/bin/python -I -c 'import numpy, uvloop, simdjson, orjson, pydantic_core, httptools, yaml; print("imports ok")'
+
 # setuptools, to build the project, pinned with its hashes in the dev lock.
 COPY requirements/dev.lock requirements/
 RUN awk '/^setuptools==/ {p = 1} p {print} p && !/\\$/ {exit}' requirements/dev.lock > /tmp/build.lock \
@@ -51,7 +69,7 @@ COPY pyproject.toml README.md LICENSE ./
 COPY service/ service/
 RUN /opt/venv/bin/pip install --no-deps --no-build-isolation . \
     && /opt/venv/bin/pip uninstall -y setuptools pip \
-    && /opt/venv/bin/python -c 'import importlib.metadata as m; print("versor", m.version("versor"))'
+    && /opt/venv/bin/python -I -c 'import importlib.metadata as m, service.app; print("versor", m.version("versor"))'
 
 # ---- runtime: python3 and the environment, nothing else --------------------------------
 FROM debian:bookworm-slim

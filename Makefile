@@ -6,12 +6,14 @@ VENV := .venv
 BIN := $(VENV)/bin
 STAMP := $(VENV)/.installed
 RUNTIME_STAMP := $(VENV)/.installed-runtime
+COMPOSE_STAMP := $(VENV)/.installed-compose
 PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
 	container-test fuzz bench bench-smoke load load-smoke browser-test screenshots vendor-web \
-	scale-test client-check attack attack-smoke
+	scale-test client-check attack attack-smoke image container-health compose-up compose-ps \
+	compose-down deploy-check
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -33,6 +35,13 @@ $(RUNTIME_STAMP): requirements/runtime.lock requirements/dev.lock pyproject.toml
 $(STAMP): $(RUNTIME_STAMP) requirements/dev.lock clients/python/pyproject.toml
 	$(PIP) --require-hashes -r requirements/dev.lock
 	$(PIP) --no-deps --no-build-isolation -e ./clients/python
+	@touch $@
+
+# podman-compose alone, pinned with its hashes in the dev lock (its dependencies are in the
+# runtime lock), for the Compose targets after `make run`.
+$(COMPOSE_STAMP): $(RUNTIME_STAMP) requirements/dev.lock
+	awk '/^podman-compose==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/compose.lock
+	$(PIP) --require-hashes --no-deps -r $(VENV)/compose.lock
 	@touch $@
 
 install: $(STAMP)  ## Create .venv from the lock files, dev tools included (done by other targets)
@@ -88,6 +97,29 @@ container-test: $(STAMP)  ## Build the image with podman and test it (as root; i
 
 scale-test: $(STAMP)  ## deploy/compose.yaml: 3 replicas behind HAProxy, replicas killed under load (as root; ~3 min)
 	bash scripts/container/scale-test.sh
+
+# The README's Deploy section. Docker when `docker info` succeeds, else podman (installed with
+# apt when missing, as root); VERSOR_ENGINE=docker|podman chooses.
+DEPLOY := bash scripts/container/deploy.sh
+NAME ?= versor
+
+image:  ## Build the image versor:VERSION (Docker, or podman with --format docker)
+	@$(DEPLOY) image
+
+container-health:  ## Wait until container NAME (versor) passes its health check; print its health
+	@$(DEPLOY) health $(NAME)
+
+compose-up: $(COMPOSE_STAMP)  ## deploy/compose.yaml: build once, VERSOR_REPLICAS (3) replicas behind HAProxy, wait until healthy
+	@$(DEPLOY) compose-up
+
+compose-ps: $(COMPOSE_STAMP)  ## The Compose project's containers and their health
+	@$(DEPLOY) compose-ps
+
+compose-down: $(COMPOSE_STAMP)  ## Remove the Compose project: every replica, the balancer, the network
+	@$(DEPLOY) compose-down
+
+deploy-check: $(COMPOSE_STAMP)  ## Replay the README's Deploy section (podman) and check what it shows (as root)
+	$(BIN)/python -m scripts.deploy_check
 
 K8S_VERSIONS ?= 1.29.0 1.33.0 1.37.0
 k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kubernetes schemas, offline

@@ -1,12 +1,17 @@
-# versor scaled out on one host: VERSOR_REPLICAS replicas (default 3) of the image built from
-# the Dockerfile, behind HAProxy (deploy/haproxy/). Only the balancer is published, on
+# versor scaled out on one host: VERSOR_REPLICAS replicas (default 3) of the versor image
+# behind HAProxy (deploy/haproxy/). Only the balancer is published, on
 # 127.0.0.1:VERSOR_BALANCER_PORT (default 8080); its per-replica statistics are on
 # 127.0.0.1:VERSOR_STATS_PORT/stats (default 8404).
 #
-#   docker compose -f deploy/compose.yaml up --build -d
-#   podman-compose -f deploy/compose.yaml up --build -d      (podman 4.7+: podman compose)
-#   VERSOR_REPLICAS=5 docker compose -f deploy/compose.yaml up -d
-#   docker compose -f deploy/compose.yaml down
+#   make compose-up                      build both images once, up, wait until healthy
+#   VERSOR_REPLICAS=5 make compose-up    5 replicas
+#   make compose-down                    everything, whatever VERSOR_REPLICAS was
+#
+# By hand with Docker: `docker compose -f deploy/compose.yaml up --build -d` (one build per
+# service) and `docker compose -f deploy/compose.yaml down`. With podman-compose, build the
+# images first (it builds once per replica, in parallel, and in the OCI format without
+# --format docker) and take the project down with `down --remove-orphans` (without it, only
+# the VERSOR_REPLICAS replicas it is told now).
 #
 # The time limits nest (see deploy/haproxy/haproxy.cfg): VERSOR_SHUTDOWN_TIMEOUT 8 s <
 # the replicas' stop_grace_period 15 s; HAProxy's timeout server 30 s; its hard-stop-after
@@ -15,7 +20,8 @@ name: versor
 
 services:
   versor:
-    image: ${VERSOR_IMAGE:-localhost/versor:compose}
+    # The image of the README's `docker build -t versor:0.1.0 .`, shared by every replica.
+    image: ${VERSOR_IMAGE:-versor:0.1.0}
     build:
       context: ..
       dockerfile: Dockerfile
@@ -29,6 +35,14 @@ services:
     # Reached only through the balancer, on the Compose network.
     expose:
       - "8000"
+    # The image's HEALTHCHECK, here too: an image built in the OCI format (podman's default)
+    # has none. Without systemd podman runs it only when asked (`podman healthcheck run`).
+    healthcheck:
+      test: ["CMD", "/opt/venv/bin/python", "/opt/versor/healthcheck.py"]
+      interval: 15s
+      timeout: 5s
+      start_period: 10s
+      retries: 3
     stop_grace_period: 15s
     sysctls:
       # A connection's send buffer starts at 1 MiB (Linux: 16 KiB and growing), so that a
@@ -44,7 +58,7 @@ services:
     restart: "no"
 
   balancer:
-    image: ${VERSOR_BALANCER_IMAGE:-localhost/versor-haproxy:compose}
+    image: ${VERSOR_BALANCER_IMAGE:-versor-haproxy:0.1.0}
     build:
       context: haproxy
       dockerfile: Dockerfile

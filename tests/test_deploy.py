@@ -1,9 +1,14 @@
 """deploy/: the Compose project and its HAProxy agree with each other, with the image and with
 what ``make scale-test`` shows them doing; scripts/check_kubernetes.py catches manifests that
-break the same promises."""
+break the same promises; the README's Deploy section is one that ``make deploy-check`` can
+replay, and that check fails a section that stops doing what it says."""
 
+import json
 import re
+import shlex
 import shutil
+import subprocess
+import tomllib
 from pathlib import Path
 from typing import Any
 
@@ -11,7 +16,7 @@ import pytest
 import yaml  # type: ignore[import-untyped]
 
 from load.traffic import BATCH_POINTS, build_kinds
-from scripts import check_kubernetes
+from scripts import check_kubernetes, deploy_check
 
 ROOT = Path(__file__).resolve().parent.parent
 DEPLOY = ROOT / "deploy"
@@ -65,9 +70,32 @@ def image_port() -> int:
     return int(re.findall(r"^EXPOSE\s+(\d+)\s*$", (ROOT / "Dockerfile").read_text(), re.M)[-1])
 
 
+def version() -> str:
+    project: dict[str, Any] = tomllib.loads((ROOT / "pyproject.toml").read_text())["project"]
+    return str(project["version"])
+
+
+def image_healthcheck() -> list[str]:
+    """The CMD of the final stage's HEALTHCHECK, as an exec array."""
+    text = (ROOT / "Dockerfile").read_text().replace("\\\n", " ")
+    match = re.findall(r"^HEALTHCHECK\b.*?\bCMD\s+(\[.*\])\s*$", text, re.M)
+    assert match, "the Dockerfile has no HEALTHCHECK CMD [...]"
+    command: list[str] = json.loads(match[-1])
+    return command
+
+
+def image_healthcheck_options() -> dict[str, str]:
+    text = (ROOT / "Dockerfile").read_text().replace("\\\n", " ")
+    line = re.findall(r"^HEALTHCHECK\b(.*?)\bCMD\b", text, re.M)[-1]
+    return dict(re.findall(r"--([a-z-]+)=(\S+)", line))
+
+
 def test_compose_runs_three_replicas_of_the_image_by_default(compose: dict[str, Any]) -> None:
     versor = compose["services"]["versor"]
     assert versor["build"] == {"context": "..", "dockerfile": "Dockerfile"}
+    # One image for every replica: the README's versor:VERSION, built once.
+    assert default_of(versor["image"]) == f"versor:{version()}"
+    assert default_of(compose["services"]["balancer"]["image"]) == f"versor-haproxy:{version()}"
     assert versor["deploy"]["mode"] == "replicated"
     assert default_of(versor["deploy"]["replicas"]) == "3"
     assert versor["expose"] == [str(image_port())]
@@ -170,3 +198,152 @@ def test_check_kubernetes_catches_a_broken_promise(
 ) -> None:
     problems = check_kubernetes.check(edited_manifests(tmp_path, old, new))
     assert any(problem in p for p in problems), problems
+
+
+def test_the_replicas_have_the_images_health_check_whatever_its_format(
+    compose: dict[str, Any],
+) -> None:
+    """podman's default OCI format drops the image's HEALTHCHECK: Compose gives it again."""
+    check = compose["services"]["versor"]["healthcheck"]
+    assert check["test"] == ["CMD", *image_healthcheck()]
+    options = image_healthcheck_options()
+    assert seconds(check["interval"]) == seconds(options["interval"])
+    assert seconds(check["timeout"]) == seconds(options["timeout"])
+    assert seconds(check["start_period"]) == seconds(options["start-period"])
+    assert check["retries"] == int(options["retries"])
+
+
+# -- the README's Deploy section, as make deploy-check replays it ---------------------------
+
+README = (ROOT / "README.md").read_text()
+
+
+def deploy_commands(readme: str = README) -> list[deploy_check.Command]:
+    text, first = deploy_check.section(readme)
+    return [c for block in deploy_check.blocks(text, first) for c in block]
+
+
+def test_the_deploy_section_is_one_the_check_can_replay() -> None:
+    commands = deploy_commands()
+    assert deploy_check.required(commands) == []
+    texts = [c.text for c in commands]
+    assert texts[0].startswith("export CONTAINERS_CONF=$(scripts/container/setup-podman.sh)")
+    # The podman build keeps the HEALTHCHECK and uses the local base image.
+    (build,) = [t for t in texts if t.startswith("podman build")]
+    assert {"--format", "docker", "--pull=never", f"versor:{version()}"} <= set(shlex.split(build))
+
+
+def test_the_container_examples_do_not_take_the_port_of_make_run() -> None:
+    """Every container the Deploy section starts is published on loopback, never on 8000."""
+    text, _ = deploy_check.section(README)
+    runs = re.findall(r"^\$?\s*(?:docker|podman) run\b.*$", text, re.M)
+    assert len(runs) >= 3
+    for run in runs:
+        published = re.findall(r"-p\s+(\S+)", run)
+        assert published, run
+        for spec in published:
+            host, port, _ = spec.split(":")
+            assert host == "127.0.0.1", run
+            assert port != "8000", run
+
+
+def test_the_docker_branch_mirrors_the_podman_one() -> None:
+    text, _ = deploy_check.section(README)
+    blocks = re.findall(r"```console\n(.*?)```", text, re.S)
+    docker = next(b for b in blocks if "$ docker build" in b)
+    podman = next(b for b in blocks if "$ podman build" in b)
+
+    def shape(block: str) -> list[str]:
+        return [
+            line.replace("podman", "ENGINE").replace("docker", "ENGINE")
+            for line in block.splitlines()
+            if not line.startswith("$ export CONTAINERS_CONF")
+        ]
+
+    # Same run line, same health and curl steps, same output; only the build flags differ.
+    mirrored = [line for line in shape(podman) if "build" not in line]
+    assert mirrored == [line for line in shape(docker) if "build" not in line]
+
+
+@pytest.mark.parametrize(
+    ("expected", "output", "missing"),
+    [
+        (["healthy"], ["[setup] ok", "healthy"], []),
+        (["healthy"], ["unhealthy"], ["healthy"]),
+        (["healthy"], ["starting"], ["healthy"]),
+        (['{"status":"ok",...}'], ['{"status":"ok","version":"0.1.0"}'], []),
+        (['{"status":"ok",...}'], ['{"status":"shutting-down"}'], ['{"status":"ok",...}']),
+        (["versor Up ... (healthy)"], ["versor Up 5 seconds ago (healthy)"], []),
+        (
+            ["versor Up ... (healthy)"],
+            ["versor Up 5 seconds ago (starting)"],
+            ["versor Up ... (healthy)"],
+        ),
+        (["a   running  healthy"], ["a running healthy"], []),
+        (["first", "second"], ["second", "first"], ["second"]),
+        (["a.b"], ["axb"], ["a.b"]),
+    ],
+)
+def test_the_check_compares_output_with_the_lines_shown(
+    expected: list[str], output: list[str], missing: list[str]
+) -> None:
+    assert deploy_check.missing_lines(expected, output) == missing
+
+
+def edited_readme(old: str, new: str) -> str:
+    assert old in README
+    return README.replace(old, new, 1)
+
+
+@pytest.mark.parametrize(
+    ("old", "new", "problem"),
+    [
+        ("$ VERSOR_REPLICAS=5 make compose-up", "$ make compose-up", "VERSOR_REPLICAS=5"),
+        ("$ make compose-down", "$ podman-compose -f deploy/compose.yaml down", "compose-down"),
+        ("\nhealthy\n", "\n", "healthy"),
+        (
+            "--name versor -p 127.0.0.1:8001:8000 versor:0.1.0\n$ make container-health",
+            "-p 127.0.0.1:8001:8000 versor:0.1.0\n$ make container-health",
+            "--name versor",
+        ),
+    ],
+)
+def test_the_check_fails_a_section_that_stops_doing_what_it_says(
+    old: str, new: str, problem: str
+) -> None:
+    marked = README.index(deploy_check.MARKER)
+    start = README.index(old, marked)
+    readme = README[:start] + new + README[start + len(old) :]
+    problems = deploy_check.required(deploy_commands(readme))
+    assert any(problem in p for p in problems), problems
+
+
+def test_the_check_replays_exactly_the_marked_blocks() -> None:
+    readme = (
+        "## Deploy\n\n```console\n$ not replayed\n```\n\n"
+        f"{deploy_check.MARKER}\n```console\n$ echo one \\\n  two\none two\n$ true\n```\n"
+        "## Next\n\n" + f"{deploy_check.MARKER}\n```console\n$ not in the section\n```\n"
+    )
+    commands = deploy_commands(readme)
+    assert [c.text for c in commands] == ["echo one \\\n  two", "true"]
+    assert commands[0].expected == ["one two"]
+    assert commands[1].expected == []
+
+
+def test_the_compose_targets_install_podman_compose_alone_from_the_dev_lock(
+    tmp_path: Path,
+) -> None:
+    """After `make run` (the runtime lock only), `make compose-up` needs podman-compose: the
+    Makefile takes its pinned, hashed entry out of the dev lock."""
+    makefile = (ROOT / "Makefile").read_text()
+    rule = re.search(r"^\$\(COMPOSE_STAMP\):.*\n((?:\t.*\n)+)", makefile, re.M)
+    assert rule, "no $(COMPOSE_STAMP) rule"
+    awk = next(line.strip() for line in rule[1].splitlines() if line.strip().startswith("awk"))
+    command = awk.replace("$$", "$").replace("$(VENV)", str(tmp_path))
+    subprocess.run(command, shell=True, cwd=ROOT, check=True)
+    picked = (tmp_path / "compose.lock").read_text().splitlines()
+    assert picked[0].startswith("podman-compose==")
+    assert len(picked) >= 2
+    assert all(line.strip().startswith("--hash=sha256:") for line in picked[1:])
+    for target in ("compose-up", "compose-down", "compose-ps", "deploy-check"):
+        assert re.search(rf"^{target}: \$\(COMPOSE_STAMP\)", makefile, re.M), target
