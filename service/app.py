@@ -37,14 +37,17 @@ of items; batch routes also take and answer `.npy` files. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
+# FastAPI's router tries the routes in the order they are included, each at a cost (a few
+# microseconds: two scans of the routes before the one that matches): the most called first,
+# the probes (a request every few seconds) last.
 ROUTERS = (
-    quaternions.router,
     rotations.router,
-    operations.router,
+    quaternions.router,
     representations.router,
     interpolation.router,
     statistics.router,
     sampling.router,
+    operations.router,
 )
 
 

@@ -282,6 +282,16 @@ CATALOGUE = [
     ),
     Bad("unknown field", MULTIPLY, doc({**PAIR, "c": 1}), 422, [("/c", "unknown field")]),
     Bad(
+        "misspelled field",
+        ROTATE,
+        doc({"quaterion": IDENTITY, "points": [1, 2, 3]}),
+        422,
+        [
+            ("/quaternion", "required field is missing"),
+            ("/quaterion", "unknown field; did you mean 'quaternion'?"),
+        ],
+    ),
+    Bad(
         "unknown field with a slash",
         MULTIPLY,
         doc({**PAIR, "x/~y": 1}),
@@ -373,6 +383,25 @@ CATALOGUE = [
         [("/sequence", "expected 3 axes, got 2")],
     ),
     Bad(
+        "Euler sequence with a space",
+        "/v1/rotations/to-euler",
+        doc({"quaternion": IDENTITY, "sequence": "xyz "}),
+        422,
+        [
+            (
+                "/sequence",
+                "expected only the letters x, y, z or X, Y, Z, got 'xyz ', which holds a space",
+            )
+        ],
+    ),
+    Bad(
+        "number for a sequence",
+        "/v1/rotations/from-euler",
+        doc({"sequence": 3, "angles": [1, 2, 3]}),
+        422,
+        [("/sequence", "expected a string, got a number")],
+    ),
+    Bad(
         "wrong number of Euler angles",
         "/v1/rotations/from-euler",
         doc({"sequence": "ZYX", "angles": [[1, 2, 3], [1, 2]]}),
@@ -441,6 +470,30 @@ CATALOGUE = [
         NPY_GOOD[:8] + b"\x0a\x00" + NPY_GOOD[10:],
         400,
         detail="expected a value, found the end of the header",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a dimension with a leading zero",
+        TO_MATRIX,
+        npy_header("(1, 04)") + b"\0" * 32,
+        400,
+        detail="the integer '04' has a leading zero",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a query number in other digits",
+        f"{ROTATE}?quaternion=1%D9%A0,0,0,0",  # 1 and an Arabic-Indic zero: not 10
+        npy_bytes([[1.0, 2.0, 3.0]]),
+        422,
+        detail="query parameters are invalid",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a query number with padding",
+        f"{ROTATE}?quaternion=1,%200,0,0",
+        npy_bytes([[1.0, 2.0, 3.0]]),
+        422,
+        detail="query parameters are invalid",
         content_type="application/x-npy",
     ),
     Bad(
@@ -540,6 +593,20 @@ CATALOGUE += [
         doc({**KEYFRAMES, "method": "linear"}),
         422,
         [("/method", "expected 'slerp' or 'cubic', got \"linear\"")],
+    ),
+    Bad(
+        "number for a method",
+        INTERPOLATE,
+        doc({**KEYFRAMES, "method": 3}),
+        422,
+        [("/method", "expected 'slerp' or 'cubic', got 3")],
+    ),
+    Bad(
+        "number for a group",
+        "/v1/rotations/group",
+        doc({"group": 4}),
+        422,
+        [("/group", "expected a string, got a number")],
     ),
     Bad(
         "derivatives of 3",
@@ -747,6 +814,24 @@ def test_huge_list_of_malformed_items_is_capped_and_counted(client: httpx.Client
 def test_unknown_path_is_a_404_problem(client: httpx.Client) -> None:
     document = problem(client, "/v1/quaternions/divide", 404, json=PAIR)
     assert document["detail"] == "There is no resource at /v1/quaternions/divide."
+
+
+@pytest.mark.parametrize(
+    ("path", "meant"),
+    [
+        ("/v1/rotations/rotate/", "/v1/rotations/rotate"),
+        ("/v1/Rotations/Rotate", "/v1/rotations/rotate"),
+        ("/v1/rotations/rotat", "/v1/rotations/rotate"),
+        ("/docs/", "/docs"),
+    ],
+)
+def test_a_404_names_the_resource_a_mistyped_path_meant(
+    client: httpx.Client, path: str, meant: str
+) -> None:
+    document = problem(client, path, 404, json=PAIR)
+    assert document["detail"] == (
+        f"There is no resource at {path}. The resource {meant} exists (no redirect is made)."
+    )
 
 
 @pytest.mark.parametrize(

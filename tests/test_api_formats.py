@@ -85,6 +85,18 @@ def test_npy_request_answers_json_when_accept_prefers_it(client: httpx.Client) -
     assert response.json() == {"points": ROTATED}
 
 
+def test_answers_whose_format_follows_accept_say_so_to_caches(client: httpx.Client) -> None:
+    body = {"quaternion": [1, 0, 0, 0], "points": [[1, 2, 3]]}
+    for accept in (None, NPY, "application/json"):
+        headers = {"accept": accept} if accept else {}
+        response = client.post(ROTATE, json=body, headers=headers)
+        assert response.status_code == 200
+        assert response.headers["vary"] == "Accept"
+    # A route that answers in JSON only does not vary by Accept.
+    response = client.post("/v1/quaternions/add", json={"a": [1, 0, 0, 0], "b": [1, 0, 0, 0]})
+    assert "vary" not in response.headers
+
+
 def test_json_request_answers_npy_when_accept_asks(client: httpx.Client) -> None:
     body = {"quaternion": [1, 0, 0, 0], "points": [[1, 2, 3]]}
     response = client.post(ROTATE, json=body, headers={"accept": f"{NPY}, application/json;q=0.5"})

@@ -102,3 +102,39 @@ def test_defaults_are_the_documented_ones() -> None:
     assert settings.max_items == 1_000_000
     assert settings.max_body_bytes == 64 * 1024 * 1024
     assert settings.log_level == "info"
+
+
+def test_a_variable_that_is_no_setting_is_named_with_the_closest_setting() -> None:
+    from service.__main__ import unknown_variables
+
+    environ = {"VERSOR_PROT": "9001", "VERSOR_PORT": "1", "VERSOR_REPLICAS": "3", "HOME": "/"}
+    assert unknown_variables(environ) == [
+        "VERSOR_PROT is not a setting, so it is ignored; did you mean VERSOR_PORT?"
+    ]
+    assert unknown_variables({"VERSOR_COLOUR": "blue"}) == [
+        "VERSOR_COLOUR is not a setting, so it is ignored (see the README's settings table)"
+    ]
+
+
+def test_a_port_in_use_stops_the_server_with_one_line_naming_it() -> None:
+    import socket
+
+    with socket.socket() as taken:
+        taken.bind(("127.0.0.1", 0))
+        taken.listen()
+        port = taken.getsockname()[1]
+        done = subprocess.run(
+            [sys.executable, "-m", "service", "--port", str(port)],
+            env={**os.environ, "VERSOR_PROT": "1"},
+            capture_output=True,
+            text=True,
+            timeout=60,
+        )
+    assert done.returncode == 1
+    lines = done.stderr.strip().splitlines()
+    assert lines == [
+        "python -m service: warning: VERSOR_PROT is not a setting, so it is ignored; "
+        "did you mean VERSOR_PORT?",
+        f"python -m service: port {port} on 127.0.0.1 is in use (another server?); stop it, "
+        "or serve elsewhere with VERSOR_PORT=... or --port ...",
+    ]

@@ -74,3 +74,4 @@ def install_pages(app: FastAPI) -> None:
     redoc_url=None, so that FastAPI's CDN-loading pages are not there too)."""
     app.include_router(router)
     app.mount(STATIC_URL, StaticFiles(directory=STATIC_DIR), name="static")
+    app.state.pages = PAGE_PATHS  # (a 404 names the page a mistyped path meant)

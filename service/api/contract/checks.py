@@ -322,8 +322,10 @@ def read_quaternions(body: RequestModel, *, tolerance: float) -> None:
     normalize: bool = getattr(body, "normalize", False)
     for name, spec in batch_fields(type(body)).items():
         rule = spec.quaternions
+        if rule is None or (rule is QuaternionRule.ANY and order == "wxyz"):
+            continue  # (nothing to do)
         batch = getattr(body, name)
-        if rule is None or batch is None:
+        if batch is None:
             continue
         if rule is QuaternionRule.UNIT:
             values = unit_quaternions(batch, order, normalize=normalize, tolerance=tolerance)

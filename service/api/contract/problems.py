@@ -6,6 +6,7 @@ where ``pointer`` is an RFC 6901 JSON pointer into the request body. The list is
 ``MAX_LISTED_ERRORS`` entries; ``error_count`` always gives the total.
 """
 
+import difflib
 import logging
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass
@@ -187,6 +188,21 @@ async def _on_http_exception(request: Request, exc: Exception) -> Response:
 _METHODS = ("DELETE", "GET", "HEAD", "OPTIONS", "PATCH", "POST", "PUT")
 
 
+def _nearest_path(request: Request, path: str) -> str | None:
+    """The route path a mistyped one most likely meant: the same without a trailing slash or
+    in other case, else the closest in spelling (None if none is close)."""
+    # The documented paths (the app's OpenAPI document, built once) and the pages.
+    paths = sorted({*request.app.openapi()["paths"], *getattr(request.app.state, "pages", ())})
+    for candidate in (path.rstrip("/"), path.lower(), path.rstrip("/").lower()):
+        if candidate != path and candidate in paths:
+            return candidate
+    # A misspelt last segment under a parent that exists: /v1/rotations/rotat.
+    parent, _, name = path.rstrip("/").rpartition("/")
+    siblings = {p.rpartition("/")[2]: p for p in paths if p.rpartition("/")[0] == parent}
+    close = difflib.get_close_matches(name, list(siblings), n=1, cutoff=0.8)
+    return siblings[close[0]] if close else None
+
+
 def _allowed_methods(request: Request) -> str:
     # Starlette's Allow names the methods of the first route on the path only; a path served
     # by several routes (GET and HEAD of the probes) takes the methods of all of them.
@@ -202,7 +218,10 @@ def _allowed_methods(request: Request) -> str:
 
 def _http_detail(request: Request, status: HTTPStatus) -> str:
     if status is HTTPStatus.NOT_FOUND:
-        return f"There is no resource at {request.url.path}."
+        path = request.url.path
+        near = _nearest_path(request, path)
+        hint = f" The resource {near} exists (no redirect is made)." if near else ""
+        return f"There is no resource at {path}.{hint}"
     if status is HTTPStatus.METHOD_NOT_ALLOWED:
         return f"{request.method} is not allowed on {request.url.path}."
     return status.description

@@ -36,25 +36,27 @@ router = APIRouter(prefix="/v1/rotations", tags=["rotations"], route_class=Endpo
 
 
 @router.post(
-    "/compose",
-    response_model=ComposeResponse,
+    "/rotate",
+    response_model=PointsResponse,
     **docs.operation(
-        summary="One rotation equal to a sequence of rotations",
-        description="The rotation equal to applying the listed rotations in order: "
-        "[q1, q2, q3] gives q3·q2·q1, since R_q2 R_q1 = R_(q2·q1)." + docs.UNIT,
-        example={"rotations": [[C, C, 0, 0], [C, 0, 0, C]]},
-        answer={"quaternion": [0.5, 0.5, 0.5, 0.5]},
+        summary="Rotate points by unit quaternions",
+        description="q·(0, p)·q̄ for each pair of quaternion and point: one quaternion with "
+        "many points, many with one, or two lists of equal length pairing up. With "
+        '"inverse": true, by the inverse rotation: q̄·(0, p)·q (SciPy\'s apply(p, '
+        "inverse=True))." + docs.UNIT,
+        example={"quaternion": [C, 0, 0, C], "points": [[1, 0, 0], [0, 2, 0]]},
+        answer={"points": [[0.0, 1.0, 0.0], [-2.0, 0.0, 0.0]]},
     ),
 )
-def compose(body: ComposeRequest) -> Answer:
-    if not len(body.rotations):
-        raise ProblemError(
-            INVALID,
-            "There is nothing to compose.",
-            [body.rotations.error("at least 1 rotation is needed")],
-        )
-    composed = quaternion.normalize(quaternion.compose(body.rotations.values)[np.newaxis])
-    return Answer(single=True, quaternion=composed)
+def rotate(
+    body: Annotated[
+        RotateRequest,
+        Npy((Rows(("points",), query=("quaternion",)), Rows(("quaternion", "points")))),
+    ],
+) -> Answer:
+    broadcast(body.quaternion, body.points)
+    rotated = rotation.rotate(body.quaternion.values, body.points.values, inverse=body.inverse)
+    return Answer(single=body.single, points=finite(rotated, "rotated point", body.points))
 
 
 @router.post(
@@ -96,30 +98,6 @@ def from_matrix(
 
 
 @router.post(
-    "/rotate",
-    response_model=PointsResponse,
-    **docs.operation(
-        summary="Rotate points by unit quaternions",
-        description="q·(0, p)·q̄ for each pair of quaternion and point: one quaternion with "
-        "many points, many with one, or two lists of equal length pairing up. With "
-        '"inverse": true, by the inverse rotation: q̄·(0, p)·q (SciPy\'s apply(p, '
-        "inverse=True))." + docs.UNIT,
-        example={"quaternion": [C, 0, 0, C], "points": [[1, 0, 0], [0, 2, 0]]},
-        answer={"points": [[0.0, 1.0, 0.0], [-2.0, 0.0, 0.0]]},
-    ),
-)
-def rotate(
-    body: Annotated[
-        RotateRequest,
-        Npy((Rows(("points",), query=("quaternion",)), Rows(("quaternion", "points")))),
-    ],
-) -> Answer:
-    broadcast(body.quaternion, body.points)
-    rotated = rotation.rotate(body.quaternion.values, body.points.values, inverse=body.inverse)
-    return Answer(single=body.single, points=finite(rotated, "rotated point", body.points))
-
-
-@router.post(
     "/from-axis-angle",
     response_model=QuaternionResponse,
     **docs.operation(
@@ -152,3 +130,25 @@ def from_axis_angle(body: FromAxisAngleRequest) -> Answer:
 def to_axis_angle(body: AxisAngleInput) -> Answer:
     axis, angle = rotation.to_axis_angle(body.quaternion.values)
     return Answer(single=body.single, axis=axis, angle=angle)
+
+
+@router.post(
+    "/compose",
+    response_model=ComposeResponse,
+    **docs.operation(
+        summary="One rotation equal to a sequence of rotations",
+        description="The rotation equal to applying the listed rotations in order: "
+        "[q1, q2, q3] gives q3·q2·q1, since R_q2 R_q1 = R_(q2·q1)." + docs.UNIT,
+        example={"rotations": [[C, C, 0, 0], [C, 0, 0, C]]},
+        answer={"quaternion": [0.5, 0.5, 0.5, 0.5]},
+    ),
+)
+def compose(body: ComposeRequest) -> Answer:
+    if not len(body.rotations):
+        raise ProblemError(
+            INVALID,
+            "There is nothing to compose.",
+            [body.rotations.error("at least 1 rotation is needed")],
+        )
+    composed = quaternion.normalize(quaternion.compose(body.rotations.values)[np.newaxis])
+    return Answer(single=True, quaternion=composed)

@@ -14,11 +14,13 @@ orjson step it only ever *accepts*: whenever it cannot prove the document valid 
 the strict path would judge it, the strict path decides, errors and all.
 """
 
+import difflib
 import functools
 import itertools
 import json
 import math
 from collections import Counter
+from collections.abc import Sequence
 from typing import Any, TypeVar
 
 import numpy as np
@@ -123,14 +125,20 @@ def _json_type(value: Any) -> str:
             return type(value).__name__
 
 
-def message(error: ErrorDetails) -> str:
-    """A message for one pydantic error, in the vocabulary of JSON rather than Python."""
+def message(
+    error: ErrorDetails,
+    model: type[BaseModel] | None = None,
+    missing: Sequence[int | str] = (),
+) -> str:
+    """A message for one pydantic error, in the vocabulary of JSON rather than Python. An
+    unknown field of ``model`` names the field it most likely meant (a ``missing`` one first)."""
     kind, value, ctx = error["type"], error.get("input"), error.get("ctx", {})
     match kind:
         case "missing":
             return "required field is missing"
         case "extra_forbidden":
-            return "unknown field"
+            meant = _meant(str(error["loc"][-1]), model, missing) if model else None
+            return f"unknown field; did you mean {meant!r}?" if meant else "unknown field"
         case "float_type":
             return f"expected a number, got {_json_type(value)}"
         case "finite_number":
@@ -152,6 +160,15 @@ def message(error: ErrorDetails) -> str:
             return error["msg"]
 
 
+def _meant(name: str, model: type[BaseModel], missing: Sequence[int | str]) -> str | None:
+    """The field an unknown one most likely meant: a close one of those missing, else of all."""
+    for candidates in ([str(m) for m in missing], list(model.model_fields)):
+        close = difflib.get_close_matches(name.lower(), candidates, n=1, cutoff=0.7)
+        if close:
+            return close[0]
+    return None
+
+
 def _pointer(loc: tuple[int | str, ...]) -> str:
     # Drop the tags of one-or-many fields (schemas.BATCH_TAGS): they are not in the body.
     return pointer(*(part for i, part in enumerate(loc) if not (i and part in BATCH_TAGS)))
@@ -170,10 +187,14 @@ def validate(model: type[ModelT], document: Any) -> ModelT:
         return model.model_validate(document, strict=True)
     except ValidationError as exc:
         errors = exc.errors(include_url=False)
+        missing = [e["loc"][0] for e in errors if e["type"] == "missing" and len(e["loc"]) == 1]
         raise ProblemError(
             INVALID,
             f"The request body does not match the {model.__name__} schema.",
-            (ErrorItem(pointer=_pointer(e["loc"]), message=message(e)) for e in errors),
+            (
+                ErrorItem(pointer=_pointer(e["loc"]), message=message(e, model, missing))
+                for e in errors
+            ),
             error_count=len(errors) + uncounted,
         ) from None
 
