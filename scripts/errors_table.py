@@ -2,12 +2,15 @@
 
 tests/test_api_errors.py holds one row per kind of bad request with the exact status and
 errors it must get; the README shows the same rows (a test checks they agree). Run it after
-changing the catalogue and paste the output between the README's markers.
+changing the catalogue (``--write`` puts the table between the README's markers).
 """
+
+import sys
+from pathlib import Path
 
 from tests.test_api_errors import CATALOGUE
 
-BEGIN = "<!-- errors table: python -m scripts.errors_table -->"
+BEGIN = "<!-- errors table: python -m scripts.errors_table --write -->"
 END = "<!-- end of errors table -->"
 
 
@@ -44,7 +47,11 @@ ELSEWHERE = [
         400,
         "detail: the Host rule, and what breaks it",
     ),
-    ("a trailing slash (no redirect)", 404, "detail: there is no resource at the path"),
+    (
+        "a trailing slash, other case, a misspelt name",
+        404,
+        "detail: there is no resource at the path; the resource it likely meant (no redirect)",
+    ),
     ("a head slower than VERSOR_HEADER_TIMEOUT", 408, "detail: the timeout; then closed"),
     ("a target over VERSOR_MAX_REQUEST_LINE_BYTES", 414, "detail: the limit"),
     (
@@ -69,5 +76,18 @@ ELSEWHERE = [
 ]
 
 
+README = Path(__file__).resolve().parent.parent / "README.md"
+
+
+def write(readme: Path = README) -> None:
+    """Replace the table between the README's markers."""
+    text = readme.read_text()
+    start, end = text.index(BEGIN), text.index(END) + len(END)
+    readme.write_text(text[:start] + table() + text[end:])
+
+
 if __name__ == "__main__":
-    print(table())
+    if "--write" in sys.argv[1:]:
+        write()
+    else:
+        print(table())
