@@ -663,7 +663,7 @@ def test_one_item_is_checked_for_overflow_and_redone_as_in_a_batch_to_the_bit(
     # that one item and two compute alike; a matrix product may not round alike for one
     # column and for two.)
     def redone(q: FloatArray, p: FloatArray) -> FloatArray:
-        return rotation_module._redo_overflowed(
+        return rotation_module.redo_overflowed(
             rotation_module._pair_formula(q, p),
             lambda bad, scaled: rotation_module._pair_formula(q, scaled),
             p,

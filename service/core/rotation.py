@@ -34,11 +34,11 @@ def to_matrix(q: FloatArray) -> FloatArray:
 def _matrix_components(q: FloatArray) -> FloatArray:
     """R_q as (9, N) components, row-major: R[0, 0], R[0, 1], ..., R[2, 2]."""
     m = np.empty((9, len(q)))
-    m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8] = _matrix_entries(*components(q))
+    m[0], m[1], m[2], m[3], m[4], m[5], m[6], m[7], m[8] = matrix_entries(*components(q))
     return m
 
 
-def _matrix_entries(
+def matrix_entries(
     w: FloatArray, x: FloatArray, y: FloatArray, z: FloatArray
 ) -> tuple[FloatArray, ...]:
     """The nine entries of R_q, row-major, from its component rows."""
@@ -121,7 +121,7 @@ def rotate(q: FloatArray, points: FloatArray, *, inverse: bool = False) -> Float
         q = conjugate(q)
     if len(q) == 1:
         matrix = to_matrix(q)[0]
-        return _redo_overflowed(
+        return redo_overflowed(
             _rotate_by_matrix(matrix, points),
             lambda bad, scaled: _rotate_by_matrix(matrix, scaled),
             points,
@@ -140,14 +140,14 @@ def _rotate_by_matrix(matrix: FloatArray, points: FloatArray) -> FloatArray:
 
 
 def _rotate_pairs(q: FloatArray, points: FloatArray) -> FloatArray:
-    return _redo_overflowed(
+    return redo_overflowed(
         _pair_formula(q, points),
         lambda bad, scaled: _pair_formula(q if len(q) == 1 else q[bad], scaled),
         points,
     )
 
 
-def _redo_overflowed(
+def redo_overflowed(
     rotated: FloatArray,
     kernel: Callable[[npt.NDArray[np.intp], FloatArray], FloatArray],
     points: FloatArray,

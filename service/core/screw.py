@@ -29,7 +29,7 @@ from service.core.representations import (
     from_rotation_vector,
     to_rotation_vector,
 )
-from service.core.rotation import _redo_overflowed
+from service.core.rotation import redo_overflowed
 from service.core.transforms import Transform, apply, broadcast_length, inverse
 
 Rows = tuple[FloatArray, FloatArray, FloatArray]
@@ -106,7 +106,7 @@ def _exp_translation(omega: FloatArray, rho: FloatArray) -> FloatArray:
         return _stack(_screw_map(axis, c1, c2, components(rho)), len(rho))
 
     with np.errstate(over="ignore", invalid="ignore"):
-        return _redo_overflowed(
+        return redo_overflowed(
             kernel(omega, rho), lambda bad, scaled: kernel(omega[bad], scaled), rho
         )
 
@@ -131,7 +131,7 @@ def _log_translation(omega: FloatArray, t: FloatArray) -> FloatArray:
         return _stack(rows, broadcast_length(omega, t))
 
     with np.errstate(over="ignore", invalid="ignore"):
-        return _redo_overflowed(
+        return redo_overflowed(
             kernel(omega, t),
             lambda bad, scaled: kernel(omega if len(omega) == 1 else omega[bad], scaled),
             t,
@@ -172,7 +172,7 @@ def _power_translation(omega: FloatArray, t: FloatArray, exponent: FloatArray) -
         return a if len(a) == 1 else a[bad]
 
     with np.errstate(over="ignore", invalid="ignore"):
-        return _redo_overflowed(
+        return redo_overflowed(
             kernel(omega, t, p),
             lambda bad, scaled: kernel(part(omega, bad), scaled, part(p, bad)),
             t,

@@ -96,7 +96,7 @@ def _to_matrix(q: FloatArray, t: FloatArray) -> FloatArray:
         out[:, 8],
         out[:, 9],
         out[:, 10],
-    ) = rotation._matrix_entries(*components(q))
+    ) = rotation.matrix_entries(*components(q))
     out[:, _TRANSLATION_ENTRIES] = t
     out[:, 12:] = LAST_ROW
     return out
@@ -241,7 +241,7 @@ def _dual_part(q: FloatArray, t: FloatArray) -> FloatArray:
         dual = _half_product(q, t)
     # The product may exceed the float64 range where its half does not: such items are
     # redone on t scaled by a power of two (the dual part is linear in t).
-    return rotation._redo_overflowed(
+    return rotation.redo_overflowed(
         dual, lambda bad, scaled: _half_product(q if len(q) == 1 else q[bad], scaled), t
     )
 
@@ -312,7 +312,7 @@ def _from_dual_blocks(real: FloatArray, dual: FloatArray) -> tuple[FloatArray, F
     q = normalize(real)
     with np.errstate(over="ignore", invalid="ignore"):
         t = _dual_translation(q, length, dual)
-    t = rotation._redo_overflowed(
+    t = rotation.redo_overflowed(
         t, lambda bad, scaled: _dual_translation(q[bad], length[bad], scaled), dual
     )
     return q, t
