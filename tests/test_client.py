@@ -34,7 +34,7 @@ from tests.client_cases import (
     one_of,
 )
 from tests.conftest import ServerFactory, serve
-from tests.support import unit_quaternions
+from tests.support import spec, unit_quaternions
 
 WIRES: tuple[vc.Wire, ...] = ("json", "npy")
 BATCH = cases(150)  # over NPY_MIN_ITEMS, so that "auto" sends .npy where it can
@@ -517,20 +517,11 @@ def test_a_server_that_reports_no_limits_gets_one_request(client_with: ServerFac
 # -- the endpoints added to the table ----------------------------------------------------------
 
 # The methods whose endpoint takes a .npy body (mean and align-vectors without weights).
+# The client methods of the endpoints whose spec documents a .npy body (the server's layouts).
 NPY_BODIES = {
-    "multiply",
-    "to_matrix",
-    "from_matrix",
-    "rotate",
-    "from_euler",
-    "to_euler",
-    "from_rotation_vector",
-    "to_rotation_vector",
-    "slerp",
-    "mean",
-    "angle_between",
-    "align_vectors",
-    "canonical",
+    path.rsplit("/", 1)[1].replace("-", "_")
+    for path, item in spec()["paths"].items()
+    if item.get("post", {}).get("x-versor-npy", {}).get("forms")
 }
 
 
@@ -578,7 +569,10 @@ def test_representation_arguments_of_the_wrong_shape_raise_before_sending() -> N
     with client:
         with pytest.raises(ValueError, match=r"angles: expected shape \(N, 2\) or \(2,\)"):
             client.from_euler("xy", [0.1, 0.2, 0.3])
-        with pytest.raises(ValueError, match=r"axes: expected shape \(3, 3\), got \(2, 3\)"):
+        with pytest.raises(
+            ValueError,
+            match=r"axes: expected shape \(N, 3, 3\) or \(3, 3\) for one item, got \(2, 3\)",
+        ):
             client.from_davenport(np.eye(3)[:2], "extrinsic", [0, 0, 0])
     assert recorder.requests == []
 

@@ -292,6 +292,14 @@ class Npy:
                 }
                 for name, description in self._parameters(model)
             ]
+        # The layout itself, for clients that build .npy requests from the spec: each form's
+        # fields side by side in a row, and those given in the query instead.
+        extra["x-versor-npy"] = {
+            "forms": [
+                {"rows": list(form.fields), "query": list(form.query)} for form in self.forms
+            ],
+            "answers": self.answers,
+        }
         responses: dict[str, Any] = {}
         extra["responses"] = responses
         if self.forms:

@@ -83,11 +83,15 @@ MULTIPLY = Endpoint(
     (Array("product", Q),),
     Npy(("a", "b"), query=("a", "b")),
 )
-ADD = Endpoint("/v1/quaternions/add", (Array("a", Q), Array("b", Q)), (), (Array("sum", Q),))
+ADD = Endpoint(
+    "/v1/quaternions/add", (Array("a", Q), Array("b", Q)), ("order",), (Array("sum", Q),)
+)
 CONJUGATE = Endpoint(
     "/v1/quaternions/conjugate", (Array("quaternion", Q),), ("order",), (Array("conjugate", Q),)
 )
-NORM = Endpoint("/v1/quaternions/norm", (Array("quaternion", Q),), (), (Array("norm", SCALAR),))
+NORM = Endpoint(
+    "/v1/quaternions/norm", (Array("quaternion", Q),), ("order",), (Array("norm", SCALAR),)
+)
 INVERSE = Endpoint(
     "/v1/quaternions/inverse", (Array("quaternion", Q),), ("order",), (Array("inverse", Q),)
 )
@@ -172,17 +176,20 @@ FROM_MRP = Endpoint(
 TO_MRP = Endpoint(
     "/v1/rotations/to-mrp", (Array("quaternion", Q),), ("order", "normalize"), (Array("mrp", V),)
 )
+# Davenport axes: one triple for every item, or one per item (they pair like the angles).
 FROM_DAVENPORT = Endpoint(
     "/v1/rotations/from-davenport",
-    (Array("angles", V),),
-    ("axes", "kind", "degrees", "order"),
+    (Array("axes", M), Array("angles", V)),
+    ("kind", "degrees", "order"),
     (Array("quaternion", Q),),
+    Npy(("axes", "angles"), query=("axes",)),
 )
 TO_DAVENPORT = Endpoint(
     "/v1/rotations/to-davenport",
-    (Array("quaternion", Q),),
-    ("axes", "kind", "degrees", "order", "normalize"),
+    (Array("quaternion", Q), Array("axes", M)),
+    ("kind", "degrees", "order", "normalize"),
     (Array("angles", V), Array("gimbal_lock", SCALAR, dtype="bool")),
+    Npy(("quaternion", "axes"), query=("axes",), answer=("angles", "gimbal_lock")),
 )
 
 # Paths between rotations.

@@ -30,7 +30,7 @@ import numpy as np
 import numpy.typing as npt
 
 from versor_client import _endpoints as e
-from versor_client._wire import Call, FloatArray, Option, Order, Results, read_array
+from versor_client._wire import Call, FloatArray, Option, Order, Results
 
 Kind = Literal["extrinsic", "intrinsic", "e", "i"]
 Axis = Literal["x", "y", "z", "X", "Y", "Z"]
@@ -100,9 +100,9 @@ def multiply(
     return Call(e.MULTIPLY, {"a": a, "b": b}, {"order": order}, _one("product"))
 
 
-def add(a: QuaternionLike, b: QuaternionLike) -> Call[FloatArray]:
+def add(a: QuaternionLike, b: QuaternionLike, *, order: Order | None = None) -> Call[FloatArray]:
     """The component-wise sum a + b: (N, 4) or (4,)."""
-    return Call(e.ADD, {"a": a, "b": b}, {}, _one("sum"))
+    return Call(e.ADD, {"a": a, "b": b}, {"order": order}, _one("sum"))
 
 
 def conjugate(quaternion: QuaternionLike, *, order: Order | None = None) -> Call[FloatArray]:
@@ -110,9 +110,9 @@ def conjugate(quaternion: QuaternionLike, *, order: Order | None = None) -> Call
     return Call(e.CONJUGATE, {"quaternion": quaternion}, {"order": order}, _one("conjugate"))
 
 
-def norm(quaternion: QuaternionLike) -> Call[FloatArray]:
+def norm(quaternion: QuaternionLike, *, order: Order | None = None) -> Call[FloatArray]:
     """The Euclidean norm ‖q‖, correct at every finite magnitude: (N,) or a 0-d array."""
-    return Call(e.NORM, {"quaternion": quaternion}, {}, _one("norm"))
+    return Call(e.NORM, {"quaternion": quaternion}, {"order": order}, _one("norm"))
 
 
 def inverse(quaternion: QuaternionLike, *, order: Order | None = None) -> Call[FloatArray]:
@@ -251,15 +251,6 @@ def _euler_angles(results: Results) -> EulerAngles:
     return EulerAngles(results["angles"], results["gimbal_lock"])
 
 
-def _axes(axes: ArrayLike) -> list[list[float]]:
-    """Three Davenport axes as a (3, 3) list (checked here: they are not a batch)."""
-    rows = read_array(e.Array("axes", e.V, many_only=True), axes)
-    if len(rows) != 3:
-        raise ValueError(f"axes: expected shape (3, 3), got {rows.shape}")
-    values: list[list[float]] = rows.tolist()
-    return values
-
-
 def from_davenport(
     axes: ArrayLike,
     kind: Kind,
@@ -270,18 +261,14 @@ def from_davenport(
 ) -> Call[FloatArray]:
     """The unit quaternions of three angles, (N, 3) or (3,), about three ``axes`` (a (3, 3)
     array of non-zero vectors, normalized by the service, the middle one orthogonal to the
-    others): (N, 4) or (4,). SciPy's ``Rotation.from_davenport(axes, order, angles,
-    degrees)``, whose ``order`` is ``kind`` here: ``"extrinsic"`` (or ``"e"``) rotates about
-    the fixed axes in order (R = R_3 R_2 R_1), ``"intrinsic"`` (or ``"i"``) about the moving
-    body's (R = R_1 R_2 R_3). Angles are radians, or degrees with ``degrees=True``."""
+    others; or one such triple per item, (N, 3, 3), as SciPy broadcasts them): (N, 4) or
+    (4,). SciPy's ``Rotation.from_davenport(axes, order, angles, degrees)``, whose ``order``
+    is ``kind`` here: ``"extrinsic"`` (or ``"e"``) rotates about the fixed axes in order
+    (R = R_3 R_2 R_1), ``"intrinsic"`` (or ``"i"``) about the moving body's (R = R_1 R_2 R_3).
+    Angles are radians, or degrees with ``degrees=True``."""
     _text("from_davenport", "kind", kind, "the arguments are axes, kind, angles, as in SciPy")
-    options: dict[str, Option | None] = {
-        "axes": _axes(axes),
-        "kind": kind,
-        "degrees": degrees,
-        "order": order,
-    }
-    return Call(e.FROM_DAVENPORT, {"angles": angles}, options, _one("quaternion"))
+    options: dict[str, Option | None] = {"kind": kind, "degrees": degrees, "order": order}
+    return Call(e.FROM_DAVENPORT, {"axes": axes, "angles": angles}, options, _one("quaternion"))
 
 
 def to_davenport(
@@ -298,13 +285,12 @@ def to_davenport(
     ``EulerAngles(angles, gimbal_lock)``, (N, 3) and (N,)."""
     _text("to_davenport", "kind", kind, "the arguments are quaternions, axes, kind")
     options: dict[str, Option | None] = {
-        "axes": _axes(axes),
         "kind": kind,
         "degrees": degrees,
         "order": order,
         "normalize": normalize,
     }
-    return Call(e.TO_DAVENPORT, {"quaternion": quaternion}, options, _euler_angles)
+    return Call(e.TO_DAVENPORT, {"quaternion": quaternion, "axes": axes}, options, _euler_angles)
 
 
 def from_rotation_vector(
