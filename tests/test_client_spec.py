@@ -38,7 +38,7 @@ def test_the_client_entry_takes_and_gives_the_fields_of_the_spec(path: str) -> N
 def _client_forms(npy: table.Npy) -> set[tuple[tuple[str, ...], tuple[str, ...]]]:
     """The .npy forms a client entry sends: all its columns in the rows, or, for each field
     it may send in the query, the others in the rows and that one in the query."""
-    forms = {(npy.columns, ())}
+    forms: set[tuple[tuple[str, ...], tuple[str, ...]]] = {(npy.columns, ())}
     for name in npy.query:
         rows = tuple(column for column in npy.columns if column != name)
         forms.add((rows, (name,)))
