@@ -7,6 +7,7 @@ from typing import Any
 
 import numpy as np
 from fastapi import FastAPI
+from starlette.types import ASGIApp
 
 from service import __version__
 from service.api.contract.docs import build_openapi
@@ -25,6 +26,7 @@ from service.api.serving.middleware import InFlight, Recorder, ServingMiddleware
 from service.core import rotation
 from service.metrics import Metrics
 from service.settings import Settings
+from service.web.headers import AnswerHeaders, Preflights
 from service.web.pages import install_pages
 
 DESCRIPTION = """\
@@ -48,6 +50,14 @@ ROUTERS = (
 )
 
 
+class Versor(FastAPI):
+    """FastAPI, with the headers of every answer (service/web/headers.py) added around its
+    whole stack, so that the 500 answers of its error middleware carry them too."""
+
+    def build_middleware_stack(self) -> ASGIApp:
+        return AnswerHeaders(super().build_middleware_stack(), self.state.settings)
+
+
 @asynccontextmanager
 async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
     # Ready once the numerical core answers a known case (and its BLAS has loaded), until
@@ -63,7 +73,7 @@ async def _lifespan(app: FastAPI) -> AsyncIterator[None]:
 def create_app(settings: Settings | None = None) -> FastAPI:
     """A new app serving the v1 API with ``settings`` (read from the environment if None)."""
     settings = settings or Settings()
-    app = FastAPI(
+    app = Versor(
         title="versor",
         version=__version__,
         summary="Unit quaternions and 3D rotations over HTTP.",
@@ -96,6 +106,8 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     offload.set_heavy_threads(settings.heavy_threads, settings.workers)
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
+    # Preflights inside the serving middleware: requests like any other (id, metrics, limit).
+    app.add_middleware(Preflights, routes=app.router.routes, settings=settings)
     app.add_middleware(
         ServingMiddleware,
         recorder=Recorder(app.state.metrics),

@@ -58,13 +58,17 @@ async def ready(request: Request) -> ReadyResponse:
     return ReadyResponse(status="ready")
 
 
-@router.get(
-    "/metrics",
-    summary="Prometheus metrics",
-    description="Request counts by route and status, a latency histogram, items processed "
-    "and validation failures by kind, in Prometheus' text format, summed over all workers.",
-    response_class=Response,
-    responses={200: {"content": {CONTENT_TYPE: {"schema": {"type": "string"}}}}},
-)
+METRICS: dict[str, Any] = {
+    "summary": "Prometheus metrics",
+    "description": "Request counts by route and status, a latency histogram, items processed "
+    "and validation failures by kind, in Prometheus' text format, summed over all workers. "
+    "HEAD answers the same status and headers without the body.",
+    "response_class": Response,
+    "responses": {200: {"content": {CONTENT_TYPE: {"schema": {"type": "string"}}}}},
+}
+
+
+@router.get("/metrics", **METRICS)
+@router.head("/metrics", **METRICS)
 async def metrics(request: Request) -> Response:
     return Response(request.app.state.metrics.exposition(), media_type=CONTENT_TYPE)
