@@ -36,6 +36,12 @@ ELSEWHERE = [
     ("an Accept the route cannot serve", 406, "detail: the media types it answers in"),
     ("a body slower than VERSOR_BODY_TIMEOUT", 408, "detail: the timeout"),
     ("over VERSOR_MAX_CONCURRENCY in flight", 503, "detail: the limit; `Retry-After: 1`"),
+    (
+        "a CORS preflight from an origin VERSOR_CORS_ORIGINS does not list, for a method the "
+        "path does not take or with a header not allowed",
+        403,
+        "detail: what was refused",
+    ),
     # Answered by the HTTP protocol itself (service/protocol.py; tests/test_connection_limits.py)
     ("a malformed request line or header, bad framing", 400, "detail: what the parser refused"),
     ("a Transfer-Encoding in an HTTP/1.0 request", 400, "detail: faulty framing (RFC 9112 6.1)"),

@@ -3,13 +3,18 @@
 Headless Chromium from Debian's packages, driven by Selenium, against ``python -m service`` on
 a loopback port (or the server at ``VERSOR_TEST_BASE_URL``). Every number the playground shows
 is compared with what the API answers for the same request; every test fails on a console
-error or on a request to another origin. The one kind of console entry allowed is Chromium's
-note that an API request got a 4xx answer: the page sends what is typed, half-typed numbers
-included, and shows the API's problem; those answers are what the page is for (the tests check
-the messages shown). The forms for endpoints the server does not list in /openapi.json must be
-disabled, and are exercised when it does. Screenshots go to build/browser/.
+error, on a Content-Security-Policy violation or on a request to another origin. The one kind
+of console entry allowed is Chromium's note that an API request got a 4xx answer: the page
+sends what is typed, half-typed numbers included, and shows the API's problem; those answers
+are what the page is for (the tests check the messages shown). The forms for endpoints the
+server does not list in /openapi.json must be disabled, and are exercised when it does.
+
+A page served from a second loopback port (another origin, tests/pages/cross-origin.html)
+calls the API with plain ``fetch``: it reads the answers with ``VERSOR_CORS_ORIGINS`` set to
+its origin, and the browser refuses them without. Screenshots go to build/browser/.
 """
 
+import functools
 import itertools
 import json
 import math
@@ -17,9 +22,13 @@ import os
 import re
 import shutil
 import subprocess
+import threading
 import time
 from collections.abc import Callable, Iterator
+from http.server import SimpleHTTPRequestHandler, ThreadingHTTPServer
+from pathlib import Path
 from typing import Any
+from urllib.parse import quote, urlsplit
 
 import httpx
 import pytest
@@ -46,6 +55,7 @@ from scripts.processes import PROJECT_DIR
 from service.app import create_app
 from service.settings import Settings
 from tests.conftest import BASE_URL_VARIABLE, serve
+from tests.formats import npy_bytes, read_npy
 from tests.support import ok
 
 pytestmark = pytest.mark.browser
@@ -54,6 +64,18 @@ API_REFUSAL = re.compile(
     r"\S+/v1/\S+ - Failed to load resource: the server responded with a status of 4\d\d .*"
 )
 SHOTS = PROJECT_DIR / "build" / "browser"
+OTHER_ORIGIN_PAGES = Path(__file__).resolve().parent / "pages"
+# Installed in every document before its own scripts: the policy violations it reports.
+RECORD_VIOLATIONS = """
+window.cspViolations = [];
+document.addEventListener("securitypolicyviolation", (event) => window.cspViolations.push(
+  `${event.effectiveDirective} refused ${event.blockedURI} (${event.sourceFile})`,
+));
+"""
+CORS_REFUSAL = re.compile(
+    r".* from origin '[^']+' has been blocked by CORS policy: Response to preflight request "
+    r"doesn't pass access control check: .*"
+)
 C = 0.7071067811865476
 # The endpoints that may or may not be there: the page enables their forms from the spec.
 OPTIONAL_PATHS = {
@@ -139,6 +161,7 @@ class Page:
             if entry["level"] == "SEVERE" and not API_REFUSAL.fullmatch(entry["message"])
         ]
         assert errors == [], errors
+        assert self.script("return window.cspViolations") == []
         elsewhere = foreign(requested_urls(self.driver), self.base_url)
         assert elsewhere == [], elsewhere
 
@@ -164,6 +187,7 @@ def server_url() -> Iterator[str]:
 @pytest.fixture(scope="module")
 def driver(browser_paths: tuple[str, str]) -> Iterator[Chrome]:
     chrome = start_chromium(browser_paths, *DESKTOP)
+    chrome.execute_cdp_cmd("Page.addScriptToEvaluateOnNewDocument", {"source": RECORD_VIOLATIONS})
     try:
         yield chrome
     finally:
@@ -622,3 +646,173 @@ def test_redoc_lists_every_operation(page: Page) -> None:
     for _, _, summary in listed:
         assert summary in text, summary
     assert len(sections) == len(listed)
+
+
+# --- Security headers and calls from another origin -----------------------------------------
+
+
+class OtherOrigin:
+    """A static server on a second loopback port (another origin than the service's): the
+    pages of tests/pages, and a record of every path asked for."""
+
+    def __init__(self) -> None:
+        self.paths: list[str] = []
+        recorded = self.paths
+
+        class Handler(SimpleHTTPRequestHandler):
+            def do_GET(self) -> None:
+                recorded.append(self.path)
+                super().do_GET()
+
+            def log_message(self, format: str, *args: Any) -> None:
+                pass  # quiet
+
+        handler = functools.partial(Handler, directory=str(OTHER_ORIGIN_PAGES))
+        self.server = ThreadingHTTPServer(("127.0.0.1", 0), handler)
+        host, port = self.server.server_address[:2]
+        self.origin = f"http://{host!s}:{port}"
+        self.thread = threading.Thread(target=self.server.serve_forever, daemon=True)
+
+    def __enter__(self) -> "OtherOrigin":
+        self.thread.start()
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        self.server.shutdown()
+        self.server.server_close()
+        self.thread.join(timeout=10)
+
+
+@pytest.fixture(scope="module")
+def other_origin() -> Iterator[OtherOrigin]:
+    with OtherOrigin() as server:
+        yield server
+
+
+def drain(driver: Chrome) -> None:
+    """Forget the console and network entries so far (what a test provoked on purpose)."""
+    driver.get_log("browser")  # type: ignore[no-untyped-call]
+    requested_urls(driver)
+    driver.execute_script("window.cspViolations = []")
+
+
+@pytest.mark.parametrize("path", ["/", "/docs", "/redoc"])
+def test_each_page_lets_the_browser_load_nothing_from_another_host(
+    page: Page, other_origin: OtherOrigin, path: str
+) -> None:
+    page.open(path)
+    probe = f"{other_origin.origin}/probe"
+    before = len(other_origin.paths)
+    page.script(
+        """const image = document.createElement("img");
+        image.src = arguments[0] + ".png";
+        document.body.append(image);
+        fetch(arguments[0] + ".json").catch(() => {});""",
+        probe,
+    )
+    refused = wait_for(
+        lambda: len(violations := page.script("return window.cspViolations")) >= 2 and violations,
+        what="the policy to refuse both loads",
+    )
+    assert sorted(v.split(" ")[0] for v in refused) == ["connect-src", "img-src"], refused
+    assert all(f"refused {probe}." in v for v in refused), refused
+    assert other_origin.paths[before:] == []  # nothing reached the other host
+    drain(page.driver)
+
+
+def test_the_pages_send_no_referrer(page: Page) -> None:
+    page.open()
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    sent = []  # (url, the request's referrer policy, the Referer it carries)
+    for entry in page.driver.get_log("performance"):  # type: ignore[no-untyped-call]
+        message = json.loads(entry["message"])["message"]
+        # What the page requested (not the navigation to it, made before its policy came).
+        if message["method"] == "Network.requestWillBeSent" and message["params"]["type"] != (
+            "Document"
+        ):
+            request = message["params"]["request"]
+            referer = {k.lower(): v for k, v in request["headers"].items()}.get("referer", "")
+            sent.append((request["url"], request["referrerPolicy"], referer))
+    urls = [url for url, _, _ in sent]
+    assert any(url.endswith("/static/playground/playground.js") for url in urls)
+    assert any(url.endswith("/v1/rotations/to-matrix") for url in urls)
+    assert foreign(urls, page.base_url) == []
+    assert [url for url, policy, referer in sent if policy != "no-referrer" or referer] == []
+
+
+def cross_origin_calls(driver: Chrome, page_origin: str, versor: str) -> dict[str, Any]:
+    """Open the other origin's page calling ``versor``; the outcomes of its calls."""
+    driver.get(f"{page_origin}/cross-origin.html?versor={quote(versor, safe='')}")
+    wait_for(lambda: driver.execute_script("return document.body.dataset.done"), what="calls")
+    calls: dict[str, Any] = driver.execute_script("return window.versorCalls")
+    return calls
+
+
+def console_errors(driver: Chrome) -> list[str]:
+    log = driver.get_log("browser")  # type: ignore[no-untyped-call]
+    return [entry["message"] for entry in log if entry["level"] == "SEVERE"]
+
+
+QUARTER_TURN = [C, 0, 0, C]
+POINTS = [[1, 0, 0], [0, 2, 0]]
+
+
+def test_a_page_on_an_allowed_origin_reads_the_answers(
+    driver: Chrome, other_origin: OtherOrigin
+) -> None:
+    app = create_app(Settings(cors_origins=(other_origin.origin,)))
+    with serve(app) as url, httpx.Client(base_url=url, timeout=30) as api:
+        assert urlsplit(url).netloc != urlsplit(other_origin.origin).netloc
+        emulate_width(driver, *DESKTOP)
+        drain(driver)
+        calls = cross_origin_calls(driver, other_origin.origin, url)
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        (SHOTS / "cross-origin-allowed.png").write_bytes(driver.get_screenshot_as_png())
+        answer = ok(api, "/v1/rotations/rotate", {"quaternion": QUARTER_TURN, "points": POINTS})
+        npy = api.post(
+            "/v1/rotations/rotate",
+            params={"quaternion": ",".join(map(str, QUARTER_TURN))},
+            content=npy_bytes(POINTS),
+            headers={"content-type": "application/x-npy", "accept": "application/x-npy"},
+        )
+        metrics = api.get("/metrics").text
+    assert calls["json"]["status"] == 200
+    assert calls["json"]["body"] == answer
+    assert calls["npy"]["status"] == 200
+    assert calls["npy"]["contentType"] == "application/x-npy"
+    assert calls["npy"]["body"] == read_npy(npy.content).tolist()
+    # A failed request: the page reads the problem itself, not an opaque CORS failure.
+    assert calls["problem"]["status"] == 422
+    assert calls["problem"]["body"]["type"] == "urn:versor:problem:invalid"
+    assert [e["pointer"] for e in calls["problem"]["body"]["errors"]] == ["/quaternion"]
+    # X-Request-ID is exposed to the page.
+    assert all(re.fullmatch(r"[0-9a-f]{32}", call["requestId"]) for call in calls.values())
+    # The browser asked first: JSON and .npy bodies are not simple requests.
+    route = 'route="/v1/rotations/rotate"'
+    preflights = f'versor_requests_total{{method="OPTIONS",{route},status="200"}}'
+    assert re.search(re.escape(preflights) + r" [1-9]", metrics)
+    assert [m for m in console_errors(driver) if not API_REFUSAL.fullmatch(m)] == []
+    assert driver.execute_script("return window.cspViolations") == []
+
+
+def test_a_page_on_another_origin_is_refused_by_the_browser_without_the_setting(
+    driver: Chrome, other_origin: OtherOrigin
+) -> None:
+    with serve(create_app(Settings())) as url, httpx.Client(base_url=url, timeout=30) as api:
+        emulate_width(driver, *DESKTOP)
+        drain(driver)
+        calls = cross_origin_calls(driver, other_origin.origin, url)
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        (SHOTS / "cross-origin-refused.png").write_bytes(driver.get_screenshot_as_png())
+        metrics = api.get("/metrics").text
+    assert calls == {name: {"error": "TypeError: Failed to fetch"} for name in calls}
+    assert set(calls) == {"json", "npy", "problem"}
+    errors = console_errors(driver)
+    refusals = [m for m in errors if CORS_REFUSAL.fullmatch(m)]
+    assert len(refusals) == 3, errors
+    assert all(f"from origin '{other_origin.origin}'" in m for m in refusals)
+    # versor refused each preflight, and so never saw the requests themselves.
+    route = 'route="/v1/rotations/rotate"'
+    assert f'versor_requests_total{{method="OPTIONS",{route},status="403"}} 3.0' in metrics
+    assert 'method="POST"' not in metrics
+    drain(driver)
