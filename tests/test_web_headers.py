@@ -475,6 +475,31 @@ def test_a_preflight_for_a_header_not_allowed_is_refused(client_with: ServerFact
     assert "not all of content-type, authorization" in response.json()["detail"]
 
 
+def test_a_listed_origin_may_call_across_a_private_network(client_with: ServerFactory) -> None:
+    http = client_with(cors_origins=ORIGIN)
+    asking = {"origin": ORIGIN, "access-control-request-method": "POST"}
+    asking["access-control-request-private-network"] = "true"
+    response = http.options(ROTATE, headers=asking)
+    assert response.status_code == 200
+    assert response.headers["access-control-allow-private-network"] == "true"
+    assert http.options(ROTATE, headers={**asking, "origin": OTHER}).status_code == 403
+
+
+def test_any_origin_is_no_page_on_a_private_network(client_with: ServerFactory) -> None:
+    http = client_with(cors_origins="*")
+    response = http.options(
+        ROTATE,
+        headers={
+            "origin": OTHER,
+            "access-control-request-method": "POST",
+            "access-control-request-private-network": "true",
+        },
+    )
+    assert response.status_code == 403
+    assert "no page may call it on a private network" in response.json()["detail"]
+    assert "access-control-allow-private-network" not in response.headers
+
+
 def test_with_any_origin_a_preflight_allows_any(client_with: ServerFactory) -> None:
     http = client_with(cors_origins="*")
     response = preflight(http, origin=OTHER)

@@ -7,8 +7,11 @@ Cross-origin calls are Starlette's ``CORSMiddleware``, configured from
 ``VERSOR_CORS_ORIGINS`` (``cors``): the origins as given, or ``*``; the request headers a
 client sends (``Content-Type``, ``Accept`` for ``.npy`` answers, ``X-Request-ID``) and the
 answer headers a page may read (``X-Request-ID``, ``Retry-After``); no credentials (the
-service has no cookies or authentication); preflights cached ``MAX_AGE`` seconds. Its two
-parts sit at two places of the stack:
+service has no cookies or authentication); preflights cached ``MAX_AGE`` seconds. A
+preflight asking for private-network access (which Chromium sends before a public page calls
+a private address) is allowed to the origins listed, never under ``*``: a service on a
+private network is not opened to every page on the web. Its two parts sit at two places of
+the stack:
 
 - ``AnswerHeaders`` wraps the whole app, FastAPI's error middleware included: every answer
   to a cross-origin request gets its ``Access-Control-*`` headers and ``Vary: Origin`` from
@@ -33,7 +36,7 @@ from starlette.routing import BaseRoute, Match
 from starlette.types import ASGIApp, Message, Receive, Scope, Send
 
 from service.api.contract.problems import ProblemError, ProblemKind, problem_response
-from service.settings import Settings
+from service.settings import ANY_ORIGIN, Settings
 
 NOSNIFF = (b"x-content-type-options", b"nosniff")
 ALLOW_HEADERS = ("Content-Type", "Accept", "X-Request-ID")
@@ -56,13 +59,15 @@ def cors(app: ASGIApp, settings: Settings, methods: Iterable[str] = ()) -> CORSM
         allow_methods=tuple(methods),
         allow_headers=ALLOW_HEADERS,
         allow_credentials=False,
+        allow_private_network=settings.cors_origins != (ANY_ORIGIN,),
         expose_headers=EXPOSE_HEADERS,
         max_age=MAX_AGE,
     )
 
 
 def is_preflight(scope: Scope) -> bool:
-    """A CORS preflight: OPTIONS with Origin and Access-Control-Request-Method (Fetch §3.2.2)."""
+    """A CORS preflight: OPTIONS with Origin and Access-Control-Request-Method (the Fetch
+    standard's CORS protocol)."""
     if scope["method"] != "OPTIONS":
         return False
     names = {name for name, _ in scope["headers"]}
@@ -161,7 +166,9 @@ class Preflights:
                 asked = headers.get("access-control-request-headers", "")
                 clauses.append(f"the headers a page may send are {allowed}, not all of {asked}")
             elif failure == "private-network":
-                clauses.append("a page on a public network may not call it on a private one")
+                clauses.append(
+                    "with VERSOR_CORS_ORIGINS='*', no page may call it on a private network"
+                )
             else:
                 clauses.append(failure)
         return f"Preflight refused: {'; '.join(clauses)}."

@@ -1,8 +1,8 @@
 """The HTML pages: the playground (``/``), Swagger UI (``/docs``) and ReDoc (``/redoc``).
 
 Every page and every asset it loads comes from this service: the Swagger UI and ReDoc bundles
-are vendored under ``static/vendor/`` (see scripts/vendor_web_assets.py), ReDoc is told not to
-load web fonts, and the favicon is ours. The rule a test enforces on what is served: no
+are vendored under ``static/vendor/`` (see scripts/vendor_web_assets.py), the ReDoc page links
+no web fonts, and the favicon is ours. The rule a test enforces on what is served: no
 ``src``, ``href``, CSS ``url()``, ``@import``, ``fetch`` or ``import`` names another origin.
 Paths are built from the request's ``root_path``, so the pages also work behind a proxy that
 serves the app under a prefix.
