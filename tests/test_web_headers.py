@@ -407,8 +407,8 @@ def test_a_bad_origin_stops_the_service_with_one_line() -> None:
 # --- CORS: preflights -----------------------------------------------------------------------
 
 
-def test_without_the_setting_a_preflight_is_a_403_problem(client: httpx.Client) -> None:
-    response = preflight(client)
+def test_without_the_setting_a_preflight_is_a_403_problem(client_with: ServerFactory) -> None:
+    response = preflight(client_with())
     assert response.status_code == 403
     assert response.headers["content-type"] == "application/problem+json"
     document = response.json()
@@ -417,8 +417,10 @@ def test_without_the_setting_a_preflight_is_a_403_problem(client: httpx.Client) 
     assert not any(name.startswith("access-control-") for name in response.headers)
 
 
-def test_without_the_setting_no_answer_allows_another_origin(client: httpx.Client) -> None:
-    response = client.post(ROTATE, json=ROTATION, headers={"origin": ORIGIN})
+def test_without_the_setting_no_answer_allows_another_origin(
+    client_with: ServerFactory,
+) -> None:
+    response = client_with().post(ROTATE, json=ROTATION, headers={"origin": ORIGIN})
     assert response.status_code == 200
     assert not any(name.startswith("access-control-") for name in response.headers)
     assert "origin" not in vary(response)  # nothing varies by Origin
