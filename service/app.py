@@ -19,6 +19,7 @@ from service.api.routes import (
     rotations,
     sampling,
     statistics,
+    transforms,
 )
 from service.api.serving import offload
 from service.api.serving.middleware import InFlight, Recorder, ServingMiddleware
@@ -45,6 +46,7 @@ ROUTERS = (
     interpolation.router,
     statistics.router,
     sampling.router,
+    transforms.router,
 )
 
 
@@ -75,6 +77,11 @@ def create_app(settings: Settings | None = None) -> FastAPI:
             {
                 "name": "representations",
                 "description": "Euler and Davenport angles, rotation vectors and MRPs.",
+            },
+            {
+                "name": "transforms",
+                "description": "Rigid transforms p ↦ R p + t: matrices, exponential "
+                "coordinates, dual quaternions, composition, powers, means, interpolation.",
             },
             {"name": "operations", "description": "Probes and metrics."},
         ],

@@ -154,7 +154,7 @@ def power(q: FloatArray, t: FloatArray, exponent: npt.NDArray[np.float64]) -> Tr
     translation[p == 0] = 0.0
     translation[ones] = np.broadcast_to(t, (n, 3))[ones]
     if minus_ones.any():
-        translation[minus_ones] = inverse(q, t).translation[minus_ones]
+        translation[minus_ones] = np.broadcast_to(inverse(q, t).translation, (n, 3))[minus_ones]
     return Transform(geodesic.power(q, exponent), translation)
 
 

@@ -9,9 +9,15 @@ from collections.abc import Iterator
 import numpy as np
 import numpy.typing as npt
 
-from service.api.contract.fields import Batch, QuaternionRule, RequestModel, batch_fields
+from service.api.contract.fields import (
+    Batch,
+    QuaternionRule,
+    RequestModel,
+    batch_fields,
+    request_batches,
+)
 from service.api.contract.problems import INVALID, ErrorItem, ProblemError
-from service.core import quaternion, rotation
+from service.core import quaternion, rotation, transforms
 from service.core.quaternion import FloatArray, Order
 
 
@@ -198,6 +204,60 @@ def rotation_matrices(batch: Batch, *, orthonormalize: bool, tolerance: float) -
     return matrices
 
 
+def homogeneous_matrices(batch: Batch) -> transforms.MatrixParts:
+    """The parts of a field of 4×4 homogeneous matrices, each with its last row exactly
+    [0, 0, 0, 1] (−0 counts as 0); a 422 names each other item's last row. Their 3×3 blocks
+    are to be checked as rotation matrices (``rotation_matrices``)."""
+    parts = transforms.matrix_parts(batch.values)
+    bad = ~parts.last_row_exact
+    if bad.any():
+        rows = batch.values[:, 3, :]
+        raise _reject(
+            "A homogeneous matrix's last row must be exactly [0, 0, 0, 1].",
+            (
+                batch.error(
+                    f"last row {[float(x) for x in rows[i]]!r} is not exactly [0, 0, 0, 1]", i, 3
+                )
+                for i in _flagged(bad)
+            ),
+            int(bad.sum()),
+        )
+    return parts
+
+
+def unit_dual_quaternions(batch: Batch, *, tolerance: float) -> FloatArray:
+    """The (N, 8) [w, x, y, z] dual quaternions of a field, each unit to ``tolerance``: its
+    real part of norm within ``tolerance`` of 1, and its dual part orthogonal to the real one,
+    |real·dual| / (‖real‖ ‖dual‖) within ``tolerance`` of 0 (the cosine of the angle between
+    the two parts, 0 for a zero dual part). Relative, so that it does not depend on the
+    translation's scale: rounding to float64 leaves |real·dual| up to about 1e-16 ‖dual‖,
+    which an absolute bound would refuse for large translations."""
+    values = batch.values
+    check = transforms.dual_quaternion_check(values)
+    off_unit = ~(np.abs(check.real_norm - 1) <= tolerance)
+    not_orthogonal = ~(check.orthogonality <= tolerance)
+    bad = off_unit | not_orthogonal
+
+    def message(i: int) -> str:
+        if off_unit[i]:
+            return f"real part: norm {float(check.real_norm[i])!r} is not within {tolerance!r} of 1"
+        return (
+            f"real·dual is {float(check.real_dot_dual[i])!r}, not 0: |real·dual| / "
+            f"(‖real‖ ‖dual‖) is {float(check.orthogonality[i])!r}, over the tolerance "
+            f"{tolerance!r}"
+        )
+
+    if bad.any():
+        raise _reject(
+            "A unit dual quaternion has a real part of unit norm (|‖real‖ − 1| at most "
+            f"{tolerance!r}) and a dual part orthogonal to it (|real·dual| / (‖real‖ ‖dual‖) "
+            f'at most {tolerance!r}); or send "normalize": true.',
+            (batch.error(message(i), i) for i in _flagged(bad)),
+            int(bad.sum()),
+        )
+    return values
+
+
 def nonzero_vectors(batch: Batch) -> FloatArray:
     """The vectors of a field, rejecting zero ones (which have no direction)."""
     return _nonzero(batch.values, batch, "vector", "Vectors to align must be non-zero.")
@@ -317,12 +377,14 @@ def read_quaternions(body: RequestModel, *, tolerance: float) -> None:
     reordered to [w, x, y, z] from the request's ``order``, and the rotations (by the field's
     QuaternionRule) unit to ``tolerance``, or any non-zero one with ``normalize``, divided
     by their norms (or, UNIT_AS_GIVEN, checked but kept as given). 422s as unit_quaternions.
+    The fields of nested elements (compose's transforms) are read alike, by the request's own
+    ``order`` and ``normalize``; their errors point into their element.
     """
     order: Order = getattr(body, "order", "wxyz")
     normalize: bool = getattr(body, "normalize", False)
-    for name, spec in batch_fields(type(body)).items():
-        rule = spec.quaternions
-        batch = getattr(body, name)
+    for holder, name in request_batches(body):
+        rule = batch_fields(type(holder))[name].quaternions
+        batch = getattr(holder, name)
         if rule is None or batch is None:
             continue
         if rule is QuaternionRule.UNIT:
@@ -331,4 +393,4 @@ def read_quaternions(body: RequestModel, *, tolerance: float) -> None:
             if rule is QuaternionRule.UNIT_AS_GIVEN:
                 unit_quaternions(batch, order, normalize=normalize, tolerance=tolerance)
             values = quaternion.from_order(batch.values, order)
-        setattr(body, name, batch.replace(values))
+        setattr(holder, name, batch.replace(values))

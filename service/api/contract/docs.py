@@ -76,6 +76,12 @@ AXES_PER_ITEM = (
     "the other field like NumPy broadcasting."
 )
 PAIRING = " The fields pair up like NumPy broadcasting (equal lengths, or one item)."
+TRANSFORM = (
+    " A transform is two fields, rotation (unit quaternions) and translation ([x, y, z]), "
+    "mapping p to R_q p + t (the rotation first); each takes one item or a list, and they pair "
+    "up like NumPy broadcasting."
+)
+UNIT_TOLERANCE = " The unit tolerance is VERSOR_UNIT_TOLERANCE (default 1e-6)."
 
 NPY_SCHEMA = {
     "type": "string",

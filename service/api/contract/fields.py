@@ -10,17 +10,30 @@ reordered to [w, x, y, z], and for rotations checked for unit norm and normalize
 
 The fields many requests share (``order``, ``normalize``) are declared once, in the mixins
 ``Ordered`` and ``Normalizable``.
+
+A field may also hold a list of nested request models (``Elements``: compose's transforms,
+each its own one-or-many fields). Their batches are fields of the request like any other:
+``request_batches`` walks them, their pointers name the element (``/transforms/1/rotation``),
+and the request's ``order`` and ``normalize`` apply to them.
 """
 
 import functools
 import math
+from collections.abc import Iterator
 from dataclasses import dataclass
 from enum import Enum
-from typing import Annotated, Any, get_args
+from typing import Annotated, Any, get_args, get_origin
 
 import numpy as np
 import numpy.typing as npt
-from pydantic import BaseModel, ConfigDict, Field, GetCoreSchemaHandler
+from pydantic import (
+    AfterValidator,
+    BaseModel,
+    ConfigDict,
+    Field,
+    GetCoreSchemaHandler,
+    ValidationInfo,
+)
 from pydantic_core import PydanticCustomError, core_schema
 
 from service.api.contract import docs
@@ -241,11 +254,12 @@ class RequestModel(BaseModel):
     model_config = ConfigDict(extra="forbid", strict=True)
 
     def item_count(self) -> int:
-        """How many items the request holds: its longest batch field (1 if it has none).
-        It decides where the request's work runs, and the metrics count it."""
+        """How many items the request holds: its longest batch field, nested ones included
+        (1 if it has none). It decides where the request's work runs, and the metrics count
+        it."""
         longest = 1
-        for name in batch_fields(type(self)):
-            batch = getattr(self, name)
+        for holder, name in request_batches(self):
+            batch = getattr(holder, name)
             if batch is not None and len(batch) > longest:
                 longest = len(batch)
         return longest
@@ -254,10 +268,51 @@ class RequestModel(BaseModel):
     def single(self) -> bool:
         """Whether every batch field held one item: the answer is then one item too."""
         return all(
-            getattr(self, name).single
-            for name in batch_fields(type(self))
-            if getattr(self, name) is not None
+            getattr(holder, name).single
+            for holder, name in request_batches(self)
+            if getattr(holder, name) is not None
         )
+
+
+@functools.cache
+def nested_lists(model: type[BaseModel]) -> dict[str, type[RequestModel]]:
+    """The fields of a request model that hold a list of nested request models (``Elements``),
+    with the model of their elements."""
+    found: dict[str, type[RequestModel]] = {}
+    for name, info in model.model_fields.items():
+        if get_origin(info.annotation) is list:
+            (element,) = get_args(info.annotation)
+            if isinstance(element, type) and issubclass(element, RequestModel):
+                found[name] = element
+    return found
+
+
+def request_batches(body: BaseModel) -> Iterator[tuple[BaseModel, str]]:
+    """Every one-or-many field of a request as (the model holding it, its name): the body's
+    own, then those of the elements of its nested lists, in order."""
+    model = type(body)
+    for name in batch_fields(model):
+        yield body, name
+    for name in nested_lists(model):
+        element: BaseModel
+        for element in getattr(body, name):
+            for inner in batch_fields(type(element)):
+                yield element, inner
+
+
+def _point_into_elements(elements: list[RequestModel], info: ValidationInfo) -> list[RequestModel]:
+    # Each element's batches were validated as if at the top (/rotation): name the element.
+    for index, element in enumerate(elements):
+        for name in batch_fields(type(element)):
+            batch = getattr(element, name)
+            if batch is not None and batch.parameter is None:
+                batch.pointer = f"/{info.field_name}/{index}{batch.pointer}"
+    return elements
+
+
+POINT_INTO_ELEMENTS = AfterValidator(_point_into_elements)
+"""Annotated metadata of a field holding a list of nested request models: their batches'
+pointers name their element (``/transforms/1/rotation``), so errors point at the item."""
 
 
 OrderField = Annotated[

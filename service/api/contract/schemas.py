@@ -23,6 +23,7 @@ from pydantic import (
 from pydantic_core import PydanticCustomError
 
 from service.api.contract.fields import (
+    POINT_INTO_ELEMENTS,
     Angle,
     Angles,
     Batch,
@@ -37,6 +38,7 @@ from service.api.contract.fields import (
     Quaternion,
     QuaternionRule,
     Quaternions,
+    RequestModel,
     Scalars,
     UnitQuaternions,
     Vector,
@@ -124,15 +126,18 @@ class ComposeRequest(Normalizable):
     ]
 
 
+OrthonormalizeField = Annotated[
+    bool,
+    Field(
+        description="Replace each matrix by its nearest rotation (the orthogonal polar "
+        "factor) first, instead of rejecting one that is not orthonormal to the tolerance.",
+    ),
+]
+
+
 class FromMatrixRequest(Ordered):
     matrix: Matrices
-    orthonormalize: Annotated[
-        bool,
-        Field(
-            description="Replace each matrix by its nearest rotation (the orthogonal polar "
-            "factor) first, instead of rejecting one that is not orthonormal to the tolerance.",
-        ),
-    ] = False
+    orthonormalize: OrthonormalizeField = False
 
 
 class RotateRequest(Normalizable):
@@ -523,6 +528,143 @@ class AlignVectorsResponse(BaseModel):
     rssd: Number
     well_defined: bool
     sensitivity: Matrix | None = None
+
+
+# --- /v1/transforms --------------------------------------------------------------------------
+# A rigid transform p ↦ R_q p + t travels as two one-or-many fields, rotation and translation,
+# declared once (TransformParts) and read by every request that reads a transform.
+
+HomogeneousMatrix = Annotated[
+    list[Annotated[list[Number], Field(min_length=4, max_length=4)]],
+    Field(
+        min_length=4,
+        max_length=4,
+        title="Homogeneous matrix",
+        description="4 rows of 4 numbers, row-major, acting on column vectors: [[R, t], "
+        "[0, 0, 0, 1]].",
+        examples=[
+            [[0.0, -1.0, 0.0, 1.0], [1.0, 0.0, 0.0, 2.0], [0.0, 0.0, 1.0, 3.0], [0, 0, 0, 1]]
+        ],
+    ),
+]
+ExpCoords = Annotated[
+    list[Number],
+    Field(
+        min_length=6,
+        max_length=6,
+        title="Exponential coordinates",
+        description="The rotation vector (radians), then the translational part of the twist.",
+    ),
+]
+DualQuaternion = Annotated[
+    list[Number],
+    Field(
+        min_length=8,
+        max_length=8,
+        title="Dual quaternion",
+        description="The real part, then the dual part, each a quaternion in the request's order.",
+    ),
+]
+RotationField = Annotated[
+    UnitQuaternions,
+    Field(description="The rotations R_q of the transforms (unit quaternions), applied first."),
+]
+TranslationField = Annotated[
+    Points,
+    Field(description="The translations t, applied after the rotation: p ↦ R_q p + t."),
+]
+
+
+class TransformParts(RequestModel):
+    """A transform: its rotation and translation, one-or-many each, pairing like NumPy."""
+
+    rotation: RotationField
+    translation: TranslationField
+
+
+class TransformFields(TransformParts, Normalizable):
+    """A request that reads a transform: its two fields, with the request's order and
+    normalize."""
+
+
+class TransformRequest(TransformFields):
+    pass
+
+
+class TransformFromMatrixRequest(Ordered):
+    matrix: Annotated[Batch, OneOrMany(HomogeneousMatrix, depth=2, item_shape=(4, 4))]
+    orthonormalize: OrthonormalizeField = False
+
+
+class FromExpCoordsRequest(Ordered):
+    exp_coords: Annotated[Batch, OneOrMany(ExpCoords, depth=1, item_shape=(6,))]
+
+
+class FromDualQuaternionRequest(Ordered):
+    dual_quaternion: Annotated[Batch, OneOrMany(DualQuaternion, depth=1, item_shape=(8,))]
+    normalize: Annotated[
+        bool,
+        Field(
+            description="Normalize each dual quaternion first (SciPy's "
+            "normalize_dual_quaternion) instead of rejecting one that is not unit to the "
+            "tolerance: a zero real part is the identity rotation."
+        ),
+    ] = False
+
+
+class ComposeTransformsRequest(Normalizable):
+    transforms: Annotated[
+        list[TransformParts],
+        POINT_INTO_ELEMENTS,
+        Field(
+            description="Transforms in the order they are applied, at least one; each element's "
+            "fields take one item or a list, and the elements pair up like NumPy broadcasting."
+        ),
+    ]
+
+
+class ApplyRequest(TransformFields):
+    points: Annotated[Points, Field(description="The points they move.")]
+    inverse: Annotated[
+        bool, Field(description="Apply the inverse transforms, R⁻¹ (p − t), instead.")
+    ] = False
+
+
+class TransformPowerRequest(TransformFields):
+    exponent: Scalars
+
+
+class TransformMeanRequest(TransformFields):
+    weights: WeightsField = None
+
+
+class TransformInterpolateRequest(TransformFields):
+    times: Annotated[Times, Field(description="Keyframe times, strictly increasing, at least 2.")]
+    at: Annotated[Times, Field(description="Times within [times[0], times[-1]] to evaluate at.")]
+    method: Annotated[
+        Literal["screw", "decoupled"],
+        Field(
+            description="screw: along the constant screw motion between keyframes (ScLERP); "
+            "decoupled: slerp of the rotation, linear interpolation of the translation."
+        ),
+    ]
+
+
+class TransformResponse(BaseModel):
+    rotation: QuaternionOut
+    translation: Vector | list[Vector]
+
+
+class HomogeneousMatrixResponse(BaseModel):
+    matrix: HomogeneousMatrix | list[HomogeneousMatrix]
+
+
+class ExpCoordsResponse(BaseModel):
+    exp_coords: ExpCoords | list[ExpCoords]
+
+
+class DualQuaternionResponse(BaseModel):
+    dual_quaternion: DualQuaternion | list[DualQuaternion]
 
 
 # --- Operations ------------------------------------------------------------------------------

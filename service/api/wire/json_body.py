@@ -27,7 +27,14 @@ import simdjson
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from service.api.contract.fields import BATCH_TAGS, MANY, Batch, OneOrMany, batch_fields
+from service.api.contract.fields import (
+    BATCH_TAGS,
+    MANY,
+    Batch,
+    OneOrMany,
+    batch_fields,
+    nested_lists,
+)
 from service.api.contract.problems import (
     INVALID,
     INVALID_JSON,
@@ -197,7 +204,8 @@ def _error_count(value: Any, shape: tuple[int, ...]) -> int:
 
 def _cap_errors(model: type[BaseModel], document: Any) -> tuple[Any, int]:
     """``document`` with each list field cut after the item where its errors reach
-    MAX_LISTED_ERRORS, and the number of errors in the items cut off."""
+    MAX_LISTED_ERRORS, and the number of errors in the items cut off; the list fields of
+    nested elements (compose's transforms) alike, each in its element."""
     if not isinstance(document, dict):
         return document, 0
     capped, uncounted = document, 0
@@ -223,23 +231,44 @@ def _cap_errors(model: type[BaseModel], document: Any) -> tuple[Any, int]:
             capped = dict(capped) if capped is document else capped
             capped[name] = value[:cut]
             uncounted += rest
+    for name, element_model in nested_lists(model).items():
+        elements = document.get(name)
+        if not isinstance(elements, list):
+            continue
+        for index, element in enumerate(elements):
+            element_capped, element_uncounted = _cap_errors(element_model, element)
+            if element_capped is not element:
+                capped = dict(capped) if capped is document else capped
+                if capped[name] is elements:
+                    capped[name] = list(elements)
+                capped[name][index] = element_capped
+                uncounted += element_uncounted
     return capped, uncounted
 
 
-def check_item_limit(document: Any, limit: int) -> None:
-    """A 413 if any top-level array of the document holds more than ``limit`` items."""
+def check_item_limit(document: Any, limit: int, model: type[BaseModel] | None = None) -> None:
+    """A 413 if any top-level array of the document holds more than ``limit`` items, or, with
+    the request ``model``, any array field of the elements of its nested lists."""
     if not isinstance(document, dict):
         return
     for key, value in document.items():
         if isinstance(value, list) and len(value) > limit:
-            raise _too_many_items(key, len(value), limit)
+            raise _too_many_items(pointer(key), len(value), limit)
+    for name in nested_lists(model) if model is not None else ():
+        elements = document.get(name)
+        for index, element in enumerate(elements if isinstance(elements, list) else ()):
+            if not isinstance(element, dict):
+                continue
+            for key, value in element.items():
+                if isinstance(value, list) and len(value) > limit:
+                    raise _too_many_items(pointer(name, index, key), len(value), limit)
 
 
-def _too_many_items(key: str, count: int, limit: int) -> ProblemError:
+def _too_many_items(where: str, count: int, limit: int) -> ProblemError:
     return ProblemError(
         TOO_LARGE,
         f"The request holds more items than the limit of {limit} per field.",
-        [ErrorItem(pointer=pointer(key), message=f"{count} items, limit {limit}")],
+        [ErrorItem(pointer=where, message=f"{count} items, limit {limit}")],
     )
 
 
@@ -252,7 +281,7 @@ def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> Mode
         if decoded is not None:
             return decoded
     document = parse(body)
-    check_item_limit(document, max_items)
+    check_item_limit(document, max_items, model)
     return validate(model, document)
 
 
@@ -305,8 +334,11 @@ def number_limit(model: type[BaseModel], max_items: int) -> int:
 
 @functools.cache
 def _numbers_per_item(model: type[BaseModel]) -> int:
-    # Cached per model: summed anew, it cost as much as parsing a one-item body.
-    return sum(spec.numbers_per_item for spec in batch_fields(model).values())
+    # Cached per model: summed anew, it cost as much as parsing a one-item body. A nested
+    # list (compose's transforms) counts as a field whose items are its elements' items: its
+    # elements hold max_items items of their fields' numbers between them.
+    own = sum(spec.numbers_per_item for spec in batch_fields(model).values())
+    return own + sum(_numbers_per_item(element) for element in nested_lists(model).values())
 
 
 def check_number_limit(model: type[BaseModel], body: bytes | bytearray, max_items: int) -> None:
@@ -353,13 +385,16 @@ def longest_array(model: type[BaseModel], max_items: int) -> int:
     """The most numbers one array of a body of ``model`` may hold: ``max_items`` where a
     field's items are numbers (the batch is the array), else SMALL_FIELD_VALUES: more than
     the longest row of any item (a quaternion's 4, a matrix row's 3), few enough to parse
-    for the precise 422 an array of the wrong length gets."""
+    for the precise 422 an array of the wrong length gets. The fields of nested elements
+    count as the body's own."""
     longest = SMALL_FIELD_VALUES
     for spec in batch_fields(model).values():
         if not spec.item_shape:
             return max(longest, max_items)
         row = spec.item_shape[-1] if spec.item_shape[-1] >= 0 else spec.numbers_per_item
         longest = max(longest, row)
+    for element in nested_lists(model).values():
+        longest = max(longest, longest_array(element, max_items))
     return longest
 
 
@@ -441,7 +476,7 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
         value = document[key]
         spec = fields.get(key)
         if isinstance(value, simdjson.Array) and len(value) > max_items:
-            raise _too_many_items(key, len(value), max_items)  # as the strict path would
+            raise _too_many_items(pointer(key), len(value), max_items)  # as the strict path would
         if spec is not None and isinstance(value, simdjson.Array) and _is_many(value, spec):
             batch = _copy_batch(value, key, spec, max_items)
             if batch is None:
@@ -461,6 +496,7 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
     zeros = any((batch.values == 0).any() for batch in arrays.values())
     if (zeros or _holds_integer_zero(list(small.values()))) and _has_integer_minus_zero(body):
         return None  # simdjson reads the integer -0 as 0; the strict path keeps its sign
+    check_item_limit(small, max_items, model)  # the fields of nested elements, as the strict path
     try:
         instance = validate(model, small)
     except ProblemError:
@@ -473,6 +509,8 @@ def _holds_integer_zero(value: Any) -> bool:
     have been written -0 (simdjson's integers have no sign of zero; json's floats do)."""
     if isinstance(value, list):
         return any(_holds_integer_zero(item) for item in value)
+    if isinstance(value, dict):  # an element of a nested list
+        return any(_holds_integer_zero(item) for item in value.values())
     return type(value) is int and value == 0
 
 

@@ -25,7 +25,7 @@ import numpy.typing as npt
 from pydantic import BaseModel, TypeAdapter, ValidationError
 from starlette.datastructures import QueryParams
 
-from service.api.contract.fields import Batch, OneOrMany, batch_fields
+from service.api.contract.fields import Batch, OneOrMany, batch_fields, nested_lists
 from service.api.contract.problems import INVALID, INVALID_NPY, TOO_LARGE, ErrorItem, ProblemError
 from service.api.wire import json_body
 from service.api.wire.media import NPY
@@ -182,10 +182,18 @@ _FLAGS = {"true": True, "false": False}
 @dataclass(frozen=True, slots=True)
 class Rows:
     """One form of a .npy body: each row holds an item of each field of ``fields``, side by
-    side, in order; each field of ``query`` is one item, a query parameter, for every row."""
+    side, in order; each field of ``query`` is one item, a query parameter, for every row.
+
+    A field of an element of a nested list is named by its path, ``"transforms/0/rotation"``:
+    the layout builds the list's elements, numbered from 0, from the fields named."""
 
     fields: tuple[str, ...]
     query: tuple[str, ...] = ()
+
+    @property
+    def heads(self) -> frozenset[str]:
+        """The request model's fields that the rows hold (a nested list by its name)."""
+        return frozenset(path.split("/")[0] for path in self.fields)
 
 
 @dataclass(frozen=True)
@@ -211,25 +219,31 @@ class Npy:
         """The request model of a .npy body and its query parameters (a 422 for bad ones)."""
         query = Query(params)
         form = self._form(model, array, query)
-        specs = batch_fields(model)
         values: dict[str, Any] = {}
+        elements: dict[str, dict[int, dict[str, Batch]]] = {}
         column = 0
-        for name in form.fields:
-            width = _width(specs[name], array)
+        for path in form.fields:
+            item = _spec(model, path)
+            width = _width(item, array)
             part = array
             if array.ndim == 2:  # columns of the rows, as the field's items
-                shape = (
-                    specs[name].item_shape
-                    if width == math.prod(specs[name].item_shape)
-                    else (width,)
-                )
+                shape = item.item_shape if width == math.prod(item.item_shape) else (width,)
                 part = array[:, column : column + width].reshape((len(array), *shape))
-            values[name] = Batch(np.ascontiguousarray(part), pointer="")
+            batch = Batch(np.ascontiguousarray(part), pointer="")
+            head, *rest = path.split("/")
+            if rest:  # a field of an element of a nested list
+                elements.setdefault(head, {}).setdefault(int(rest[0]), {})[rest[1]] = batch
+            else:
+                values[head] = batch
             column += width
+        for head, numbered in elements.items():
+            element = nested_lists(model)[head]
+            values[head] = [element.model_construct(None, **numbered[i]) for i in sorted(numbered)]
+        specs = batch_fields(model)
         rows = " and ".join(form.fields)
         for name, info in model.model_fields.items():
             text = query.get(name)  # (every field's name is a parameter known to the route)
-            if name in form.fields:
+            if name in form.heads:
                 if text is not None:
                     message = f"not taken with an {_shape_of(array)} array, whose rows hold it"
                     query.error(name, message)
@@ -250,6 +264,9 @@ class Npy:
                     if numbers is None
                     else stand_in.replace(numbers.reshape((1, *spec.item_shape)))
                 )
+            elif name in nested_lists(model):  # a nested list these rows do not hold
+                if text is not None:
+                    query.error(name, f"not taken with an {_shape_of(array)} array")
             elif text is not None:
                 values[name] = _small_field(model, name, text, query)
             elif info.is_required():
@@ -334,6 +351,8 @@ class Npy:
             info = model.model_fields[name]
             if name in specs and not any(name in form.query for form in self.forms):
                 continue
+            if name in nested_lists(model):
+                continue  # the elements' fields are columns of the rows
             description = info.description or ""
             if name in specs:
                 forms = [form for form in self.forms if name in form.query]
@@ -362,8 +381,16 @@ def _width(spec: OneOrMany, array: FloatArray) -> int:
     return math.prod(spec.item_shape)
 
 
+def _spec(model: type[BaseModel], path: str) -> OneOrMany:
+    """The item spec of a field, or of a field of a nested list's elements by its path."""
+    head, *rest = path.split("/")
+    if not rest:
+        return batch_fields(model)[head]
+    return batch_fields(nested_lists(model)[head])[rest[-1]]
+
+
 def _row_shapes(model: type[BaseModel], form: Rows) -> list[tuple[int, ...]]:
-    specs = [batch_fields(model)[name] for name in form.fields]
+    specs = [_spec(model, name) for name in form.fields]
     if len(specs) == 1 and len(specs[0].item_shape) > 1:
         return [specs[0].item_shape]  # matrices: (N, 3, 3)
     if len(specs) == 1 and -1 in specs[0].item_shape:
