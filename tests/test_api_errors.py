@@ -680,6 +680,113 @@ CATALOGUE += [
 ]
 
 
+# The rules of the rigid transforms (/v1/transforms); appended as a block.
+TRANSFORMS = "/v1/transforms"
+MOVE = {"rotation": IDENTITY, "translation": [1, 2, 3]}
+CATALOGUE += [
+    Bad(
+        "translation of 2",
+        f"{TRANSFORMS}/to-matrix",
+        doc({"rotation": IDENTITY, "translation": [[1, 2, 3], [1, 2]]}),
+        422,
+        [("/translation/1", "expected an array of 3 items, got 2")],
+    ),
+    Bad(
+        "homogeneous matrix whose last row is not [0, 0, 0, 1]",
+        f"{TRANSFORMS}/from-matrix",
+        doc({"matrix": [[[1, 0, 0, 1], [0, 1, 0, 2], [0, 0, 1, 3], [0, 0, 0, 2]]]}),
+        422,
+        [("/matrix/0/3", "last row [0.0, 0.0, 0.0, 2.0] is not exactly [0, 0, 0, 1]")],
+    ),
+    Bad(
+        "dual quaternion with a non-unit real part",
+        f"{TRANSFORMS}/from-dual-quaternion",
+        doc({"dual_quaternion": [2, 0, 0, 0, 0, 0.5, 1, 1.5]}),
+        422,
+        [("/dual_quaternion", "real part: norm 2.0 is not within 1e-06 of 1")],
+    ),
+    Bad(
+        "dual part not orthogonal to the real part",
+        f"{TRANSFORMS}/from-dual-quaternion",
+        doc({"dual_quaternion": [[1, 0, 0, 0, 0, 0, 0, 0], [1, 0, 0, 0, 0.5, 0, 0, 0]]}),
+        422,
+        [
+            (
+                "/dual_quaternion/1",
+                "real·dual is 0.5, not 0: |real·dual| / (‖real‖ ‖dual‖) is 1.0, over the "
+                "tolerance 1e-06",
+            )
+        ],
+    ),
+    Bad(
+        "compose of no transforms",
+        f"{TRANSFORMS}/compose",
+        doc({"transforms": []}),
+        422,
+        [("/transforms", "at least 1 transform is needed")],
+    ),
+    Bad(
+        "a non-unit rotation in a compose element",
+        f"{TRANSFORMS}/compose",
+        doc(
+            {"transforms": [MOVE, {"rotation": [IDENTITY, [0, 0, 2, 0]], "translation": [0, 0, 0]}]}
+        ),
+        422,
+        [("/transforms/1/rotation/1", "norm 2.0 is not within 1e-06 of 1")],
+    ),
+    Bad(
+        "compose elements that do not pair",
+        f"{TRANSFORMS}/compose",
+        doc(
+            {
+                "transforms": [
+                    {"rotation": [IDENTITY] * 2, "translation": [0, 0, 0]},
+                    {"rotation": [IDENTITY] * 3, "translation": [0, 0, 0]},
+                ]
+            }
+        ),
+        422,
+        [
+            (
+                "/transforms/0/rotation",
+                "2 items do not pair with the 3 items of /transforms/1/rotation",
+            ),
+            (
+                "/transforms/1/rotation",
+                "3 items do not pair with the 2 items of /transforms/0/rotation",
+            ),
+        ],
+    ),
+    Bad(
+        "keyframe transforms for other times",
+        f"{TRANSFORMS}/interpolate",
+        doc({**MOVE, "rotation": [IDENTITY] * 3, "times": [0, 1], "at": [0], "method": "screw"}),
+        422,
+        [
+            ("/times", "2 items do not pair with the 3 items of /rotation"),
+            ("/rotation", "3 items do not pair with the 2 items of /times"),
+        ],
+    ),
+    Bad(
+        "transform interpolation at out of range",
+        f"{TRANSFORMS}/interpolate",
+        doc({**MOVE, "times": [0, 1], "at": [1.5], "method": "decoupled"}),
+        422,
+        [("/at/0", "time 1.5 is outside [0.0, 1.0]")],
+    ),
+    Bad(
+        "moved point out of range",
+        f"{TRANSFORMS}/apply",
+        doc({**MOVE, "translation": [1e308, 0, 0], "points": [[1e308, 0, 0]]}),
+        422,
+        [
+            ("/translation", "moved point is out of the float64 range"),
+            ("/points/0", "moved point is out of the float64 range"),
+        ],
+    ),
+]
+
+
 def send(client: httpx.Client, bad: Bad) -> Any:
     headers = dict(bad.headers)
     if bad.content_type is not None:

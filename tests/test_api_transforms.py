@@ -700,7 +700,10 @@ def test_an_empty_transforms_list_is_refused(client: httpx.Client) -> None:
         ({"times": [0], "at": [0]}, [("/times", "1 keyframe times, at least 2 are needed")]),
         (
             {"times": [0, 1, 2, 3], "at": [0]},
-            [("/times", "4 times for 3 transforms"), ("/rotation", "3 items for 4 times")],
+            [
+                ("/times", "4 items do not pair with the 3 items of /rotation"),
+                ("/rotation", "3 items do not pair with the 4 items of /times"),
+            ],
         ),
         (
             {"times": [0, 1, 2], "at": [0], "method": "slerp"},

@@ -417,15 +417,15 @@ def mean(body: TransformMeanRequest) -> Answer:
     **docs.operation(
         summary="Interpolate rigid transforms between keyframes",
         description="The transforms at the times `at` of a path through keyframe transforms "
-        "at strictly increasing `times` (at least 2; rotation and translation one per time, "
-        'or one for every time). "screw": along the constant screw motion between '
-        "consecutive keyframes, T_i ∘ (T_i⁻¹ T_{i+1})^s with s the fraction of the segment "
-        '(ScLERP); "decoupled": the rotation slerped and the translation interpolated '
-        "linearly. Both rotations are /v1/rotations/interpolate's slerp (the short way, "
-        "antipodal keyframe quaternions included; a time equal to an inner keyframe's ends "
-        "the segment before it); a pure rotation moves along the slerp, a pure translation "
-        "along the straight line, and a keyframe's time gives the keyframe exactly. Every "
-        "`at` must be within [times[0], times[-1]]." + docs.UNIT,
+        "at strictly increasing `times` (at least 2), which pair with rotation and translation "
+        'like NumPy broadcasting (one item is the same for every time). "screw": along the '
+        "constant screw motion between consecutive keyframes, T_i ∘ (T_i⁻¹ T_{i+1})^s with s "
+        'the fraction of the segment (ScLERP); "decoupled": the rotation slerped and the '
+        "translation interpolated linearly. Both rotations are /v1/rotations/interpolate's "
+        "slerp (the short way, antipodal keyframe quaternions included; a time equal to an "
+        "inner keyframe's ends the segment before it); a pure rotation moves along the slerp, "
+        "a pure translation along the straight line, and a keyframe's time gives the keyframe "
+        "exactly. Every `at` must be within [times[0], times[-1]]." + docs.UNIT,
         example={
             "times": [0, 1],
             "rotation": [[1, 0, 0, 0], [0, 0, 0, 1]],
@@ -444,21 +444,13 @@ def mean(body: TransformMeanRequest) -> Answer:
     ),
 )
 def interpolate(body: TransformInterpolateRequest) -> Answer:
-    count = broadcast(body.rotation, body.translation)
     if len(body.times) < 2:
         raise ProblemError(
             INVALID,
             "Interpolation needs at least 2 keyframes.",
             [body.times.error(f"{len(body.times)} keyframe times, at least 2 are needed")],
         )
-    if count != len(body.times):
-        given = [field for field in (body.rotation, body.translation) if len(field) != 1]
-        raise ProblemError(
-            INVALID,
-            "There must be one transform per keyframe time.",
-            [body.times.error(f"{len(body.times)} times for {count} transforms")]
-            + [field.error(f"{len(field)} items for {len(body.times)} times") for field in given],
-        )
+    count = broadcast(body.times, body.rotation, body.translation)
     times = increasing(body.times, "time")
     at = within(body.at, float(times[0]), float(times[-1]), "time")
     q = np.ascontiguousarray(np.broadcast_to(body.rotation.values, (count, 4)))
