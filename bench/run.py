@@ -764,12 +764,25 @@ def benchmark(
         return core_table(rows, core_bench.SCIPY_FROM_MATRIX)
 
     def transforms() -> str:
+        from bench import transforms_http
+
         rows = transforms_bench.run(
             config.core_ns, repeats=config.core_repeats, min_sample=config.core_min_sample
         )
-        run.results["transforms"] = {"rows": rows}
+        http = transforms_http.run(config.client_ns, config.client_repeats, env)
+        run.results["transforms"] = {"rows": rows, "http": http}
         run.goals.extend(transforms_goals(rows, config))
-        return transforms_table(rows)
+        for r in http:  # apply as fast as rotate, and within its memory
+            n = fmt_n(r["n"])
+            run.goals.append(
+                at_least("transforms", f"HTTP apply ÷ rotate, N={n}", 0.9, r["throughput_ratio"])
+            )
+            run.goals.append(
+                at_most(
+                    "transforms", f"HTTP apply ÷ rotate peak RSS, N={n}", 1 / 0.9, r["growth_ratio"]
+                )
+            )
+        return transforms_table(rows) + "\n\n" + transforms_http.table(http)
 
     def small() -> str:
         wrk = http_bench.find_wrk(wrk_path)
