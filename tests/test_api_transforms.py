@@ -5,6 +5,7 @@ takes one; every error of the contract, each pointing at its item; the nested pi
 needs (pointers into elements, limits that count them); and a few hypothesis properties.
 """
 
+import json
 import math
 from typing import Any
 
@@ -17,6 +18,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import RigidTransform, Rotation, Slerp
 
+from service.api.contract.problems import ProblemError
 from service.api.contract.schemas import ComposeTransformsRequest, TransformRequest
 from service.api.wire import json_body
 from service.api.wire.json_body import FAST_PATH_MIN_BYTES
@@ -938,3 +940,60 @@ def test_property_interpolate_at_a_keyframe_is_the_keyframe(
     result = ok(client, f"{T}/interpolate", body)
     assert result["translation"] == body["translation"]
     same_rotation(result["rotation"], body["rotation"], atol=1e-15)
+
+
+# --- the fast JSON path reads nested elements as the strict path does -------------------------
+
+MINUS_ZERO = "MINUS_ZERO"  # an integer -0, which json.dumps cannot write: replaced in the text
+NUMBER = st.one_of(
+    st.floats(-10, 10), st.integers(-3, 3), st.sampled_from([0, -0.0, MINUS_ZERO, True, "1"])
+)
+ITEM = st.lists(NUMBER, min_size=3, max_size=4)
+ELEMENT = st.dictionaries(
+    st.sampled_from(["rotation", "translation", "other"]),
+    st.one_of(ITEM, st.lists(ITEM, max_size=3)),
+    max_size=3,
+)
+
+
+def fast_and_strict(document: Any) -> tuple[Any, Any]:
+    """The fast path's model (None where it steps aside) and the strict path's (None where it
+    refuses the body) of one document."""
+    raw = json.dumps(document).replace(f'"{MINUS_ZERO}"', "-0").encode()
+    body = raw + b" " * FAST_PATH_MIN_BYTES
+    fast = json_body._decode_fast(ComposeTransformsRequest, body, 10**6)
+    try:
+        parsed = json_body.parse_json(body)
+        json_body.check_item_limit(parsed, 10**6, ComposeTransformsRequest)
+        strict = json_body.validate(ComposeTransformsRequest, parsed)
+    except ProblemError:
+        return fast, None
+    return fast, strict
+
+
+def batches_of(body: ComposeTransformsRequest) -> list[tuple[str, bool, bytes, tuple[int, ...]]]:
+    return [
+        (batch.pointer, batch.single, batch.values.tobytes(), batch.values.shape)
+        for element in body.transforms
+        for batch in (element.rotation, element.translation)
+    ]
+
+
+@settings(max_examples=150, deadline=None)
+@given(elements=st.lists(ELEMENT, max_size=3))
+def test_fast_path_agrees_with_the_strict_path_on_nested_elements(
+    elements: list[dict[str, Any]],
+) -> None:
+    fast, strict = fast_and_strict({"transforms": elements})
+    if strict is None:
+        assert fast is None
+    elif fast is not None:
+        assert batches_of(fast) == batches_of(strict)  # bit for bit: -0.0 is not 0.0
+
+
+def test_fast_path_takes_a_large_nested_batch() -> None:
+    q, t = random_transforms(2000, 26)
+    fast, strict = fast_and_strict({"transforms": [body_of(q, t), ONE]})
+    assert fast is not None
+    assert strict is not None
+    assert batches_of(fast) == batches_of(strict)

@@ -19,6 +19,8 @@ import itertools
 import json
 import math
 from collections import Counter
+from collections.abc import Iterator
+from dataclasses import dataclass
 from typing import Any, TypeVar
 
 import numpy as np
@@ -454,54 +456,108 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
 
     Accepts only a valid object with unique, known keys whose batch fields are regular arrays
     of JSON numbers that fit a float64; the small fields go through the strict validation.
-    Regularity is checked on the raw bytes: with numbers and whitespace deleted, the document
-    must equal the skeleton its values imply (so a ragged batch or a nested array, which
-    simdjson's flattening copy would not notice, steps aside).
+    The elements of a nested list (compose's transforms) are read alike, each an object of
+    its own. Regularity is checked on the raw bytes: with numbers and whitespace deleted, the
+    document must equal the skeleton its values imply (so a ragged batch or a nested array,
+    which simdjson's flattening copy would not notice, steps aside).
     """
-    fields = batch_fields(model)
     try:
         document = simdjson.Parser().parse(body)
     except (ValueError, RuntimeError):  # not JSON or UTF-8, a number out of range, too deep
         return None
     if not isinstance(document, simdjson.Object):
         return None
+    read = _read_object(model, document, (), max_items)
+    if read is None:
+        return None
+    if body.translate(None, _NUMBER_AND_SPACE) != read.skeleton.translate(None, _NUMBER_AND_SPACE):
+        return None
+    zeros = any((batch.values == 0).any() for batch in read.batches())
+    if (zeros or _holds_integer_zero(list(read.small.values()))) and _has_integer_minus_zero(body):
+        return None  # simdjson reads the integer -0 as 0; the strict path keeps its sign
+    try:
+        instance = validate(model, read.small)
+    except ProblemError:
+        return None
+    return read.fill(instance)
+
+
+@dataclass(frozen=True, slots=True)
+class _Read:
+    """An object of the body as the fast path read it: its small fields as values (its batch
+    fields as empty lists, to be validated as empty batches), its batches, the elements of
+    its nested lists, and the skeleton of its bytes."""
+
+    small: dict[str, Any]
+    arrays: dict[str, Batch]
+    elements: dict[str, list["_Read"]]
+    skeleton: bytes
+
+    def batches(self) -> Iterator[Batch]:
+        yield from self.arrays.values()
+        for read in self.elements.values():
+            for element in read:
+                yield from element.batches()
+
+    def fill(self, instance: ModelT) -> ModelT:
+        """The validated ``instance`` with the batches put in place of the empty ones."""
+        update: dict[str, Any] = dict(self.arrays)
+        for name, read in self.elements.items():
+            validated = getattr(instance, name)
+            update[name] = [
+                element.fill(model) for element, model in zip(read, validated, strict=True)
+            ]
+        return instance.model_copy(update=update)
+
+
+def _read_object(
+    model: type[BaseModel],
+    document: "simdjson.Object",
+    where: tuple[str | int, ...],
+    max_items: int,
+) -> _Read | None:
+    """An object of the body (at ``where``) as the fast path reads it, or None."""
     keys = list(document.keys())
     if len(set(keys)) != len(keys) or not set(keys) <= set(model.model_fields):
         return None
-
+    fields, nested = batch_fields(model), nested_lists(model)
     small: dict[str, Any] = {}
     arrays: dict[str, Batch] = {}
+    elements: dict[str, list[_Read]] = {}
     skeleton_parts = []
     for key in keys:
         value = document[key]
         spec = fields.get(key)
         if isinstance(value, simdjson.Array) and len(value) > max_items:
-            raise _too_many_items(pointer(key), len(value), max_items)  # as the strict path would
+            # as the strict path would
+            raise _too_many_items(pointer(*where, key), len(value), max_items)
         if spec is not None and isinstance(value, simdjson.Array) and _is_many(value, spec):
-            batch = _copy_batch(value, key, spec, max_items)
+            batch = _copy_batch(value, pointer(*where, key), spec, max_items)
             if batch is None:
                 return None
             arrays[key] = batch
             small[key] = []  # validated as an empty batch, then replaced
             part = _skeleton(batch.values.shape)
+        elif key in nested and isinstance(value, simdjson.Array):
+            read: list[_Read] = []
+            for index in range(len(value)):
+                element = value[index]
+                if not isinstance(element, simdjson.Object):
+                    return None
+                inner = _read_object(nested[key], element, (*where, key, index), max_items)
+                if inner is None:
+                    return None
+                read.append(inner)
+            elements[key] = read
+            small[key] = [inner.small for inner in read]
+            part = b"[" + b",".join(inner.skeleton for inner in read) + b"]"
         else:
             if isinstance(value, simdjson.Object):
-                return None  # no field of a request model is an object
+                return None  # no small field of a request model is an object
             small[key] = value.as_list() if isinstance(value, simdjson.Array) else value
             part = json.dumps(small[key], separators=(",", ":")).encode()
         skeleton_parts.append(b'"' + key.encode() + b'":' + part)
-    expected = (b"{" + b",".join(skeleton_parts) + b"}").translate(None, _NUMBER_AND_SPACE)
-    if body.translate(None, _NUMBER_AND_SPACE) != expected:
-        return None
-    zeros = any((batch.values == 0).any() for batch in arrays.values())
-    if (zeros or _holds_integer_zero(list(small.values()))) and _has_integer_minus_zero(body):
-        return None  # simdjson reads the integer -0 as 0; the strict path keeps its sign
-    check_item_limit(small, max_items, model)  # the fields of nested elements, as the strict path
-    try:
-        instance = validate(model, small)
-    except ProblemError:
-        return None
-    return instance.model_copy(update=arrays)
+    return _Read(small, arrays, elements, b"{" + b",".join(skeleton_parts) + b"}")
 
 
 def _holds_integer_zero(value: Any) -> bool:
@@ -530,7 +586,9 @@ def _is_many(value: "simdjson.Array", spec: OneOrMany) -> bool:
     return len(value) == 0 or depth > spec.depth
 
 
-def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany, max_items: int) -> Batch | None:
+def _copy_batch(
+    value: "simdjson.Array", where: str, spec: OneOrMany, max_items: int
+) -> Batch | None:
     if -1 in spec.item_shape:
         return None  # items whose length the request chooses are checked one by one
     try:
@@ -543,14 +601,9 @@ def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany, max_items: i
         # numbers, say): refused here rather than rebuilt as Python floats by the strict path.
         raise ProblemError(
             TOO_LARGE,
-            f"The request holds more numbers than the limit of {max_items * size} in "
-            f"{pointer(key)}.",
-            [
-                ErrorItem(
-                    pointer=pointer(key), message=f"{flat.size} numbers, limit {max_items * size}"
-                )
-            ],
+            f"The request holds more numbers than the limit of {max_items * size} in {where}.",
+            [ErrorItem(pointer=where, message=f"{flat.size} numbers, limit {max_items * size}")],
         )
     if flat.size != len(value) * size:
         return None
-    return Batch(flat.reshape((len(value), *spec.item_shape)), pointer=pointer(key))
+    return Batch(flat.reshape((len(value), *spec.item_shape)), pointer=where)
