@@ -22,7 +22,9 @@ from service.core import (
     representations,
     rotation,
     sampling,
+    screw,
     statistics,
+    transforms,
 )
 from tests.support import unit_quaternions
 
@@ -39,7 +41,7 @@ class Case:
     result (a tuple for several result fields)."""
 
     method: str
-    args: tuple[FloatArray, ...]
+    args: tuple[Any, ...]  # arrays (compose's transforms: a list of pairs of them)
     options: dict[str, Any]
     expected: Callable[[], FloatArray | tuple[Expected, ...]]
     # How many leading arguments are plain lists (compose's rotations, keyframes), which
@@ -105,6 +107,7 @@ def cases(n: int, seed: int = 0) -> list[Case]:
         *path_cases(n, rng, q, r),
         *statistics_cases(n, rng, q, r, points),
         *set_cases(n, anything),
+        *transform_cases(n, rng, q, r, points),
     ]
 
 
@@ -422,3 +425,81 @@ class Shortchanging:
         headers = [(b"content-type", content_type.encode())]
         await send({"type": "http.response.start", "status": 200, "headers": headers})
         await send({"type": "http.response.body", "body": content})
+
+
+def transform_cases(
+    n: int, rng: np.random.Generator, q: FloatArray, r: FloatArray, points: FloatArray
+) -> list[Case]:
+    """The rigid transforms' methods: each a transform's rotation and translation."""
+    unit = quaternion.normalize
+    t, t2 = rng.normal(scale=5, size=(n, 3)), rng.normal(scale=5, size=(n, 3))
+    matrices = transforms.to_matrix(unit(q), t)
+    twists = np.concatenate([rng.normal(size=(n, 3)), t], axis=1)
+    duals = transforms.to_dual_quaternion(unit(q), t)
+    duals[::2] *= -1  # the same transforms; the real part's sign is kept
+    exponents = rng.uniform(-2, 2, size=n)
+    times = np.array([0.0, 1.0, 2.5, 4.0])
+    key_q = unit(np.concatenate([r[:1], q[:1], r[:1] * -1, q[:1]]))
+    key_t = rng.normal(size=(4, 3))
+    at = rng.uniform(0, 4, size=n)
+
+    def pair(result: transforms.Transform) -> tuple[Expected, ...]:
+        return result.rotation, result.translation
+
+    return [
+        Case("transform_to_matrix", (q, t), {}, lambda: matrices),
+        Case(
+            "transform_from_matrix",
+            (matrices,),
+            {},
+            lambda: (rotation.from_matrix(matrices[:, :3, :3].copy()), matrices[:, :3, 3]),
+        ),
+        Case(
+            "transform_from_exp_coords", (twists,), {}, lambda: pair(screw.from_exp_coords(twists))
+        ),
+        Case("transform_to_exp_coords", (q, t), {}, lambda: screw.to_exp_coords(unit(q), t)),
+        Case(
+            "transform_from_dual_quaternion",
+            (duals,),
+            {},
+            lambda: pair(transforms.from_dual_quaternion(duals)),
+        ),
+        Case(
+            "transform_to_dual_quaternion",
+            (q, t),
+            {},
+            lambda: transforms.to_dual_quaternion(unit(q), t),
+        ),
+        Case(
+            "transform_compose",
+            ([(q, t), (r, t2)],),
+            {},
+            lambda: pair(
+                transforms.compose(
+                    [transforms.Transform(unit(q), t), transforms.Transform(unit(r), t2)]
+                )
+            ),
+            lists=1,
+        ),
+        Case("transform_inverse", (q, t), {}, lambda: pair(transforms.inverse(unit(q), t))),
+        Case(
+            "transform_apply",
+            (q, t, points),
+            {"inverse": True},
+            lambda: transforms.apply(unit(q), t, points, inverse=True),
+        ),
+        Case(
+            "transform_power",
+            (q, t, exponents),
+            {},
+            lambda: pair(screw.power(unit(q), t, exponents)),
+        ),
+        Case("transform_mean", (q, t), {}, lambda: pair(transforms.mean(unit(q), t)), lists=2),
+        Case(
+            "transform_interpolate",
+            (times, key_q, key_t, at),
+            {"method": "screw"},
+            lambda: pair(screw.interpolate(times, key_q, key_t, at, method="screw")),
+            lists=3,
+        ),
+    ]

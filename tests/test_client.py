@@ -18,7 +18,7 @@ import numpy as np
 import numpy.typing as npt
 import pytest
 import versor_client as vc
-from scipy.spatial.transform import Rotation, RotationSpline, Slerp
+from scipy.spatial.transform import RigidTransform, Rotation, RotationSpline, Slerp
 
 from scripts.processes import PROJECT_DIR, free_port
 from service.app import create_app
@@ -531,6 +531,15 @@ NPY_BODIES = {
     "angle_between",
     "align_vectors",
     "canonical",
+    "transform_to_matrix",
+    "transform_from_matrix",
+    "transform_from_exp_coords",
+    "transform_to_exp_coords",
+    "transform_from_dual_quaternion",
+    "transform_to_dual_quaternion",
+    "transform_compose",
+    "transform_inverse",
+    "transform_apply",
 }
 
 
@@ -869,6 +878,10 @@ ANGLES = SCIPY_RNG.uniform(-3, 3, size=(40, 3))
 WEIGHTS = SCIPY_RNG.uniform(0.5, 2, size=40)
 AXES = np.array([[1.0, 1.0, 0.0], [0.0, 0.0, 1.0], [1.0, 0.0, 0.0]]) / [[2**0.5], [1], [1]]
 TIMES = np.array([0.0, 1.0, 2.5, 3.0, 4.5, 6.0])
+TF_RNG = np.random.default_rng(49)
+T1, T2 = TF_RNG.normal(scale=3, size=(40, 3)), TF_RNG.normal(scale=3, size=(40, 3))
+TF1, TF2 = RigidTransform.from_components(T1, R1), RigidTransform.from_components(T2, R2)
+TWISTS = np.concatenate([TF_RNG.normal(size=(40, 3)), T2], axis=1)
 KEYS = Rotation.from_rotvec(
     np.arange(6)[:, None] * [0.4, -0.3, 0.2] + SCIPY_RNG.normal(size=(6, 3)) * 0.1
 )
@@ -975,6 +988,50 @@ SCIPY_CALLS: dict[str, Check] = {
         RotationSpline(TIMES, KEYS)(AT, 2),
         "spline rates",
     ),
+    # Rigid transforms: tf = RigidTransform.from_components(t, r), tf2 of (t2, r2).
+    "`tf.as_matrix()`": lambda v: (v.transform_to_matrix(R1, T1), TF1.as_matrix(), "array"),
+    "`RigidTransform.from_matrix(m)`": lambda v: (
+        v.transform_from_matrix(TF1.as_matrix()),
+        TF1,
+        "transform",
+    ),
+    "`RigidTransform.from_exp_coords(e)`": lambda v: (
+        v.transform_from_exp_coords(TWISTS),
+        RigidTransform.from_exp_coords(TWISTS),
+        "transform",
+    ),
+    "`tf.as_exp_coords()`": lambda v: (
+        v.transform_to_exp_coords(R1, T1),
+        TF1.as_exp_coords(),
+        "array",
+    ),
+    "`RigidTransform.from_dual_quat(d)`": lambda v: (
+        v.transform_from_dual_quaternion(TF1.as_dual_quat()),
+        TF1,
+        "transform",
+    ),
+    "`tf.as_dual_quat()`": lambda v: (
+        v.transform_to_dual_quaternion(R1, T1),
+        TF1.as_dual_quat(),
+        "dual quaternion",
+    ),
+    "`tf2 * tf`": lambda v: (
+        v.transform_compose([(R1, T1), (R2, T2)]),
+        TF2 * TF1,
+        "transform",
+    ),
+    "`tf.inv()`": lambda v: (v.transform_inverse(R1, T1), TF1.inv(), "transform"),
+    "`tf.apply(points, inverse)`": lambda v: (
+        v.transform_apply(R1, T1, POINTS, inverse=True),
+        TF1.apply(POINTS, inverse=True),
+        "array",
+    ),
+    "`tf ** p`": lambda v: (v.transform_power(R1, T1, 0.5), TF1**0.5, "transform"),
+    "`tf.mean(weights)`": lambda v: (
+        v.transform_mean(R1, T1, WEIGHTS),
+        TF1.mean(weights=WEIGHTS),
+        "transform",
+    ),
 }
 
 
@@ -994,6 +1051,12 @@ def test_each_scipy_call_of_the_readme_table_agrees_with_scipy(
         got, expected, kind = SCIPY_CALLS[scipy_call](versor)
     if kind == "quaternion":
         assert_same_rotations(got, expected)
+    elif kind == "transform":  # a Transform against a RigidTransform
+        assert_same_rotations(got.rotation, expected.rotation.as_quat())
+        np.testing.assert_allclose(got.translation, expected.translation, rtol=0, atol=1e-11)
+    elif kind == "dual quaternion":  # the same up to the sign of both parts
+        sign = np.where(np.sum(got[:, :4] * expected[:, :4], axis=1) < 0, -1.0, 1.0)
+        np.testing.assert_allclose(got, expected * sign[:, None], rtol=0, atol=1e-12)
     elif kind == "set":  # the same rotations, in any order
         got, expected = np.atleast_2d(got), np.atleast_2d(expected)
         assert got.shape == expected.shape
@@ -1021,7 +1084,7 @@ def test_each_scipy_call_of_the_readme_table_agrees_with_scipy(
 @pytest.mark.parametrize("cls", [vc.Client, vc.AsyncClient])
 def test_every_method_shows_its_real_signature_and_a_docstring(cls: type[Any]) -> None:
     methods = sorted(n for n in dir(cls) if not n.startswith("_") and callable(getattr(cls, n)))
-    assert len(methods) == 31  # 29 endpoints, limits, close or aclose
+    assert len(methods) == 43  # 41 endpoints, limits, close or aclose
     assert "limits" in methods
     returns = {
         "NDArray[np.float64]",
@@ -1029,6 +1092,7 @@ def test_every_method_shows_its_real_signature_and_a_docstring(cls: type[Any]) -
         "AxisAngle",
         "Interpolation",
         "Alignment",
+        "Transform",
         "versor_client._wire.Limits",
         "None",
     }

@@ -38,6 +38,8 @@ from versor_client._methods import (
     Kind,
     QuaternionLike,
     SupportsAsQuat,
+    Transform,
+    TransformLike,
 )
 from versor_client._wire import NPY_MIN_ITEMS, Limits, Order, Wire
 
@@ -70,6 +72,8 @@ __all__ = [
     "Retry",
     "ServerError",
     "SupportsAsQuat",
+    "Transform",
+    "TransformLike",
     "Unavailable",
     "UnsupportedMediaType",
     "VersorError",

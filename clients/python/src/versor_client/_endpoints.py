@@ -43,13 +43,16 @@ class Npy:
     ``answer``: the result fields side by side in each row of the .npy answer (to-euler's
     (N, 4): the three angles, then 1.0 or 0.0 for the gimbal-lock flag); empty for the
     endpoint's one result in its own shape. ``answers_npy``: False where the answer to a
-    .npy body is JSON all the same (several fields of several kinds).
+    .npy body is JSON all the same (several fields of several kinds). ``together``: the
+    ``query`` fields travel in the query only all at once (apply's rotation and
+    translation), else all in the body.
     """
 
     columns: tuple[str, ...]
     query: tuple[str, ...] = ()
     answer: tuple[str, ...] = ()
     answers_npy: bool = True
+    together: bool = False
 
 
 @dataclass(frozen=True, slots=True)
@@ -75,6 +78,7 @@ Q = (4,)
 V = (3,)
 M = (3, 3)
 SCALAR = ()
+M4 = (4, 4)
 
 MULTIPLY = Endpoint(
     "/v1/quaternions/multiply",
@@ -272,6 +276,115 @@ CANONICAL = Endpoint(
     Npy(("quaternion",)),
 )
 
+# Rigid transforms: a transform is two fields, rotation and translation; a .npy row of one is
+# its quaternion then its translation, and so is a row of a .npy answer.
+TRANSFORMS = "/v1/transforms"
+TRANSFORM = (Array("rotation", Q), Array("translation", V))
+TRANSFORM_ROWS = ("rotation", "translation")
+TRANSFORM_OPTIONS = ("order", "normalize")
+TRANSFORM_TO_MATRIX = Endpoint(
+    f"{TRANSFORMS}/to-matrix",
+    TRANSFORM,
+    TRANSFORM_OPTIONS,
+    (Array("matrix", M4),),
+    Npy(TRANSFORM_ROWS),
+)
+TRANSFORM_FROM_MATRIX = Endpoint(
+    f"{TRANSFORMS}/from-matrix",
+    (Array("matrix", M4),),
+    ("order", "orthonormalize"),
+    TRANSFORM,
+    Npy(("matrix",), answer=TRANSFORM_ROWS),
+)
+TRANSFORM_FROM_EXP_COORDS = Endpoint(
+    f"{TRANSFORMS}/from-exp-coords",
+    (Array("exp_coords", (6,)),),
+    ("order",),
+    TRANSFORM,
+    Npy(("exp_coords",), answer=TRANSFORM_ROWS),
+)
+TRANSFORM_TO_EXP_COORDS = Endpoint(
+    f"{TRANSFORMS}/to-exp-coords",
+    TRANSFORM,
+    TRANSFORM_OPTIONS,
+    (Array("exp_coords", (6,)),),
+    Npy(TRANSFORM_ROWS),
+)
+TRANSFORM_FROM_DUAL_QUATERNION = Endpoint(
+    f"{TRANSFORMS}/from-dual-quaternion",
+    (Array("dual_quaternion", (8,)),),
+    TRANSFORM_OPTIONS,
+    TRANSFORM,
+    Npy(("dual_quaternion",), answer=TRANSFORM_ROWS),
+)
+TRANSFORM_TO_DUAL_QUATERNION = Endpoint(
+    f"{TRANSFORMS}/to-dual-quaternion",
+    TRANSFORM,
+    TRANSFORM_OPTIONS,
+    (Array("dual_quaternion", (8,)),),
+    Npy(TRANSFORM_ROWS),
+)
+# The wrapper names the fields of each element it is given (transforms/0/rotation, ...), and
+# keeps the .npy layout for two elements only: rows of T1 then T2.
+TRANSFORM_COMPOSE = Endpoint(
+    f"{TRANSFORMS}/compose",
+    (),
+    TRANSFORM_OPTIONS,
+    TRANSFORM,
+    Npy(
+        (
+            "transforms/0/rotation",
+            "transforms/0/translation",
+            "transforms/1/rotation",
+            "transforms/1/translation",
+        ),
+        answer=TRANSFORM_ROWS,
+    ),
+)
+TRANSFORM_INVERSE = Endpoint(
+    f"{TRANSFORMS}/inverse",
+    TRANSFORM,
+    TRANSFORM_OPTIONS,
+    TRANSFORM,
+    Npy(TRANSFORM_ROWS, answer=TRANSFORM_ROWS),
+)
+TRANSFORM_APPLY = Endpoint(
+    f"{TRANSFORMS}/apply",
+    (*TRANSFORM, Array("points", V)),
+    ("order", "normalize", "inverse"),
+    (Array("points", V),),
+    Npy(("rotation", "translation", "points"), query=TRANSFORM_ROWS, together=True),
+)
+TRANSFORM_POWER = Endpoint(
+    f"{TRANSFORMS}/power",
+    (*TRANSFORM, Array("exponent", SCALAR)),
+    TRANSFORM_OPTIONS,
+    TRANSFORM,
+)
+TRANSFORM_MEAN = Endpoint(
+    f"{TRANSFORMS}/mean",
+    (
+        Array("rotation", Q, many_only=True),
+        Array("translation", V, many_only=True),
+        Array("weights", SCALAR, many_only=True),
+    ),
+    TRANSFORM_OPTIONS,
+    TRANSFORM,
+    split="none",
+)
+TRANSFORM_INTERPOLATE = Endpoint(
+    f"{TRANSFORMS}/interpolate",
+    (
+        Array("times", SCALAR, many_only=True),
+        Array("rotation", Q, many_only=True),
+        Array("translation", V, many_only=True),
+        Array("at", SCALAR),
+    ),
+    ("method", "order", "normalize"),
+    TRANSFORM,
+    split="none",
+)
+
 ENDPOINTS = (
     MULTIPLY,
     ADD,
@@ -302,4 +415,16 @@ ENDPOINTS = (
     RANDOM,
     GROUP,
     CANONICAL,
+    TRANSFORM_TO_MATRIX,
+    TRANSFORM_FROM_MATRIX,
+    TRANSFORM_FROM_EXP_COORDS,
+    TRANSFORM_TO_EXP_COORDS,
+    TRANSFORM_FROM_DUAL_QUATERNION,
+    TRANSFORM_TO_DUAL_QUATERNION,
+    TRANSFORM_COMPOSE,
+    TRANSFORM_INVERSE,
+    TRANSFORM_APPLY,
+    TRANSFORM_POWER,
+    TRANSFORM_MEAN,
+    TRANSFORM_INTERPOLATE,
 )

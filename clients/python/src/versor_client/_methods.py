@@ -22,7 +22,7 @@ from __future__ import annotations
 import dataclasses
 import operator
 import re
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal, NamedTuple, Protocol, SupportsIndex, TypeAlias, cast
 
@@ -542,3 +542,213 @@ def canonical(
     unit quaternions: (N, 4) or (4,)."""
     options = {"order": order, "normalize": normalize}
     return Call(e.CANONICAL, {"quaternion": quaternion}, options, _one("quaternion"))
+
+
+# --- rigid transforms --------------------------------------------------------------------------
+
+
+class Transform(NamedTuple):
+    """Rigid transforms p ↦ R p + t: their rotations as unit quaternions, (N, 4) or (4,) (in
+    the call's order), and their translations, (N, 3) or (3,). A transform argument is the
+    same two arrays: pass ``*transform``."""
+
+    rotation: FloatArray
+    translation: FloatArray
+
+
+# A transform's two parts as arguments: a rotation (quaternions, or a SciPy Rotation) and a
+# translation.
+TransformLike: TypeAlias = "Transform | tuple[QuaternionLike, ArrayLike]"
+
+
+def _transform(results: Results) -> Transform:
+    return Transform(results["rotation"], results["translation"])
+
+
+def transform_to_matrix(
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[FloatArray]:
+    """The 4×4 homogeneous matrices [[R, t], [0, 0, 0, 1]] of rigid transforms (SciPy's
+    ``RigidTransform.as_matrix``): (N, 4, 4) or (4, 4)."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"rotation": rotation, "translation": translation}
+    return Call(e.TRANSFORM_TO_MATRIX, arrays, options, _one("matrix"))
+
+
+def transform_from_matrix(
+    matrix: ArrayLike, *, order: Order | None = None, orthonormalize: bool = False
+) -> Call[Transform]:
+    """The rigid transforms of 4×4 homogeneous matrices ((N, 4, 4) or (4, 4)), whose last row
+    must be exactly [0, 0, 0, 1] and whose 3×3 block is a rotation matrix to the server's
+    tolerance (or any non-singular one with ``orthonormalize=True``): ``Transform(rotation,
+    translation)``, the quaternions with w ≥ 0."""
+    options = {"order": order, "orthonormalize": orthonormalize}
+    return Call(e.TRANSFORM_FROM_MATRIX, {"matrix": matrix}, options, _transform)
+
+
+def transform_from_exp_coords(
+    exp_coords: ArrayLike, *, order: Order | None = None
+) -> Call[Transform]:
+    """The rigid transforms exp(ω, ρ) of exponential coordinates, (N, 6) or (6,): the
+    rotation vector ω, then the translational part ρ (SciPy's
+    ``RigidTransform.from_exp_coords``): ``Transform(rotation, translation)``."""
+    arrays = {"exp_coords": exp_coords}
+    return Call(e.TRANSFORM_FROM_EXP_COORDS, arrays, {"order": order}, _transform)
+
+
+def transform_to_exp_coords(
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[FloatArray]:
+    """The exponential coordinates (ω, ρ) of rigid transforms, the rotation angle in [0, π]
+    (SciPy's ``RigidTransform.as_exp_coords``): (N, 6) or (6,)."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"rotation": rotation, "translation": translation}
+    return Call(e.TRANSFORM_TO_EXP_COORDS, arrays, options, _one("exp_coords"))
+
+
+def transform_from_dual_quaternion(
+    dual_quaternion: ArrayLike, *, order: Order | None = None, normalize: bool = False
+) -> Call[Transform]:
+    """The rigid transforms of unit dual quaternions, (N, 8) or (8,): the real part, then the
+    dual part, each a quaternion in the call's order (SciPy's
+    ``RigidTransform.from_dual_quat``): ``Transform(rotation, translation)``, the rotation
+    the real part with its sign. Each must be unit to the server's tolerance, or pass
+    ``normalize=True`` to have any normalized as SciPy's ``normalize_dual_quaternion``."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"dual_quaternion": dual_quaternion}
+    return Call(e.TRANSFORM_FROM_DUAL_QUATERNION, arrays, options, _transform)
+
+
+def transform_to_dual_quaternion(
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[FloatArray]:
+    """The unit dual quaternions q + ε ½ (0, t)·q of rigid transforms, (N, 8) or (8,): the
+    real part (q, its sign kept), then the dual part, each in the call's order (SciPy's
+    ``RigidTransform.as_dual_quat``, up to the sign of both)."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"rotation": rotation, "translation": translation}
+    return Call(e.TRANSFORM_TO_DUAL_QUATERNION, arrays, options, _one("dual_quaternion"))
+
+
+def transform_compose(
+    transforms: Sequence[TransformLike],
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[Transform]:
+    """The rigid transform equal to applying ``transforms`` in order, each a pair
+    (rotation, translation) of one item or a batch (a ``Transform``, say), at least one:
+    [T1, T2, T3] gives T3 ∘ T2 ∘ T1 (SciPy's ``T3 * T2 * T1``). The elements pair up like
+    NumPy broadcasting: ``Transform(rotation, translation)``."""
+    pairs = list(transforms)
+    arrays: dict[str, Any] = {}
+    fields: list[e.Array] = []
+    for index, pair in enumerate(pairs):
+        rotation, translation = pair
+        for name, value, item in (("rotation", rotation, e.Q), ("translation", translation, e.V)):
+            arrays[f"transforms/{index}/{name}"] = value
+            fields.append(e.Array(f"transforms/{index}/{name}", item))
+    # The .npy form holds exactly two elements (rows of T1 then T2).
+    layout = e.TRANSFORM_COMPOSE.npy if len(pairs) == 2 else None
+    endpoint = dataclasses.replace(e.TRANSFORM_COMPOSE, arrays=tuple(fields), npy=layout)
+    options = {"order": order, "normalize": normalize}
+    return Call(endpoint, arrays, options, _transform)
+
+
+def transform_inverse(
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[Transform]:
+    """The inverse transforms (q̄, −R⁻¹ t), which map p to R⁻¹ (p − t) (SciPy's
+    ``RigidTransform.inv``): ``Transform(rotation, translation)``."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"rotation": rotation, "translation": translation}
+    return Call(e.TRANSFORM_INVERSE, arrays, options, _transform)
+
+
+def transform_apply(
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    points: ArrayLike,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+    inverse: bool = False,
+) -> Call[FloatArray]:
+    """Points moved by rigid transforms, R p + t (with ``inverse=True``, R⁻¹ (p − t)), as
+    SciPy's ``RigidTransform.apply(points, inverse)``: (N, 3) or (3,). One transform with
+    many points, many with one, or N with N."""
+    options = {"order": order, "normalize": normalize, "inverse": inverse}
+    arrays = {"rotation": rotation, "translation": translation, "points": points}
+    return Call(e.TRANSFORM_APPLY, arrays, options, _one("points"))
+
+
+def transform_power(
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    exponent: ArrayLike,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[Transform]:
+    """T^p, the twist of each transform scaled by p (SciPy's ``RigidTransform.__pow__``, with
+    the exponent as a float64): ``Transform(rotation, translation)``; the rotation is
+    ``power``'s of the same rotation and exponent. Transforms and exponents pair up like
+    NumPy broadcasting."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"rotation": rotation, "translation": translation, "exponent": exponent}
+    return Call(e.TRANSFORM_POWER, arrays, options, _transform)
+
+
+def transform_mean(
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    weights: ArrayLike | None = None,
+    *,
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[Transform]:
+    """The mean of rigid transforms (SciPy's ``RigidTransform.mean``): the rotations' chordal
+    mean (as ``mean``) and the translations' weighted mean, ``Transform(rotation,
+    translation)`` of one transform, (4,) and (3,). ``rotation`` (N, 4) and ``translation``
+    (N, 3) pair up like NumPy broadcasting; ``weights`` (N,), ≥ 0 and not all 0, default all
+    1. Sent as one request whatever its size (over the server's limits: PayloadTooLarge)."""
+    options = {"order": order, "normalize": normalize}
+    arrays = {"rotation": rotation, "translation": translation, "weights": weights}
+    return Call(e.TRANSFORM_MEAN, arrays, options, _transform)
+
+
+def transform_interpolate(
+    times: ArrayLike,
+    rotation: QuaternionLike,
+    translation: ArrayLike,
+    at: ArrayLike,
+    *,
+    method: Literal["screw", "decoupled"],
+    order: Order | None = None,
+    normalize: bool = False,
+) -> Call[Transform]:
+    """The transforms at the times ``at`` (each within [times[0], times[-1]]) of a path
+    through keyframe transforms ((K, 4) rotations and (K, 3) translations, or one of either
+    for every time) at strictly increasing ``times`` ((K,), K ≥ 2): ``Transform(rotation,
+    translation)``. ``method="screw"``: along the constant screw between keyframes (ScLERP);
+    ``"decoupled"``: slerp of the rotation, linear interpolation of the translation. Sent as
+    one request whatever its size."""
+    options = {"method": method, "order": order, "normalize": normalize}
+    arrays = {"times": times, "rotation": rotation, "translation": translation, "at": at}
+    return Call(e.TRANSFORM_INTERPOLATE, arrays, options, _transform)

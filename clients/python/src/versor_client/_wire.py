@@ -442,9 +442,9 @@ class _Layout:
             return f.values[start:stop] if len(f.values) == n else f.values
 
         if not self.npy:
-            document: dict[str, Any] = {
-                f.name: f.values[0].tolist() if f.single else part(f).tolist() for f in fields
-            }
+            document: dict[str, Any] = {}
+            for f in fields:  # a name with slashes is a field of an element of a nested list
+                _place(document, f.name, f.values[0].tolist() if f.single else part(f).tolist())
             document.update(options)
             content = json.dumps(document, separators=(",", ":"), allow_nan=False).encode()
             return Request("POST", endpoint.path, {"content-type": JSON, "accept": JSON}, content)
@@ -468,6 +468,20 @@ class _Layout:
         return Request("POST", endpoint.path, headers, pieces, params)
 
 
+def _place(document: dict[str, Any], name: str, value: Any) -> None:
+    """Put ``value`` at ``name`` in a JSON document: ``"points"`` at the top, and
+    ``"transforms/1/rotation"`` in the object at index 1 of the list ``transforms``."""
+    head, *rest = name.split("/")
+    if not rest:
+        document[head] = value
+        return
+    elements: list[dict[str, Any]] = document.setdefault(head, [])
+    index = int(rest[0])
+    while len(elements) <= index:
+        elements.append({})
+    _place(elements[index], "/".join(rest[1:]), value)
+
+
 def _query_value(value: Option) -> str:
     if isinstance(value, bool):
         return "true" if value else "false"
@@ -485,8 +499,9 @@ def _layout(endpoint: Endpoint, fields: list[_Field], n: int, paired: bool, wire
     lengths = {f.name: len(f.values) for f in fields}
     body = [name for name in npy.columns if name in lengths]
     query = []
+    ones = all(lengths.get(name) == 1 for name in npy.query)
     for name in npy.query:  # one item travels in the query, while a field remains in the body
-        if lengths[name] == 1 and len(body) > 1:
+        if lengths[name] == 1 and len(body) > 1 and (ones or not npy.together):
             body.remove(name)
             query.append(name)
     return _Layout(npy=True, query=tuple(query), body=tuple(body))
@@ -709,11 +724,22 @@ def _error(
 
 def _shifted(item: ErrorItem, offset: int, split: set[str], npy: bool) -> ErrorItem:
     """``item`` with its pointer's item index moved by ``offset``: /points/3 of the chunk
-    starting at item 1000 is /points/1003 of the batch (/3 is /1003, with .npy)."""
+    starting at item 1000 is /points/1003 of the batch (/3 is /1003, with .npy;
+    /transforms/1/rotation/3 is /transforms/1/rotation/1003 for a field of an element)."""
     if item.pointer is None:
         return item
     parts = item.pointer.split("/")
-    at = 1 if npy else 2
-    if len(parts) > at and parts[at].isdigit() and (npy or parts[1] in split):
+    if npy:
+        at: int | None = 1
+    else:  # after the field's own name, which may have slashes
+        at = next(
+            (
+                len(n.split("/")) + 1
+                for n in split
+                if parts[1 : len(n.split("/")) + 1] == n.split("/")
+            ),
+            None,
+        )
+    if at is not None and len(parts) > at and parts[at].isdigit():
         parts[at] = str(int(parts[at]) + offset)
     return ErrorItem(item.message, "/".join(parts), item.parameter)
