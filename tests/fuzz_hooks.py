@@ -11,7 +11,7 @@ import numpy as np
 import schemathesis
 from hypothesis import strategies as st
 
-SHAPES = [(3,), (4,), (7,), (8,), (3, 3), (5,)]
+SHAPES = [(3,), (4,), (7,), (8,), (3, 3), (5,), (6,), (10,), (14,), (4, 4)]
 
 
 @st.composite
