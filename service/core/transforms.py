@@ -180,6 +180,13 @@ def apply(q: FloatArray, t: FloatArray, points: FloatArray, *, inverse: bool = F
     (coordinates of opposite signs near the float64 maximum) while R⁻¹ (p − t) may still be
     in range, that item is redone on p/2 − t/2 (exact halvings) and doubled."""
     if not inverse:
+        if len(q) == 1 and len(t) in (1, len(points)):
+            # One rotation: one matrix product for all the points (rotate's own path, which
+            # blocks would redo block by block), then the translation added in place.
+            moved = rotation.rotate(q, points)
+            with np.errstate(over="ignore"):  # only where the exact sum is out of range: inf
+                moved += t
+            return moved
         return blockwise(_apply, q, t, points)
     with np.errstate(over="ignore", invalid="ignore"):
         difference = points - t
