@@ -29,7 +29,10 @@ def test_every_operation_has_a_client_entry_and_every_entry_an_operation() -> No
 def test_the_client_entry_takes_and_gives_the_fields_of_the_spec(path: str) -> None:
     operation, entry = OPERATIONS[path], ENTRIES[path]
     request = _schema(operation["requestBody"]["content"]["application/json"]["schema"])
-    taken = {array.name for array in entry.arrays} | set(entry.options)
+    # A list of nested elements (compose's transforms) the client sends as rows whose columns
+    # name the element's fields (transforms/0/rotation, ...).
+    nested = {column.split("/")[0] for column in (entry.npy.columns if entry.npy else ())}
+    taken = {array.name for array in entry.arrays} | set(entry.options) | nested
     assert taken == set(request["properties"]), path
     answer = _schema(operation["responses"]["200"]["content"]["application/json"]["schema"])
     assert {array.name for array in entry.results} == set(answer["properties"]), path
@@ -37,8 +40,13 @@ def test_the_client_entry_takes_and_gives_the_fields_of_the_spec(path: str) -> N
 
 def _client_forms(npy: table.Npy) -> set[tuple[tuple[str, ...], tuple[str, ...]]]:
     """The .npy forms a client entry sends: all its columns in the rows, or, for each field
-    it may send in the query, the others in the rows and that one in the query."""
+    it may send in the query, the others in the rows and that one in the query (or, where
+    they go together, all those fields in the query)."""
     forms: set[tuple[tuple[str, ...], tuple[str, ...]]] = {(npy.columns, ())}
+    if npy.together:  # the query fields travel together (apply's rotation and translation)
+        rows = tuple(column for column in npy.columns if column not in npy.query)
+        forms.add((rows, npy.query))
+        return forms
     for name in npy.query:
         rows = tuple(column for column in npy.columns if column != name)
         forms.add((rows, (name,)))

@@ -20,7 +20,8 @@ import itertools
 import json
 import math
 from collections import Counter
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from dataclasses import dataclass
 from typing import Any, TypeVar
 
 import numpy as np
@@ -29,7 +30,14 @@ import simdjson
 from pydantic import BaseModel, ValidationError
 from pydantic_core import ErrorDetails
 
-from service.api.contract.fields import BATCH_TAGS, MANY, Batch, OneOrMany, batch_fields
+from service.api.contract.fields import (
+    BATCH_TAGS,
+    MANY,
+    Batch,
+    OneOrMany,
+    batch_fields,
+    nested_lists,
+)
 from service.api.contract.problems import (
     INVALID,
     INVALID_JSON,
@@ -137,7 +145,9 @@ def message(
         case "missing":
             return "required field is missing"
         case "extra_forbidden":
-            meant = _meant(str(error["loc"][-1]), model, missing) if model else None
+            # (a field of a nested element is not among the model's own: no guess there)
+            top = model is not None and len(error["loc"]) == 1
+            meant = _meant(str(error["loc"][0]), model, missing) if top and model else None
             return f"unknown field; did you mean {meant!r}?" if meant else "unknown field"
         case "float_type":
             return f"expected a number, got {_json_type(value)}"
@@ -218,7 +228,8 @@ def _error_count(value: Any, shape: tuple[int, ...]) -> int:
 
 def _cap_errors(model: type[BaseModel], document: Any) -> tuple[Any, int]:
     """``document`` with each list field cut after the item where its errors reach
-    MAX_LISTED_ERRORS, and the number of errors in the items cut off."""
+    MAX_LISTED_ERRORS, and the number of errors in the items cut off; the list fields of
+    nested elements (compose's transforms) alike, each in its element."""
     if not isinstance(document, dict):
         return document, 0
     capped, uncounted = document, 0
@@ -244,23 +255,44 @@ def _cap_errors(model: type[BaseModel], document: Any) -> tuple[Any, int]:
             capped = dict(capped) if capped is document else capped
             capped[name] = value[:cut]
             uncounted += rest
+    for name, element_model in nested_lists(model).items():
+        elements = document.get(name)
+        if not isinstance(elements, list):
+            continue
+        for index, element in enumerate(elements):
+            element_capped, element_uncounted = _cap_errors(element_model, element)
+            if element_capped is not element:
+                capped = dict(capped) if capped is document else capped
+                if capped[name] is elements:
+                    capped[name] = list(elements)
+                capped[name][index] = element_capped
+                uncounted += element_uncounted
     return capped, uncounted
 
 
-def check_item_limit(document: Any, limit: int) -> None:
-    """A 413 if any top-level array of the document holds more than ``limit`` items."""
+def check_item_limit(document: Any, limit: int, model: type[BaseModel] | None = None) -> None:
+    """A 413 if any top-level array of the document holds more than ``limit`` items, or, with
+    the request ``model``, any array field of the elements of its nested lists."""
     if not isinstance(document, dict):
         return
     for key, value in document.items():
         if isinstance(value, list) and len(value) > limit:
-            raise _too_many_items(key, len(value), limit)
+            raise _too_many_items(pointer(key), len(value), limit)
+    for name in nested_lists(model) if model is not None else ():
+        elements = document.get(name)
+        for index, element in enumerate(elements if isinstance(elements, list) else ()):
+            if not isinstance(element, dict):
+                continue
+            for key, value in element.items():
+                if isinstance(value, list) and len(value) > limit:
+                    raise _too_many_items(pointer(name, index, key), len(value), limit)
 
 
-def _too_many_items(key: str, count: int, limit: int) -> ProblemError:
+def _too_many_items(where: str, count: int, limit: int) -> ProblemError:
     return ProblemError(
         TOO_LARGE,
         f"The request holds more items than the limit of {limit} per field.",
-        [ErrorItem(pointer=pointer(key), message=f"{count} items, limit {limit}")],
+        [ErrorItem(pointer=where, message=f"{count} items, limit {limit}")],
     )
 
 
@@ -273,7 +305,7 @@ def decode(model: type[ModelT], body: bytes | bytearray, max_items: int) -> Mode
         if decoded is not None:
             return decoded
     document = parse(body)
-    check_item_limit(document, max_items)
+    check_item_limit(document, max_items, model)
     return validate(model, document)
 
 
@@ -326,8 +358,11 @@ def number_limit(model: type[BaseModel], max_items: int) -> int:
 
 @functools.cache
 def _numbers_per_item(model: type[BaseModel]) -> int:
-    # Cached per model: summed anew, it cost as much as parsing a one-item body.
-    return sum(spec.numbers_per_item for spec in batch_fields(model).values())
+    # Cached per model: summed anew, it cost as much as parsing a one-item body. A nested
+    # list (compose's transforms) counts as a field whose items are its elements' items: its
+    # elements hold max_items items of their fields' numbers between them.
+    own = sum(spec.numbers_per_item for spec in batch_fields(model).values())
+    return own + sum(_numbers_per_item(element) for element in nested_lists(model).values())
 
 
 def check_number_limit(model: type[BaseModel], body: bytes | bytearray, max_items: int) -> None:
@@ -374,13 +409,16 @@ def longest_array(model: type[BaseModel], max_items: int) -> int:
     """The most numbers one array of a body of ``model`` may hold: ``max_items`` where a
     field's items are numbers (the batch is the array), else SMALL_FIELD_VALUES: more than
     the longest row of any item (a quaternion's 4, a matrix row's 3), few enough to parse
-    for the precise 422 an array of the wrong length gets."""
+    for the precise 422 an array of the wrong length gets. The fields of nested elements
+    count as the body's own."""
     longest = SMALL_FIELD_VALUES
     for spec in batch_fields(model).values():
         if not spec.item_shape:
             return max(longest, max_items)
         row = spec.item_shape[-1] if spec.item_shape[-1] >= 0 else spec.numbers_per_item
         longest = max(longest, row)
+    for element in nested_lists(model).values():
+        longest = max(longest, longest_array(element, max_items))
     return longest
 
 
@@ -440,53 +478,108 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
 
     Accepts only a valid object with unique, known keys whose batch fields are regular arrays
     of JSON numbers that fit a float64; the small fields go through the strict validation.
-    Regularity is checked on the raw bytes: with numbers and whitespace deleted, the document
-    must equal the skeleton its values imply (so a ragged batch or a nested array, which
-    simdjson's flattening copy would not notice, steps aside).
+    The elements of a nested list (compose's transforms) are read alike, each an object of
+    its own. Regularity is checked on the raw bytes: with numbers and whitespace deleted, the
+    document must equal the skeleton its values imply (so a ragged batch or a nested array,
+    which simdjson's flattening copy would not notice, steps aside).
     """
-    fields = batch_fields(model)
     try:
         document = simdjson.Parser().parse(body)
     except (ValueError, RuntimeError):  # not JSON or UTF-8, a number out of range, too deep
         return None
     if not isinstance(document, simdjson.Object):
         return None
+    read = _read_object(model, document, (), max_items)
+    if read is None:
+        return None
+    if body.translate(None, _NUMBER_AND_SPACE) != read.skeleton.translate(None, _NUMBER_AND_SPACE):
+        return None
+    zeros = any((batch.values == 0).any() for batch in read.batches())
+    if (zeros or _holds_integer_zero(list(read.small.values()))) and _has_integer_minus_zero(body):
+        return None  # simdjson reads the integer -0 as 0; the strict path keeps its sign
+    try:
+        instance = validate(model, read.small)
+    except ProblemError:
+        return None
+    return read.fill(instance)
+
+
+@dataclass(frozen=True, slots=True)
+class _Read:
+    """An object of the body as the fast path read it: its small fields as values (its batch
+    fields as empty lists, to be validated as empty batches), its batches, the elements of
+    its nested lists, and the skeleton of its bytes."""
+
+    small: dict[str, Any]
+    arrays: dict[str, Batch]
+    elements: dict[str, list["_Read"]]
+    skeleton: bytes
+
+    def batches(self) -> Iterator[Batch]:
+        yield from self.arrays.values()
+        for read in self.elements.values():
+            for element in read:
+                yield from element.batches()
+
+    def fill(self, instance: ModelT) -> ModelT:
+        """The validated ``instance`` with the batches put in place of the empty ones."""
+        update: dict[str, Any] = dict(self.arrays)
+        for name, read in self.elements.items():
+            validated = getattr(instance, name)
+            update[name] = [
+                element.fill(model) for element, model in zip(read, validated, strict=True)
+            ]
+        return instance.model_copy(update=update)
+
+
+def _read_object(
+    model: type[BaseModel],
+    document: "simdjson.Object",
+    where: tuple[str | int, ...],
+    max_items: int,
+) -> _Read | None:
+    """An object of the body (at ``where``) as the fast path reads it, or None."""
     keys = list(document.keys())
     if len(set(keys)) != len(keys) or not set(keys) <= set(model.model_fields):
         return None
-
+    fields, nested = batch_fields(model), nested_lists(model)
     small: dict[str, Any] = {}
     arrays: dict[str, Batch] = {}
+    elements: dict[str, list[_Read]] = {}
     skeleton_parts = []
     for key in keys:
         value = document[key]
         spec = fields.get(key)
         if isinstance(value, simdjson.Array) and len(value) > max_items:
-            raise _too_many_items(key, len(value), max_items)  # as the strict path would
+            # as the strict path would
+            raise _too_many_items(pointer(*where, key), len(value), max_items)
         if spec is not None and isinstance(value, simdjson.Array) and _is_many(value, spec):
-            batch = _copy_batch(value, key, spec, max_items)
+            batch = _copy_batch(value, pointer(*where, key), spec, max_items)
             if batch is None:
                 return None
             arrays[key] = batch
             small[key] = []  # validated as an empty batch, then replaced
             part = _skeleton(batch.values.shape)
+        elif key in nested and isinstance(value, simdjson.Array):
+            read: list[_Read] = []
+            for index in range(len(value)):
+                element = value[index]
+                if not isinstance(element, simdjson.Object):
+                    return None
+                inner = _read_object(nested[key], element, (*where, key, index), max_items)
+                if inner is None:
+                    return None
+                read.append(inner)
+            elements[key] = read
+            small[key] = [inner.small for inner in read]
+            part = b"[" + b",".join(inner.skeleton for inner in read) + b"]"
         else:
             if isinstance(value, simdjson.Object):
-                return None  # no field of a request model is an object
+                return None  # no small field of a request model is an object
             small[key] = value.as_list() if isinstance(value, simdjson.Array) else value
             part = json.dumps(small[key], separators=(",", ":")).encode()
         skeleton_parts.append(b'"' + key.encode() + b'":' + part)
-    expected = (b"{" + b",".join(skeleton_parts) + b"}").translate(None, _NUMBER_AND_SPACE)
-    if body.translate(None, _NUMBER_AND_SPACE) != expected:
-        return None
-    zeros = any((batch.values == 0).any() for batch in arrays.values())
-    if (zeros or _holds_integer_zero(list(small.values()))) and _has_integer_minus_zero(body):
-        return None  # simdjson reads the integer -0 as 0; the strict path keeps its sign
-    try:
-        instance = validate(model, small)
-    except ProblemError:
-        return None
-    return instance.model_copy(update=arrays)
+    return _Read(small, arrays, elements, b"{" + b",".join(skeleton_parts) + b"}")
 
 
 def _holds_integer_zero(value: Any) -> bool:
@@ -494,6 +587,8 @@ def _holds_integer_zero(value: Any) -> bool:
     have been written -0 (simdjson's integers have no sign of zero; json's floats do)."""
     if isinstance(value, list):
         return any(_holds_integer_zero(item) for item in value)
+    if isinstance(value, dict):  # an element of a nested list
+        return any(_holds_integer_zero(item) for item in value.values())
     return type(value) is int and value == 0
 
 
@@ -513,7 +608,9 @@ def _is_many(value: "simdjson.Array", spec: OneOrMany) -> bool:
     return len(value) == 0 or depth > spec.depth
 
 
-def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany, max_items: int) -> Batch | None:
+def _copy_batch(
+    value: "simdjson.Array", where: str, spec: OneOrMany, max_items: int
+) -> Batch | None:
     if -1 in spec.item_shape:
         return None  # items whose length the request chooses are checked one by one
     try:
@@ -526,14 +623,9 @@ def _copy_batch(value: "simdjson.Array", key: str, spec: OneOrMany, max_items: i
         # numbers, say): refused here rather than rebuilt as Python floats by the strict path.
         raise ProblemError(
             TOO_LARGE,
-            f"The request holds more numbers than the limit of {max_items * size} in "
-            f"{pointer(key)}.",
-            [
-                ErrorItem(
-                    pointer=pointer(key), message=f"{flat.size} numbers, limit {max_items * size}"
-                )
-            ],
+            f"The request holds more numbers than the limit of {max_items * size} in {where}.",
+            [ErrorItem(pointer=where, message=f"{flat.size} numbers, limit {max_items * size}")],
         )
     if flat.size != len(value) * size:
         return None
-    return Batch(flat.reshape((len(value), *spec.item_shape)), pointer=pointer(key))
+    return Batch(flat.reshape((len(value), *spec.item_shape)), pointer=where)
