@@ -11,13 +11,22 @@
 // type check until the client has a method for it (src/methods.ts).
 
 import { readFile, writeFile } from "node:fs/promises";
-import { fileURLToPath } from "node:url";
+import { relative, resolve as resolvePath } from "node:path";
+import { fileURLToPath, pathToFileURL } from "node:url";
 import openapiTS, { astToString } from "openapi-typescript";
 
+// --spec FILE and --out DIR read another spec and write elsewhere (the tests do, to show
+// that an operation without a method fails the type check).
+function argument(name, fallback) {
+  const at = process.argv.indexOf(name);
+  return at === -1 ? fallback : pathToFileURL(resolvePath(process.argv[at + 1]));
+}
+
 const here = new URL("../", import.meta.url);
-const SPEC = new URL("../../openapi/openapi.json", here);
-const TYPES = new URL("src/generated/openapi.ts", here);
-const TABLE = new URL("src/generated/endpoints.ts", here);
+const SPEC = argument("--spec", new URL("../../openapi/openapi.json", here));
+const OUT = argument("--out", new URL("src/generated", here));
+const TYPES = new URL(`${OUT.href.replace(/\/$/, "")}/openapi.ts`);
+const TABLE = new URL(`${OUT.href.replace(/\/$/, "")}/endpoints.ts`);
 
 const HEADER = `// Generated from openapi/openapi.json by scripts/generate.mjs: do not edit.
 // \`npm run generate\` rewrites it, \`npm run check\` fails where it is out of date.
@@ -176,6 +185,8 @@ export type OperationPath = keyof typeof ENDPOINTS;
 const ast = await openapiTS(SPEC, { arrayLength: true, defaultNonNullable: false });
 const typesText = `${HEADER}\n${astToString(ast)}`;
 
+const shown = (url) => relative(process.cwd(), fileURLToPath(url)) || ".";
+
 const outputs = [
   [TYPES, typesText],
   [TABLE, tableText],
@@ -185,17 +196,17 @@ if (process.argv.includes("--check")) {
   const stale = [];
   for (const [url, text] of outputs) {
     const committed = await readFile(url, "utf8").catch(() => "");
-    if (committed !== text) stale.push(fileURLToPath(url).slice(fileURLToPath(here).length));
+    if (committed !== text) stale.push(shown(url));
   }
   if (stale.length > 0) {
     console.error(
-      `out of date with openapi/openapi.json: ${stale.join(", ")}\n` +
+      `out of date with ${shown(SPEC)}: ${stale.join(", ")}\n` +
         "run `npm run generate` (then give every new operation its method in src/methods.ts)",
     );
     process.exit(1);
   }
-  console.log("src/generated: up to date with openapi/openapi.json");
+  console.log(`${shown(OUT)}: up to date with ${shown(SPEC)}`);
 } else {
   for (const [url, text] of outputs) await writeFile(url, text);
-  console.log("wrote src/generated/openapi.ts and src/generated/endpoints.ts");
+  console.log(`wrote ${outputs.map(([url]) => shown(url)).join(" and ")}`);
 }
