@@ -87,10 +87,15 @@ export type Flat = Float64Array | Float32Array;
 /** How a result is given back: one item, nested arrays of items, or a Float64Array of rows. */
 export type Form = "one" | "many" | "flat";
 
-/** One result field of an answer: its items' numbers (flags as 1 or 0), row after row. */
+/**
+ * One result field of an answer: its items' numbers row after row (flags as 1 or 0), or its
+ * items as a JSON answer gave them (checked), whichever the answer was; the other is made
+ * only where the call's result needs it.
+ */
 interface Column {
-  readonly values: Float64Array | Uint8Array;
   readonly count: number;
+  readonly values?: Float64Array | Uint8Array;
+  readonly items?: readonly unknown[];
 }
 type Columns = Map<string, Column>;
 
@@ -130,6 +135,8 @@ interface Field {
   readonly single: boolean;
   readonly flat: boolean;
   readonly set: boolean;
+  /** The argument as given, where it came as nested arrays (sent as it is in JSON). */
+  readonly given?: unknown;
 }
 
 function product(shape: readonly number[]): number {
@@ -240,15 +247,28 @@ function readField(
   } else if (!manyOnly && isOneItem(value, item)) {
     const values = new Float64Array(size);
     flatten(value, item, 0, values, 0, [], positions, name);
-    field = { name, spec, item, size, values, count: 1, single: true, flat: false, set };
+    field = { name, spec, item, size, values, count: 1, single: true, flat: false, set, given: value };
   } else if (Array.isArray(value)) {
     const count = value.length;
     const values = new Float64Array(count * size);
     let at = 0;
     const where: (string | number)[] = [0];
+    const width = item.length === 1 ? item[0]! : -1;
     for (let i = 0; i < count; i++) {
       where[0] = i;
       const entry: unknown = value[i];
+      // The common case first: a vector or quaternion of numbers, read without recursion.
+      if (width >= 0 && Array.isArray(entry) && entry.length === width) {
+        let j = 0;
+        for (; j < width; j++) {
+          const x: unknown = entry[j];
+          if (typeof x !== "number") break;
+          if (x - x !== 0) positions.push([i, j]); // NaN or infinite
+          values[at++] = x;
+        }
+        if (j === width) continue;
+        at -= j; // not all numbers: the general path says what is wrong
+      }
       if (item.length === 0 && typeof entry === "number") {
         if (!Number.isFinite(entry)) positions.push([i]);
         values[at++] = entry;
@@ -263,7 +283,7 @@ function readField(
         }
       }
     }
-    field = { name, spec, item, size, values, count, single: false, flat: false, set };
+    field = { name, spec, item, size, values, count, single: false, flat: false, set, given: value };
   } else {
     throw new TypeError(`${name}: expected ${want}, got ${describe(value)}`);
   }
@@ -516,11 +536,11 @@ function buildRequest(
   if (!layout.npy) {
     const document: Record<string, unknown> = {};
     for (const f of fields) {
-      document[f.name] = f.single
-        ? nested(f, 0, 1, false)
-        : split(f)
-          ? nested(f, start, stop, true)
-          : nested(f, 0, f.count, true);
+      // Nested arrays as they were given (checked already); typed rows made nested.
+      const given = f.given as readonly unknown[] | undefined;
+      if (f.single) document[f.name] = given ?? nested(f, 0, 1, false);
+      else if (split(f)) document[f.name] = given?.slice(start, stop) ?? nested(f, start, stop, true);
+      else document[f.name] = given ?? nested(f, 0, f.count, true);
     }
     Object.assign(document, options);
     return {
@@ -628,21 +648,30 @@ async function results(
     const [result] = endpoint.results;
     const [spec] = endpoint.arrays;
     const partials = chunks.map((chunk) => chunk.get(result!.name)!);
-    const values = concat(partials.map((p) => p.values as Float64Array));
-    const again = fields.map((f) =>
-      f.spec === spec ? { ...f, values, count: partials.length, single: false } : f,
-    );
+    const values = concat(partials.map((p) => valuesOf(p, result!) as Float64Array));
+    const again = fields.map((f): Field => {
+      if (f.spec !== spec) return f;
+      const { given: _, ...rest } = f;
+      return { ...rest, values, count: partials.length, single: false };
+    });
     return results(call, endpoint, again, options, session, asked);
   }
   const joined: Columns = new Map();
-  for (const name of chunks[0]!.keys()) {
-    const parts = chunks.map((chunk) => chunk.get(name)!);
+  for (const spec of endpoint.results) {
+    if (!chunks[0]!.has(spec.name)) continue;
+    const parts = chunks.map((chunk) => chunk.get(spec.name)!);
     const count = parts.reduce((sum, p) => sum + p.count, 0);
-    const values =
-      parts[0]!.values instanceof Uint8Array
-        ? concatFlags(parts.map((p) => p.values as Uint8Array))
-        : concat(parts.map((p) => p.values as Float64Array));
-    joined.set(name, { values, count });
+    if (parts.every((p) => p.items !== undefined)) {
+      const items: unknown[] = [];
+      for (const p of parts) for (const item of p.items!) items.push(item);
+      joined.set(spec.name, { items, count });
+    } else {
+      const values = parts.map((p) => valuesOf(p, spec));
+      joined.set(spec.name, {
+        values: spec.flag ? concatFlags(values as Uint8Array[]) : concat(values as Float64Array[]),
+        count,
+      });
+    }
   }
   return joined;
 }
@@ -735,13 +764,12 @@ function decode(endpoint: EndpointSpec, answer: Answer, expected: Expected): Col
 
 function jsonColumn(value: unknown, spec: FieldSpec, answer: Answer, expected: Expected): Column {
   const item = spec.item.map((d) => d ?? -1);
-  const size = product(item);
   const items = itemsOf(spec, expected, true);
   const list = items !== "one";
   if (list && !Array.isArray(value)) {
     throw fail(answer, expected, `the answer's ${spec.name} is ${describe(value)}, not a list`);
   }
-  const entries: unknown[] = list ? (value as unknown[]) : [value];
+  const entries: readonly unknown[] = list ? (value as unknown[]) : [value];
   if (typeof items === "number" && entries.length !== items) {
     throw fail(
       answer,
@@ -749,21 +777,12 @@ function jsonColumn(value: unknown, spec: FieldSpec, answer: Answer, expected: E
       `the answer's ${spec.name} has ${entries.length} items, not the ${items} of the request`,
     );
   }
-  const count = entries.length;
-  const values = spec.flag ? new Uint8Array(count * size) : new Float64Array(count * size);
-  let at = 0;
+  const leaf = spec.flag ? "true or false" : "numbers";
   const check = (entry: unknown, depth: number, where: string): void => {
     if (depth === item.length) {
-      if (spec.flag) {
-        if (typeof entry !== "boolean") {
-          throw fail(answer, expected, `the answer's ${spec.name} holds ${describe(entry)} where true or false belong (${where})`);
-        }
-        values[at++] = entry ? 1 : 0;
-      } else {
-        if (typeof entry !== "number" || !Number.isFinite(entry)) {
-          throw fail(answer, expected, `the answer's ${spec.name} holds ${describe(entry)} where numbers belong (${where})`);
-        }
-        values[at++] = entry;
+      const good = spec.flag ? typeof entry === "boolean" : typeof entry === "number" && Number.isFinite(entry);
+      if (!good) {
+        throw fail(answer, expected, `the answer's ${spec.name} holds ${describe(entry)} where ${leaf} belong (${where || "/"})`);
       }
       return;
     }
@@ -776,8 +795,35 @@ function jsonColumn(value: unknown, spec: FieldSpec, answer: Answer, expected: E
     }
     for (let i = 0; i < entry.length; i++) check(entry[i], depth + 1, `${where}/${i}`);
   };
-  for (let i = 0; i < count; i++) check(entries[i], 0, list ? `/${i}` : "");
-  return { values, count };
+  const width = item.length === 1 && !spec.flag ? item[0]! : -1;
+  for (let i = 0; i < entries.length; i++) {
+    const entry = entries[i];
+    // The common case first: a vector or quaternion of finite numbers, checked in a loop.
+    if (width >= 0 && Array.isArray(entry) && entry.length === width) {
+      let j = 0;
+      for (; j < width; j++) {
+        const x: unknown = entry[j];
+        if (typeof x !== "number" || x - x !== 0) break;
+      }
+      if (j === width) continue;
+    }
+    check(entry, 0, list ? `/${i}` : "");
+  }
+  return { items: entries, count: entries.length };
+}
+
+/** A column's numbers row after row (flags as 1 and 0), made from its JSON items if need be. */
+function valuesOf(column: Column, spec: FieldSpec): Float64Array | Uint8Array {
+  if (column.values !== undefined) return column.values;
+  const size = product(spec.item.map((d) => d ?? 0));
+  const out = spec.flag ? new Uint8Array(column.count * size) : new Float64Array(column.count * size);
+  let at = 0;
+  const walk = (entry: unknown): void => {
+    if (Array.isArray(entry)) for (const inner of entry) walk(inner);
+    else out[at++] = entry === true ? 1 : entry === false ? 0 : (entry as number);
+  };
+  for (const item of column.items!) walk(item);
+  return out;
 }
 
 function decodeNpy(endpoint: EndpointSpec, answer: Answer, expected: Expected): Columns {
@@ -833,14 +879,16 @@ function decodeNpy(endpoint: EndpointSpec, answer: Answer, expected: Expected): 
 
 /** A result field in the form asked for: one item, nested arrays, or typed rows. */
 function shaped(column: Column, spec: FieldSpec, form: Form): unknown {
-  const item = spec.item.map((d) => d ?? column.values.length / Math.max(column.count, 1));
+  if (form === "flat") return valuesOf(column, spec);
+  if (column.items !== undefined) return form === "one" ? column.items[0] : column.items;
+  const values = column.values!;
+  const item = spec.item.map((d) => d ?? values.length / Math.max(column.count, 1));
   const size = product(item);
   const leaf = (at: number): unknown => {
-    const out = nestItem(column.values, at, item, 0);
+    const out = nestItem(values, at, item, 0);
     return spec.flag ? flags(out) : out;
   };
   if (form === "one") return leaf(0);
-  if (form === "flat") return column.values;
   const out = new Array<unknown>(column.count);
   for (let i = 0; i < column.count; i++) out[i] = leaf(i * size);
   return out;

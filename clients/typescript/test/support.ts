@@ -5,43 +5,15 @@
  * answers), for what a healthy server never does.
  */
 
-import { spawn, type ChildProcess } from "node:child_process";
 import { once } from "node:events";
 import { createServer, type IncomingMessage, type Server, type ServerResponse } from "node:http";
 import type { AddressInfo } from "node:net";
-import { fileURLToPath } from "node:url";
 import { after } from "node:test";
 
-const HOST = "127.0.0.1";
-/** The repository's root: the service is started from there. */
-export const ROOT = fileURLToPath(new URL("../../../../", import.meta.url));
-/** The Python with the service installed: VERSOR_PYTHON, else the repository's .venv. */
-export const PYTHON = process.env["VERSOR_PYTHON"] ?? `${ROOT}.venv/bin/python`;
+import { HOST, launch, type Service } from "./service.js";
 
-/** A port free on the loopback interface right now. */
-export async function freePort(): Promise<number> {
-  const server = createServer();
-  server.listen(0, HOST);
-  await once(server, "listening");
-  const { port } = server.address() as AddressInfo;
-  server.close();
-  await once(server, "close");
-  return port;
-}
+export { freePort, type Service } from "./service.js";
 
-async function sleep(ms: number): Promise<void> {
-  await new Promise((resolve) => setTimeout(resolve, ms));
-}
-
-/** A running `python -m service`. */
-export interface Service {
-  readonly url: string;
-  readonly process: ChildProcess;
-  output(): string;
-  stop(): Promise<void>;
-}
-
-const running = new Set<ChildProcess>();
 const stops = new Set<() => Promise<void>>();
 
 // Every server a test file started is stopped when the file's tests end, failed or not.
@@ -49,80 +21,14 @@ after(async () => {
   await Promise.all([...stops].map((stop) => stop()));
 });
 
-// Whatever happens to the test process, no server outlives it.
-process.on("exit", () => {
-  for (const child of running) {
-    try {
-      process.kill(-child.pid!, "SIGKILL");
-    } catch {
-      // already gone
-    }
-  }
-});
-
 /**
- * Start `python -m service` with these VERSOR_* settings in its own process group, wait
- * until `GET /ready` answers 200 (a deadline of 60 s); it is stopped when the test file ends.
+ * Start `python -m service` with these VERSOR_* settings (service.ts `launch`); it is
+ * stopped when the test file ends.
  */
 export async function startService(settings: Record<string, string> = {}): Promise<Service> {
-  const port = await freePort();
-  const env: Record<string, string> = {};
-  for (const [name, value] of Object.entries(process.env)) {
-    if (value !== undefined && !name.startsWith("VERSOR_")) env[name] = value;
-  }
-  Object.assign(env, { VERSOR_HOST: HOST, VERSOR_PORT: String(port), VERSOR_LOG_LEVEL: "warning" }, settings);
-  const child = spawn(PYTHON, ["-m", "service"], {
-    cwd: ROOT,
-    env,
-    detached: true, // its own process group, stopped whole
-    stdio: ["ignore", "pipe", "pipe"],
-  });
-  running.add(child);
-  let output = "";
-  child.stdout!.on("data", (chunk: Buffer) => (output += chunk.toString()));
-  child.stderr!.on("data", (chunk: Buffer) => (output += chunk.toString()));
-  const exited = once(child, "exit");
-  const url = `http://${HOST}:${port}`;
-  const stop = async (): Promise<void> => {
-    if (!running.has(child)) return;
-    running.delete(child);
-    if (child.exitCode === null && child.signalCode === null) {
-      try {
-        process.kill(-child.pid!, "SIGTERM");
-      } catch {
-        // already gone
-      }
-      const killed = setTimeout(() => {
-        try {
-          process.kill(-child.pid!, "SIGKILL");
-        } catch {
-          // already gone
-        }
-      }, 10_000);
-      await exited;
-      clearTimeout(killed);
-    }
-  };
-  stops.add(stop);
-  const deadline = Date.now() + 60_000;
-  for (;;) {
-    if (child.exitCode !== null) {
-      throw new Error(`python -m service exited with ${child.exitCode}:\n${output}`);
-    }
-    try {
-      const response = await fetch(`${url}/ready`);
-      await response.arrayBuffer();
-      if (response.status === 200) break;
-    } catch {
-      // not listening yet
-    }
-    if (Date.now() > deadline) {
-      await stop();
-      throw new Error(`python -m service did not become ready within 60 s:\n${output}`);
-    }
-    await sleep(50);
-  }
-  return { url, process: child, output: () => output, stop };
+  const service = await launch(settings);
+  stops.add(service.stop);
+  return service;
 }
 
 /** What the stand-in server does with one request: it is given the request and its body. */
