@@ -79,6 +79,16 @@ load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped conne
 client-check: $(STAMP)  ## pip install ./clients/python into a fresh venv; its README example vs a server
 	$(BIN)/python -m scripts.client_check
 
+# The TypeScript client: Node and npm from the machine, else Debian's packages (as root); its
+# npm packages from clients/typescript/package-lock.json. `build` is tsc --strict over src,
+# `test` over the tests, examples and benchmark before running them; the tests start
+# `python -m service` from .venv themselves.
+.PHONY: ts-client-test
+ts-client-test: $(STAMP)  ## clients/typescript: npm ci, generated types vs the spec, tsc strict, build, node --test vs a server
+	@command -v npm >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm; }
+	cd clients/typescript && npm ci --no-audit --no-fund && npm run check && npm run build \
+		&& VERSOR_PYTHON=$(CURDIR)/$(BIN)/python npm test
+
 attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, about a minute (attack/run.py)
 	$(BIN)/python -m attack.run
 
