@@ -355,9 +355,28 @@ export async function exchange(call: Call, session: Session): Promise<Results> {
   const badCount = { n: 0 };
   const sets = new Set(call.sets ?? []);
   const fields: Field[] = [];
+  const lists = new Map<string, number>(); // a list of elements and how many it holds
   for (const spec of endpoint.arrays) {
     const value = call.arrays[spec.name];
     if (value === undefined || value === null) continue;
+    if (spec.count === "elements") {
+      // A list of objects whose fields are array fields: each field of each element is a
+      // field of its own, named by its pointer (transforms/0/rotation), paired with the rest.
+      if (!Array.isArray(value)) throw new TypeError(`${spec.name}: expected a list, got ${describe(value)}`);
+      lists.set(spec.name, value.length);
+      value.forEach((element: unknown, i) => {
+        if (typeof element !== "object" || element === null || Array.isArray(element)) {
+          throw new TypeError(`${spec.name}/${i}: expected an object, got ${describe(element)}`);
+        }
+        for (const inner of spec.elements ?? []) {
+          const part = (element as Record<string, unknown>)[inner.name];
+          if (part === undefined || part === null) continue; // the server names what is missing
+          const named: FieldSpec = { ...inner, name: `${spec.name}/${i}/${inner.name}` };
+          fields.push(readField(named, part, inner.item.map((d) => d ?? 0), false, bad, badCount));
+        }
+      });
+      continue;
+    }
     const item = call.items?.[spec.name] ?? spec.item.map((d) => d ?? 0);
     fields.push(readField(spec, value, item, sets.has(spec.name), bad, badCount));
   }
@@ -390,7 +409,7 @@ export async function exchange(call: Call, session: Session): Promise<Results> {
     ...endpoint.results.filter((r) => !r.optional).map((r) => r.name),
     ...(call.asks ?? []),
   ]);
-  const columns = await results(call, endpoint, fields, options, session, asked);
+  const columns = await results(call, endpoint, fields, options, lists, session, asked);
   const out: Results = {};
   for (const spec of endpoint.results) {
     const column = columns.get(spec.name);
@@ -476,6 +495,7 @@ function chunkSize(
   layout: Layout,
   fields: readonly Field[],
   options: Record<string, unknown>,
+  lists: ReadonlyMap<string, number>,
   n: number,
   limits: Limits,
 ): number {
@@ -491,8 +511,9 @@ function chunkSize(
     fixed = npyHeader([n, width]).length;
   } else {
     row = split.reduce((sum, f) => sum + jsonItemBytes(f.item), 0);
-    const empty: Record<string, unknown> = { ...options };
-    for (const f of fields) empty[f.name] = split.includes(f) ? [] : nested(f, 0, f.count, !f.single);
+    const empty = jsonDocument(fields, options, lists, (f) =>
+      split.includes(f) ? [] : nested(f, 0, f.count, !f.single),
+    );
     fixed = new TextEncoder().encode(JSON.stringify(empty)).length;
   }
   return Math.max(1, Math.min(size, Math.floor((limits.maxBodyBytes - fixed) / Math.max(row, 1))));
@@ -522,27 +543,48 @@ function queryValue(value: unknown): string {
   return String(value);
 }
 
+/**
+ * A JSON request: each field's value where its name points (`points`, or
+ * `transforms/0/rotation` in the elements of a list), then the options.
+ */
+function jsonDocument(
+  fields: readonly Field[],
+  options: Record<string, unknown>,
+  lists: ReadonlyMap<string, number>,
+  valueOf: (f: Field) => unknown,
+): Record<string, unknown> {
+  const document: Record<string, unknown> = {};
+  for (const [name, count] of lists) document[name] = Array.from({ length: count }, () => ({}));
+  for (const f of fields) {
+    const parts = f.name.split("/");
+    let at: Record<string, unknown> = document;
+    for (const part of parts.slice(0, -1)) at = at[part] as Record<string, unknown>;
+    at[parts[parts.length - 1]!] = valueOf(f);
+  }
+  Object.assign(document, options);
+  return document;
+}
+
 function buildRequest(
   endpoint: EndpointSpec,
   path: string,
   layout: Layout,
   fields: readonly Field[],
   options: Record<string, unknown>,
+  lists: ReadonlyMap<string, number>,
   start: number,
   stop: number,
   n: number,
 ): Request {
   const split = (f: Field): boolean => f.count === n && n !== 1;
   if (!layout.npy) {
-    const document: Record<string, unknown> = {};
-    for (const f of fields) {
-      // Nested arrays as they were given (checked already); typed rows made nested.
+    // Nested arrays as they were given (checked already); typed rows made nested.
+    const document = jsonDocument(fields, options, lists, (f) => {
       const given = f.given as readonly unknown[] | undefined;
-      if (f.single) document[f.name] = given ?? nested(f, 0, 1, false);
-      else if (split(f)) document[f.name] = given?.slice(start, stop) ?? nested(f, start, stop, true);
-      else document[f.name] = given ?? nested(f, 0, f.count, true);
-    }
-    Object.assign(document, options);
+      if (f.single) return given ?? nested(f, 0, 1, false);
+      if (split(f)) return given?.slice(start, stop) ?? nested(f, start, stop, true);
+      return given ?? nested(f, 0, f.count, true);
+    });
     return {
       method: "POST",
       path,
@@ -610,6 +652,7 @@ async function results(
   endpoint: EndpointSpec,
   fields: readonly Field[],
   options: Record<string, unknown>,
+  lists: ReadonlyMap<string, number>,
   session: Session,
   asked: ReadonlySet<string>,
 ): Promise<Columns> {
@@ -619,14 +662,14 @@ async function results(
   if (n > 1 && call.split !== "none") await readLimits(session);
   const limits = session.limits ?? { maxItems: undefined, maxBodyBytes: undefined };
   const layout = chooseLayout(endpoint, fields, n, paired, session.wire);
-  let size = paired ? chunkSize(layout, fields, options, n, limits) : n;
+  let size = paired ? chunkSize(layout, fields, options, lists, n, limits) : n;
   if (call.split === "none") size = n;
   const perItem = fields.filter((f) => !f.set && f.spec.count !== "many");
   const single = perItem.every((f) => f.single) && !layout.npy;
   const chunks: Columns[] = [];
   for (let start = 0; start < Math.max(n, 1); start += Math.max(size, 1)) {
     const stop = Math.min(start + size, n);
-    const request = buildRequest(endpoint, call.path, layout, fields, options, start, stop, n);
+    const request = buildRequest(endpoint, call.path, layout, fields, options, lists, start, stop, n);
     const answer = await session.send(request);
     if (answer.status < 200 || answer.status >= 300) {
       throw renumbered(errorFromAnswer(answer.status, answer.headers, answer.body), layout, fields, start, n);
@@ -654,7 +697,7 @@ async function results(
       const { given: _, ...rest } = f;
       return { ...rest, values, count: partials.length, single: false };
     });
-    return results(call, endpoint, again, options, session, asked);
+    return results(call, endpoint, again, options, lists, session, asked);
   }
   const joined: Columns = new Map();
   for (const spec of endpoint.results) {
@@ -708,17 +751,18 @@ function renumbered(
   n: number,
 ): VersorError {
   if (start === 0) return error;
-  const split = new Set(fields.filter((f) => f.count === n).map((f) => f.name));
-  const at = layout.npy ? 1 : 2;
+  const split = fields.filter((f) => f.count === n).map((f) => `/${f.name}/`);
   return error.withErrors(
     error.errors.map((item) => {
       if (item.pointer === undefined) return item;
-      const parts = item.pointer.split("/");
-      const index = parts[at];
-      if (index !== undefined && /^[0-9]+$/.test(index) && (layout.npy || split.has(parts[1]!))) {
-        parts[at] = String(Number(index) + start);
-      }
-      return { ...item, pointer: parts.join("/") };
+      // The item's index follows the field's name (/points/3, /transforms/1/rotation/3), or
+      // leads the pointer for a row of a .npy body (/3).
+      const prefix = layout.npy ? "/" : split.find((name) => item.pointer!.startsWith(name));
+      if (prefix === undefined) return item;
+      const rest = item.pointer.slice(prefix.length);
+      const index = /^[0-9]+/.exec(rest)?.[0];
+      if (index === undefined) return item;
+      return { ...item, pointer: `${prefix}${Number(index) + start}${rest.slice(index.length)}` };
     }),
   );
 }
