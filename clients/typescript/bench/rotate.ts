@@ -1,7 +1,7 @@
 /**
  * The client's time against a raw fetch of the same request: 1e5 points rotated by one
- * quaternion, in JSON and in .npy, each way repeated and interleaved in one run (the machine
- * may be shared: the spread is printed with the median).
+ * quaternion, in JSON and in .npy, each way repeated and interleaved in one run, every other
+ * round in the reverse order (the machine may be shared: the spread is printed with the median).
  *
  *   npm run bench                 # starts python -m service on a free port
  *   npm run bench -- --url URL    # against a running server
@@ -73,7 +73,10 @@ async function main(): Promise<void> {
     const times: Record<string, number[]> = Object.fromEntries(Object.keys(runs).map((k) => [k, []]));
     for (const run of Object.values(runs)) await run(); // warm up
     for (let r = 0; r < REPEATS; r++) {
-      for (const [name, run] of Object.entries(runs)) {
+      // Every other round in the reverse order: no way goes always right after another.
+      const round = Object.entries(runs);
+      if (r % 2 === 1) round.reverse();
+      for (const [name, run] of round) {
         const t0 = performance.now();
         await run();
         times[name]!.push(performance.now() - t0);
