@@ -7,7 +7,6 @@ Sizes come from a ``Scale`` (full or short); timeouts from the server's settings
 """
 
 import contextlib
-import io
 import json
 import math
 import struct
@@ -20,6 +19,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from scripts.harness.servers import CpuHog
+from scripts.harness.wire import npy_bytes
 from scripts.raw_http import Answer, connect, parse_or_none, read_until_closed, request
 
 MULTIPLY = "/v1/quaternions/multiply"
@@ -27,6 +28,7 @@ ROTATE = "/v1/rotations/rotate"
 TO_MATRIX = "/v1/rotations/to-matrix"
 INVERSE = "/v1/quaternions/inverse"
 COMPOSE = "/v1/rotations/compose"
+FROM_MATRIX = "/v1/rotations/from-matrix"
 JSON_TYPE = "application/json"
 NPY_TYPE = "application/x-npy"
 MIB = 1024 * 1024
@@ -77,8 +79,9 @@ class Outcome:
     sent: int = 0
     statuses: Counter[str] = field(default_factory=Counter)
     failures: list[str] = field(default_factory=list)
-    started: float = 0.0
+    started: float = 0.0  # time.monotonic()
     seconds: float = 0.0
+    rss_growth_limit_mib: float | None = None  # the server's memory during the case, if bounded
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     def judge(
@@ -413,15 +416,9 @@ def _npy_header(text: str) -> bytes:
     return b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header
 
 
-def _saved(array: np.ndarray) -> bytes:
-    buffer = io.BytesIO()
-    np.save(buffer, array)
-    return buffer.getvalue()
-
-
 def forged_npy(target: Target, out: Outcome) -> None:
     """Forged .npy headers: each a 400, 413 or 422, never a 200 or a 500."""
-    normal = bytearray(_saved(np.array([[1.0, 0.0, 0.0, 0.0]])))
+    normal = bytearray(npy_bytes(np.array([[1.0, 0.0, 0.0, 0.0]])))
     normal[8:10] = b"\x0a\x00"
     forged = {
         "header length rewritten": bytes(normal),
@@ -526,6 +523,15 @@ def numbers_in_an_item(target: Target, out: Outcome) -> None:
     out.judge("8 000 000 numbers in one item", answer, {413, 422})
 
 
+def numbers_in_a_matrix_row(target: Target, out: Outcome) -> None:
+    """A from-matrix body whose first row holds 8 000 000 numbers (16 MB): a 413, refused
+    before the row is built, so the server's memory grows by little more than the body."""
+    out.rss_growth_limit_mib = 64
+    body = b'{"matrix": [[' + b"0, " * 7_999_999 + b"0], [0, 1, 0], [0, 0, 1]]}"
+    answer = _exchange(target.base_url, _post(FROM_MATRIX, body))
+    out.judge("8 000 000 numbers in one matrix row", answer, {413})
+
+
 def item_limit_on_the_fast_path(target: Target, out: Outcome) -> None:
     """compose of one rotation more than VERSOR_MAX_ITEMS, on the fast path: a 413."""
     n = target.max_items + 1
@@ -545,7 +551,8 @@ def warm_up(target: Target) -> None:
 
 
 def heavy_burst(target: Target, out: Outcome) -> None:
-    """Honest heavy load: parallel JSON rotations of 100 000 points, all right."""
+    """Honest heavy load: parallel JSON rotations of 100 000 points, all right, with a process
+    spinning on one core beside the server (the probes' goal holds on a busy machine)."""
     rng = np.random.default_rng(8)
     points = rng.uniform(-1, 1, size=(target.scale.burst_points, 3))
     document = {"quaternion": [0.5, 0.5, 0.5, 0.5], "points": points.tolist()}
@@ -567,7 +574,8 @@ def heavy_burst(target: Target, out: Outcome) -> None:
         if answer is not None and answer.status == 200 and answer.body != first.body:
             out.fail("rotate 100 000 points: an answer differs from the checked one")
 
-    _parallel(target.scale.burst, one)
+    with CpuHog():
+        _parallel(target.scale.burst, one)
 
 
 Case = Callable[[Target, Outcome], None]
@@ -586,6 +594,7 @@ CASES: list[tuple[str, Case]] = [
     ("wrong answers", wrong_answers),
     ("error amplification", error_amplification),
     ("numbers in an item", numbers_in_an_item),
+    ("numbers in a matrix row", numbers_in_a_matrix_row),
     ("item limit, fast path", item_limit_on_the_fast_path),
     ("heavy burst", heavy_burst),
 ]

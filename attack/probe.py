@@ -1,6 +1,6 @@
 """``python -m attack.probe PORT INTERVAL``: GET /ready every INTERVAL seconds on a new
-connection, one JSON line per probe on standard output: {"t", "ms", "status"} (status 0 when
-it failed or timed out), until standard input closes.
+connection, one JSON line per probe on standard output: {"t" (time.monotonic()), "ms",
+"status"} (status 0 when it failed or timed out), until standard input closes.
 
 A process of its own, so that the attacking threads cannot delay it: its latencies are the
 server's, not the client's.
@@ -41,7 +41,7 @@ def main(port: int, interval: float) -> None:
     threading.Thread(target=wait_for_stdin_to_close, daemon=True).start()
     while not done.is_set():
         ms, status = probe(port)
-        print(json.dumps({"t": time.time(), "ms": round(ms, 2), "status": status}), flush=True)
+        print(json.dumps({"t": time.monotonic(), "ms": round(ms, 2), "status": status}), flush=True)
         done.wait(max(0.0, interval - ms / 1000))
 
 

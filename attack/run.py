@@ -1,21 +1,25 @@
 """``make attack``: the service under adversarial traffic, on loopback, and its goals.
 
-    python -m attack.run [--short] [--only CASE ...]
+    python -m attack.run [--short] [--only CASE ...] [--no-memory]
 
 Starts ``python -m service`` with 2 workers on a free 127.0.0.1 port (``ATTACK_SETTINGS``
 below), then runs each case of attack/cases.py in turn: oversized, malformed, smuggling and
 upgrade heads, silent and slow clients, bodies announced and never sent, forged .npy files,
 inputs that once got wrong answers, error amplification, item and number limits, and a burst
-of honest heavy requests. Throughout, a probe process asks ``GET /ready`` every 0.1 s and a
-thread samples the resident memory of the server's processes every 0.05 s.
+of honest heavy requests beside a process spinning on one core. Throughout, a probe process
+asks ``GET /ready`` every 0.1 s and a thread samples the resident memory of the server's
+processes every 0.05 s. Then every endpoint at its item limit (attack/memory.py), each
+request alone on a server configured like the Kubernetes manifest.
 
 Goals: no 5xx and no wrong 200 in any case (every refusal a problem document); the server's
-memory (all its processes together) never above ``RSS_LIMIT_MIB`` (512 MiB short, 768 full);
-every probe answered 200 within ``PROBE_LIMIT_MS``; after the heavy burst, memory back within
-20 % of its idle level (read after one warm-up request, as a serving server idles).
-Prints a table and the goals; exits 1 when a goal is not met, 2 when the run could not be
-carried out. ``--short`` (for CI) uses fewer connections and a smaller burst: about 30 s; the
-full run takes about a minute (at most a few on a busy machine).
+memory (all its processes together) never above ``RSS_LIMIT_MIB`` (512 MiB short, 768 full),
+nor above a case's own bound; every probe a 200, within ``PROBE_LIMIT_MS`` outside the burst
+and at a p99 within it during the burst; after the burst, memory back within 20 % of its idle
+level (read after one warm-up request, as a serving server idles); every endpoint's peak at
+its item limit within ``memory.BOUND_MB`` above idle. Prints tables and the goals; exits 1
+when a goal is not met, 2 when the run could not be carried out. ``--short`` (for CI) uses
+fewer connections, a smaller burst and a few endpoints at their limit: about a minute; the
+full run takes a few minutes.
 """
 
 import argparse
@@ -27,8 +31,10 @@ import time
 import traceback
 from dataclasses import dataclass, field
 
+from attack import memory
 from attack.cases import CASES, FULL, SHORT, Case, Outcome, Target, warm_up
-from load.procs import LoadError, Server, descendants, rss_kib, server_env
+from scripts.harness.report import Goal, failed, say, table
+from scripts.harness.servers import RssSampler, Server, ToolError, server_env
 
 WORKERS = 2
 # The short run's burst (16 requests) fits in 512 MiB; the full run's 50 parallel 100 000-point
@@ -36,6 +42,7 @@ WORKERS = 2
 RSS_LIMIT_MIB = {"short": 512, "full": 768}
 PROBE_LIMIT_MS = 500.0
 PROBE_INTERVAL = 0.1
+BURST = "heavy burst"
 SETTLE_LIMIT = 1.2  # memory after the burst, relative to idle
 SETTLE_SECONDS = 15.0
 ATTACK_SETTINGS = {
@@ -43,36 +50,6 @@ ATTACK_SETTINGS = {
     "VERSOR_BODY_TIMEOUT": "8",
     "VERSOR_MAX_ITEMS": "100000",
 }
-
-
-@dataclass
-class Sampler:
-    """The summed resident memory of a process tree, every ``interval`` seconds, in a thread."""
-
-    root: int
-    interval: float = 0.05
-    samples: list[tuple[float, float]] = field(default_factory=list)  # (time, MiB)
-    _stop: threading.Event = field(default_factory=threading.Event)
-    _thread: threading.Thread | None = None
-
-    def now(self) -> float:
-        return sum(rss_kib(pid) or 0 for pid in descendants(self.root)) / 1024
-
-    def _run(self) -> None:
-        while not self._stop.wait(self.interval):
-            self.samples.append((time.time(), self.now()))
-
-    def start(self) -> None:
-        self._thread = threading.Thread(target=self._run, name="rss", daemon=True)
-        self._thread.start()
-
-    def stop(self) -> None:
-        self._stop.set()
-        if self._thread is not None:
-            self._thread.join()
-
-    def peak(self, start: float, end: float) -> float:
-        return max((mib for t, mib in self.samples if start <= t <= end), default=0.0)
 
 
 @dataclass
@@ -112,70 +89,48 @@ class Probes:
         if self._reader is not None:
             self._reader.join(timeout=10)
 
-    def during(self, start: float, end: float) -> list[dict[str, float]]:
-        return [p for p in self.results if start <= p["t"] <= end]
+    def during(self, out: Outcome) -> list[dict[str, float]]:
+        return [p for p in self.results if out.started <= p["t"] <= out.started + out.seconds]
 
 
-@dataclass(frozen=True)
-class Goal:
-    name: str
-    met: bool
-    detail: str
+def p99(values: list[float]) -> float:
+    ordered = sorted(values)
+    return ordered[min(len(ordered) - 1, int(0.99 * len(ordered)))] if ordered else float("inf")
 
 
-def run_case(name: str, case: Case, target: Target) -> Outcome:
+def run_case(name: str, case: Case, target: Target, sampler: RssSampler) -> Outcome:
     out = Outcome(name)
-    out.started = time.time()
+    before = sampler.sample().total_kib / 1024
+    out.started = time.monotonic()
     try:
         case(target, out)
     except Exception as exc:  # a case that breaks is a failed case, not a crashed run
         out.fail(f"the case broke: {type(exc).__name__}: {exc}")
         traceback.print_exc(limit=3)
-    out.seconds = time.time() - out.started
+    out.seconds = time.monotonic() - out.started
+    limit = out.rss_growth_limit_mib
+    time.sleep(0.1)  # the sampler's last reading of the case
+    growth = sampler.peak_kib(out.started, out.started + out.seconds + 0.1) / 1024 - before
+    if limit is not None and growth > limit:
+        out.fail(f"the server's memory grew by {growth:.0f} MiB, over the case's {limit:.0f} MiB")
     return out
 
 
-def table(rows: list[list[str]]) -> str:
-    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
-    lines = [
-        "  ".join(cell.ljust(width) for cell, width in zip(row, widths, strict=True))
-        for row in rows
-    ]
-    lines.insert(1, "  ".join("-" * width for width in widths))
-    return "\n".join(line.rstrip() for line in lines)
-
-
-def settle(sampler: Sampler, idle: float) -> float:
-    """Memory once the burst is over: the first reading within the limit, or the last."""
+def settle(sampler: RssSampler, idle: float) -> float:
+    """Memory (MiB) once the burst is over: the first reading within the limit, or the last."""
     deadline = time.monotonic() + SETTLE_SECONDS
     while True:
-        now = sampler.now()
+        now = sampler.sample().total_kib / 1024
         if now <= idle * SETTLE_LIMIT or time.monotonic() > deadline:
             return now
         time.sleep(0.25)
 
 
-def main(argv: list[str] | None = None) -> int:
-    parser = argparse.ArgumentParser(prog="python -m attack.run", description=__doc__)
-    parser.add_argument("--short", action="store_true", help="the CI form, about 30 s")
-    names = [name for name, _ in CASES]
-    parser.add_argument(
-        "--only", action="append", choices=names, metavar="CASE", help=f"one of {names}"
-    )
-    args = parser.parse_args(argv)
-    cases = [(name, case) for name, case in CASES if not args.only or name in args.only]
-    scale = SHORT if args.short else FULL
-    mode = "short" if args.short else "full"
-    rss_limit = RSS_LIMIT_MIB[mode]
-    began = time.monotonic()
-    env = server_env(WORKERS, ATTACK_SETTINGS)
-    try:
-        server = Server("versor", env, WORKERS)
-        server.__enter__()
-    except LoadError as exc:
-        print(f"attack: the server did not start: {exc}", file=sys.stderr)
-        return 2
-    sampler = Sampler(server.pid)
+def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
+    """The cases against one server with 2 workers: their table, and their goals."""
+    server = Server("versor", server_env(WORKERS, ATTACK_SETTINGS), workers=WORKERS)
+    server.__enter__()
+    sampler = RssSampler(server.pid, interval=0.05)
     probes = Probes(server.port)
     outcomes: list[Outcome] = []
     try:
@@ -184,19 +139,17 @@ def main(argv: list[str] | None = None) -> int:
             header_timeout=float(ATTACK_SETTINGS["VERSOR_HEADER_TIMEOUT"]),
             body_timeout=float(ATTACK_SETTINGS["VERSOR_BODY_TIMEOUT"]),
             max_items=int(ATTACK_SETTINGS["VERSOR_MAX_ITEMS"]),
-            scale=scale,
+            scale=SHORT if mode == "short" else FULL,
         )
         warm_up(target)
-        time.sleep(
-            1.5
-        )  # past the heap trim that follows heavy work (service/api/serving/offload.py)
-        idle = sampler.now()
+        time.sleep(1.5)  # past the heap trim that follows heavy work (serving/offload.py)
+        idle = sampler.sample().total_kib / 1024
         sampler.start()
         probes.start()
         time.sleep(0.5)
         for name, case in cases:
             print(f"attack: {name} ...", file=sys.stderr, flush=True)
-            outcomes.append(run_case(name, case, target))
+            outcomes.append(run_case(name, case, target, sampler))
         after = settle(sampler, idle)
         time.sleep(0.3)
     finally:
@@ -206,34 +159,40 @@ def main(argv: list[str] | None = None) -> int:
         log = server.log_tail(4000)
         server.stop()
 
-    rows = [["case", "sent", "answers", "peak MiB", "probe max ms", "s", "result"]]
+    rows = []
     for out in outcomes:
-        end = out.started + out.seconds
-        during = probes.during(out.started, end + 0.2)
-        worst = max((p["ms"] for p in during), default=0.0)
         answers = ", ".join(f"{status}x{count}" for status, count in sorted(out.statuses.items()))
+        peak = sampler.peak_kib(out.started, out.started + out.seconds + 0.2) / 1024
+        probe_ms = [p["ms"] for p in probes.during(out)]
         rows.append(
             [
                 out.name,
                 str(out.sent),
                 answers[:60],
-                f"{sampler.peak(out.started, end + 0.2):.0f}",
-                f"{worst:.0f}",
+                f"{peak:.0f}",
+                f"{max(probe_ms, default=0.0):.0f}",
+                f"{p99(probe_ms):.0f}" if probe_ms else "-",
                 f"{out.seconds:.1f}",
                 "ok" if not out.failures else f"FAILED ({len(out.failures)})",
             ]
         )
-    print(table(rows))
+    headers = ["case", "sent", "answers", "peak MiB", "probe max ms", "p99", "s", "result"]
+    say(table(headers, rows))
     for out in outcomes:
         for failure in out.failures[:10]:
-            print(f"  {out.name}: {failure}")
+            say(f"  {out.name}: {failure}")
 
-    peak = max((mib for _, mib in sampler.samples), default=0.0)
+    peak = sampler.peak_kib() / 1024
+    rss_limit = RSS_LIMIT_MIB[mode]
+    burst = next((out for out in outcomes if out.name == BURST), None)
+    in_burst = probes.during(burst) if burst else []
+    calm = [p for p in probes.results if p not in in_burst]
     failed_probes = [p for p in probes.results if p["status"] != 200]
-    slowest = max((p["ms"] for p in probes.results), default=float("inf"))
+    slowest = max((p["ms"] for p in calm), default=float("inf"))
+    burst_p99 = p99([p["ms"] for p in in_burst])
     goals = [
         Goal(
-            "no 5xx, no wrong 200, every refusal a problem",
+            "no 5xx, no wrong 200, every refusal a problem, every case within its memory",
             all(not out.failures for out in outcomes),
             f"{sum(len(out.failures) for out in outcomes)} failures in {len(outcomes)} cases",
         ),
@@ -243,9 +202,10 @@ def main(argv: list[str] | None = None) -> int:
             f"peak {peak:.0f} MiB, idle {idle:.0f} MiB",
         ),
         Goal(
-            f"every /ready probe a 200 within {PROBE_LIMIT_MS:.0f} ms",
-            bool(probes.results) and not failed_probes and slowest <= PROBE_LIMIT_MS,
-            f"{len(probes.results)} probes, slowest {slowest:.0f} ms, {len(failed_probes)} failed",
+            f"every /ready probe a 200, within {PROBE_LIMIT_MS:.0f} ms outside the burst",
+            bool(calm) and not failed_probes and slowest <= PROBE_LIMIT_MS,
+            f"{len(probes.results)} probes, slowest outside the burst {slowest:.0f} ms, "
+            f"{len(failed_probes)} failed",
         ),
         Goal(
             f"memory after the burst within {SETTLE_LIMIT - 1:.0%} of idle",
@@ -254,11 +214,90 @@ def main(argv: list[str] | None = None) -> int:
         ),
         Goal("the server survived", alive, "running at the end" if alive else log[-1500:]),
     ]
-    print()
+    if burst is not None:
+        goals.insert(
+            3,
+            Goal(
+                f"/ready p99 within {PROBE_LIMIT_MS:.0f} ms during the burst, a CPU hog beside it",
+                bool(in_burst) and burst_p99 <= PROBE_LIMIT_MS,
+                f"p99 {burst_p99:.0f} ms, max {max((p['ms'] for p in in_burst), default=0):.0f}"
+                f" ms of {len(in_burst)} probes in {burst.seconds:.1f} s",
+            ),
+        )
+    return goals
+
+
+def memory_at_limit(mode: str) -> Goal:
+    """Every endpoint (the short form: a few) at its item limit, on a server as deployed."""
+    env, limit = memory.manifest_settings()
+    env.pop("VERSOR_LOG_LEVEL", None)
+    settings = server_env(int(env.get("VERSOR_WORKERS", "1")), env)
+    max_items, max_body = 1_000_000, 64 * 1024 * 1024  # the defaults the manifest keeps
+    requests = memory.requests_at_limit(max_items, max_body)
+    if mode == "short":
+        requests = memory.subset(requests)
+    say(f"\nMemory at the item limit ({max_items} items, bodies within {max_body} bytes):")
+    peaks = memory.measure(requests, settings, lambda text: None)
+    peaks.sort(key=lambda p: -p.growth_mb)
+    rows = [
+        [
+            p.request.endpoint,
+            p.request.form,
+            str(p.request.items),
+            f"{len(p.request.body) / memory.MB:.1f}",
+            f"{p.answer_bytes / memory.MB:.1f}",
+            str(p.status),
+            f"{p.growth_mb:.0f}",
+            f"{p.seconds:.2f}",
+        ]
+        for p in peaks
+    ]
+    headers = ["endpoint", "format", "items", "body MB", "answer MB", "status", "peak growth MB"]
+    headers.append("s")
+    say(table(headers, rows))
+    over = [f"{p.request.endpoint} {p.request.form} {p.growth_mb:.0f} MB" for p in peaks
+            if p.growth_mb > memory.BOUND_MB]  # fmt: skip
+    refused = [
+        f"{p.request.endpoint} {p.request.form} {p.status}" for p in peaks if p.status != 200
+    ]
+    worst = peaks[0]
+    return Goal(
+        f"every endpoint's peak at its item limit within {memory.BOUND_MB:.0f} MB of idle",
+        not over and not refused,
+        f"worst {worst.request.endpoint} {worst.request.form} {worst.growth_mb:.0f} MB of "
+        f"{len(peaks)} requests (a {limit / 2**30:.0f} GiB pod, "
+        f"{settings['VERSOR_WORKERS']} worker)"
+        + (f"; over: {', '.join(over)}" if over else "")
+        + (f"; not answered 200: {', '.join(refused)}" if refused else ""),
+        # The short form measures a few endpoints and reports them; the full run judges all.
+        fails_run=mode == "full",
+    )
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m attack.run", description=__doc__)
+    parser.add_argument("--short", action="store_true", help="the CI form, about a minute")
+    names = [name for name, _ in CASES]
+    parser.add_argument(
+        "--only", action="append", choices=names, metavar="CASE", help=f"one of {names}"
+    )
+    parser.add_argument("--no-memory", action="store_true", help="skip the item-limit table")
+    args = parser.parse_args(argv)
+    cases = [(name, case) for name, case in CASES if not args.only or name in args.only]
+    mode = "short" if args.short else "full"
+    began = time.monotonic()
+    try:
+        goals = attack(cases, mode)
+        if not args.no_memory and not args.only:
+            goals.append(memory_at_limit(mode))
+    except ToolError as exc:
+        print(f"attack: the run could not be carried out: {exc}", file=sys.stderr)
+        return 2
+    say()
     for goal in goals:
-        print(f"{'met ' if goal.met else 'FAIL'}  {goal.name}: {goal.detail}")
-    print(f"attack: {mode} run in {time.monotonic() - began:.0f} s")
-    return 0 if all(goal.met for goal in goals) else 1
+        say(goal.line())
+    say(f"attack: {mode} run in {time.monotonic() - began:.0f} s")
+    return 1 if failed(goals) else 0
 
 
 if __name__ == "__main__":

@@ -19,8 +19,9 @@ import numpy as np
 from versor_client import NPY_MIN_ITEMS, Client
 from versor_client._wire import load_npy, npy_bytes
 
-from bench.http_bench import AGREEMENT, NPY, ROTATE, check_points
-from bench.servers import BenchError, Server
+from bench.http_bench import ROTATE
+from scripts.harness.servers import Server, ToolError
+from scripts.harness.wire import AGREEMENT, NPY, check_close
 from service.core import quaternion, rotation
 
 CROSSOVER_NS = [1, 8, 16, 32, 64, 128, 256, 1024]
@@ -56,7 +57,7 @@ def _rotate_row(
     def send_raw() -> bytes:
         response = raw.post(ROTATE, content=body, params=params, headers=headers)
         if response.status_code != 200:
-            raise BenchError(f"raw .npy N={n}: status {response.status_code}")
+            raise ToolError(f"raw .npy N={n}: status {response.status_code}")
         return response.content
 
     paths: dict[str, Callable[[], object]] = {
@@ -64,9 +65,9 @@ def _rotate_row(
         "client": lambda: client.rotate(q, points),
         "json": lambda: json_client.rotate(q, points),
     }
-    check_points(f"client JSON N={n}", np.asarray(json_client.rotate(q, points)), expected)
-    check_points(f"raw .npy N={n}", load_npy(send_raw()).reshape(-1, 3), expected)
-    check_points(f"client N={n}", np.asarray(client.rotate(q, points)), expected)
+    check_close(f"client JSON N={n}", np.asarray(json_client.rotate(q, points)), expected)
+    check_close(f"raw .npy N={n}", load_npy(send_raw()).reshape(-1, 3), expected)
+    check_close(f"client N={n}", np.asarray(client.rotate(q, points)), expected)
     seconds = dict.fromkeys(paths, float("inf"))
     # raw and client alternate, each first in turn, so that both find their keep-alive
     # connection warm (the server closes one idle for 5 s, as during a long JSON request);
@@ -115,7 +116,7 @@ def _crossover_row(
     for name, call in calls.items():
         same = np.max(np.abs(np.asarray(call(json_client)) - np.asarray(call(npy_client))))
         if not same <= AGREEMENT:
-            raise BenchError(f"{name} N={n}: JSON and .npy differ by {same:.3g}")
+            raise ToolError(f"{name} N={n}: JSON and .npy differ by {same:.3g}")
         best = {"json": float("inf"), "npy": float("inf")}
         for _ in range(repeats):
             best["json"] = min(best["json"], _timed(functools.partial(call, json_client)))

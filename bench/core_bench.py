@@ -27,7 +27,7 @@ import numpy as np
 import numpy.typing as npt
 from scipy.spatial.transform import Rotation
 
-from bench.servers import BenchError
+from scripts.harness.servers import ToolError
 from service.core import euler, geodesic, quaternion, representations, rotation, statistics
 
 FloatArray = npt.NDArray[np.float64]
@@ -87,7 +87,7 @@ def check_close(what: str, ours: FloatArray, theirs: FloatArray) -> None:
     """Fail the run unless the two results agree to ``AGREEMENT`` everywhere."""
     if ours.shape != theirs.shape or not np.allclose(ours, theirs, rtol=0, atol=AGREEMENT):
         diff = np.max(np.abs(ours - theirs)) if ours.shape == theirs.shape else math.nan
-        raise BenchError(
+        raise ToolError(
             f"core {what}: versor and SciPy disagree (shapes {ours.shape} and {theirs.shape}, "
             f"max difference {diff:.3g})"
         )
@@ -99,7 +99,7 @@ def validated_from_matrix(m: FloatArray) -> FloatArray:
         (rotation.orthonormality_error(m) <= MATRIX_TOLERANCE).all()
         and (rotation.determinant(m) > 0).all()
     ):
-        raise BenchError("core from_matrix: a generated matrix failed validation")
+        raise ToolError("core from_matrix: a generated matrix failed validation")
     return rotation.from_matrix(m)
 
 

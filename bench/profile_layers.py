@@ -24,9 +24,9 @@ import threading
 from collections import Counter
 from pathlib import Path
 
-from bench.http_bench import find_wrk, peer_targets, run_wrk
-from bench.servers import BenchError, baseline_server, server_env, versor_server
-from scripts.processes import HOST
+from bench.http_bench import PEER_ENDPOINTS, checked_kind, versor_server, wrk_at
+from scripts.harness.servers import ToolError, server_env
+from scripts.harness.wrk import find_wrk
 
 # (layer, prefixes): a frame belongs to the first layer with a prefix of its file (as py-spy
 # names it, from the package directory on), or of "function (file" for one function.
@@ -143,24 +143,17 @@ def profile(
 ) -> tuple[Counter[str], int, float]:
     py_spy = shutil.which("py-spy", path=str(Path(sys.executable).parent)) or shutil.which("py-spy")
     if py_spy is None:
-        raise BenchError("py-spy is not installed: make install (it is a dev dependency)")
+        raise ToolError("py-spy is not installed: make install (it is a dev dependency)")
     wrk = find_wrk(None)
-    env = server_env(1, {"VERSOR_WORKERS": "1"})
-    server = (
-        versor_server("versor", env) if source is None else baseline_server("versor", env, source)
-    )
+    server = versor_server("versor", server_env(1, log_level=None), source)
     with tempfile.TemporaryDirectory() as scratch, server:
-        path, body = peer_targets()["versor"][endpoint]
-        url = f"http://{HOST}:{server.port}{path}"
-        run_wrk(wrk, url, threads=1, connections=connections, seconds=1, body=body)  # warm up
+        path, _, document = PEER_ENDPOINTS[endpoint]
+        kind = checked_kind(endpoint, server.base_url, path, document)
+        wrk_at(wrk, server, kind, connections, 1)  # warm up
         result: dict[str, float] = {}
 
         def load() -> None:
-            result.update(
-                run_wrk(
-                    wrk, url, threads=1, connections=connections, seconds=seconds + 2, body=body
-                )
-            )
+            result.update(wrk_at(wrk, server, kind, connections, seconds + 2))
 
         loader = threading.Thread(target=load)
         loader.start()
@@ -176,7 +169,7 @@ def profile(
         )
         loader.join()
         if recorded.returncode != 0 or not out.exists():
-            raise BenchError(f"py-spy failed: {recorded.stderr[-800:]}")
+            raise ToolError(f"py-spy failed: {recorded.stderr[-800:]}")
         raw = out.read_text()
         if keep is not None:
             keep.write_text(raw)
@@ -205,7 +198,7 @@ def main(argv: list[str] | None = None) -> int:
         counts, total, rate = profile(
             args.endpoint, args.seconds, args.rate, args.source, args.connections, args.raw
         )
-    except BenchError as exc:
+    except ToolError as exc:
         print(f"FAILED: {exc}", file=sys.stderr)
         return 1
     print(

@@ -35,17 +35,10 @@ from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from bench.servers import (
-    BENCH_DIR,
-    BenchError,
-    Server,
-    baseline_server,
-    naive_server,
-    peer_server,
-    server_env,
-    versor_server,
-)
-from scripts.processes import PROJECT_DIR
+from bench.http_bench import BENCH_DIR, app_server, versor_server
+from scripts.harness.report import Goal, goal_table, scrub, table
+from scripts.harness.servers import Server, ToolError, server_env
+from scripts.harness.wrk import find_wrk
 
 SECTIONS = ("core", "small", "batch", "memory", "client", "peer", "transforms")
 # Sections that run in this process, without servers.
@@ -54,8 +47,6 @@ IN_PROCESS = ("core", "transforms")
 # numbers, close to the default 64 MiB limit, so the limit is raised to keep the measurement
 # independent of how many digits the random points happen to need.
 SERVER_SETTINGS = {
-    "VERSOR_LOG_LEVEL": "warning",
-    "VERSOR_WORKERS": "1",
     "VERSOR_MAX_BODY_BYTES": str(256 * 1024 * 1024),
     "VERSOR_MAX_ITEMS": str(1_000_000),
 }
@@ -153,53 +144,29 @@ def wrap(text: str) -> str:
     return textwrap.fill(text, width=96, break_on_hyphens=False)
 
 
-def table(headers: list[str], rows: list[list[str]]) -> str:
-    """A plain-text table: the first column left-aligned, the others right-aligned."""
-    widths = [max(len(str(cell)) for cell in column) for column in zip(headers, *rows, strict=True)]
-
-    def line(cells: list[str]) -> str:
-        first, *rest = cells
-        parts = [first.ljust(widths[0])] + [
-            c.rjust(w) for c, w in zip(rest, widths[1:], strict=True)
-        ]
-        return "  ".join(parts).rstrip()
-
-    rule = "  ".join("-" * w for w in widths)
-    return "\n".join([line(headers), rule, *(line(row) for row in rows)])
-
-
 # -- goals --------------------------------------------------------------------------------------
-
-
-@dataclass
-class Goal:
-    section: str
-    goal: str
-    target: str
-    measured: float | None
-    unit: str
-    met: bool | None
-    note: str = ""
-
-    @property
-    def status(self) -> str:
-        if self.met is None:
-            return "unavailable" + (f" ({self.note})" if self.note else "")
-        return "met" if self.met else "NOT MET"
 
 
 def at_least(
     section: str, goal: str, threshold: float, measured: float | None, note: str = ""
 ) -> Goal:
     met = None if measured is None else measured >= threshold
-    return Goal(section, goal, f"≥ {threshold:.1f}×", measured, "×", met, note)
+    detail = note if measured is None else fmt_ratio(measured)
+    return Goal(goal, met, detail, f"≥ {threshold:.1f}×", section=section)
 
 
 def at_most(
     section: str, goal: str, threshold: float, measured: float | None, note: str = ""
 ) -> Goal:
     met = None if measured is None else measured <= threshold
-    return Goal(section, goal, f"≤ {threshold:.1f}×", measured, "×", met, note)
+    detail = note if measured is None else fmt_ratio(measured)
+    return Goal(goal, met, detail, f"≤ {threshold:.1f}×", section=section)
+
+
+def below_ms(section: str, goal: str, threshold: float, measured: float | None) -> Goal:
+    met = None if measured is None else measured < threshold
+    detail = "" if measured is None else f"{measured:.3f} ms"
+    return Goal(goal, met, detail, f"< {threshold:g} ms", section=section)
 
 
 def core_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
@@ -271,16 +238,7 @@ def small_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
         for c in config.concurrencies
     ]
     p99 = by[("multiply", 1)]["p99_ms"] if ("multiply", 1) in by else None
-    goals.append(
-        Goal(
-            "small",
-            "multiply p99 latency, c=1",
-            "< 2 ms",
-            p99,
-            "ms",
-            None if p99 is None else p99 < 2,
-        )
-    )
+    goals.append(below_ms("small", "multiply p99 latency, c=1", 2, p99))
     return goals
 
 
@@ -372,16 +330,7 @@ def peer_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
     ]
     for name in PEER_GOAL_ENDPOINTS:
         p99 = by[(name, 1)]["versor_p99_ms"] if (name, 1) in by else None
-        goals.append(
-            Goal(
-                "peer",
-                f"{name} p99 latency, c=1",
-                "< 1 ms",
-                p99,
-                "ms",
-                None if p99 is None else p99 < 1,
-            )
-        )
+        goals.append(below_ms("peer", f"{name} p99 latency, c=1", 1, p99))
     return goals
 
 
@@ -620,25 +569,6 @@ def peer_table(rows: list[dict[str, Any]]) -> str:
     return table(headers, body)
 
 
-def goals_table(goals: list[Goal]) -> str:
-    body = [
-        [
-            g.goal,
-            g.target,
-            "-"
-            if g.measured is None
-            else (f"{g.measured:.3f} ms" if g.unit == "ms" else fmt_ratio(g.measured)),
-            g.status,
-        ]
-        for g in goals
-    ]
-    met = sum(g.met is True for g in goals)
-    return (
-        table(["goal", "target", "measured", "status"], body)
-        + f"\n{met} of {len(goals)} goals met."
-    )
-
-
 # -- the run ------------------------------------------------------------------------------------
 
 
@@ -666,21 +596,9 @@ class Run:
         self.say(f"({time.monotonic() - started:.1f} s)")
 
 
-def scrub(text: str) -> str:
-    """``text`` without this machine's directories (server logs and tracebacks name them)."""
-    for directory, name in (
-        (str(PROJECT_DIR), "."),
-        (sys.prefix, "<venv>"),
-        (sys.base_prefix, "<python>"),
-        (str(Path.home()), "~"),
-    ):
-        text = text.replace(directory, name)
-    return text
-
-
 def describe(exc: BaseException) -> str:
-    """A BenchError's message; for anything else its type, message and innermost frames."""
-    if isinstance(exc, BenchError):
+    """A ToolError's message; for anything else its type, message and innermost frames."""
+    if isinstance(exc, ToolError):
         return scrub(str(exc))
     frames = traceback.extract_tb(exc.__traceback__)[-4:]
     where = " < ".join(f"{Path(f.filename).name}:{f.lineno}" for f in reversed(frames))
@@ -738,19 +656,19 @@ def benchmark(
     from bench import core_bench, http_bench, transforms_bench
 
     config = run.config
-    env = server_env(blas_threads, SERVER_SETTINGS)
+    env = server_env(1, SERVER_SETTINGS, blas_threads=blas_threads)
     servers: dict[str, Server] = {}
     if {"small", "batch", "client"} & set(sections):
         servers["versor"] = versor_server("versor", env)
     if "batch" in sections:
-        servers["naive"] = naive_server("naive baseline", env)
+        servers["naive"] = app_server("naive baseline", env, "naive_app.py")
     if "peer" in sections:
         # versor as deployed: its defaults (info access log, limits), one worker.
-        defaults = server_env(blas_threads, {"VERSOR_WORKERS": "1"})
+        defaults = server_env(1, blas_threads=blas_threads, log_level=None)
         servers["versor-defaults"] = versor_server("versor (defaults)", defaults)
-        servers["peer"] = peer_server("FastAPI peer", defaults)
+        servers["peer"] = app_server("FastAPI peer", defaults, "peer_app.py")
         if baseline is not None:
-            servers["baseline"] = baseline_server("versor (baseline)", defaults, baseline)
+            servers["baseline"] = versor_server("versor (baseline)", defaults, baseline)
     if "memory" in sections:
         servers["memory-json"] = versor_server("versor (memory, JSON)", env)
         servers["memory-npy"] = versor_server("versor (memory, .npy)", env)
@@ -772,7 +690,7 @@ def benchmark(
         return transforms_table(rows)
 
     def small() -> str:
-        wrk = http_bench.find_wrk(wrk_path)
+        wrk = find_wrk(wrk_path)
         run.results["meta"]["wrk"] = wrk_version(wrk)
         rows = http_bench.small_requests(
             servers["versor"],
@@ -816,7 +734,7 @@ def benchmark(
         return client_table(rows, crossover)
 
     def peer() -> str:
-        wrk = http_bench.find_wrk(wrk_path)
+        wrk = find_wrk(wrk_path)
         run.results["meta"]["wrk"] = wrk_version(wrk)
         contenders = {"versor": servers["versor-defaults"], "peer": servers["peer"]}
         if "baseline" in servers:
@@ -955,7 +873,7 @@ def main(argv: list[str] | None = None) -> int:
     meta["load_average_end"] = os.getloadavg()
     meta["seconds"] = round(time.monotonic() - started_clock, 1)
     run.say("\nGoals (reported, not asserted)")
-    run.say(goals_table(run.goals))
+    run.say(goal_table(run.goals))
     if run.failures:
         run.say(
             f"\n{len(run.failures)} benchmark(s) FAILED: "

@@ -10,38 +10,15 @@ consecutive runs do not. Prints the median rate of each and the median of the ra
 """
 
 import argparse
-import os
 import statistics
-import sys
 import threading
 from pathlib import Path
 
-import scripts.processes
-from bench.http_bench import HEALTH, MULTIPLY, Client, check_small, find_wrk, run_wrk
-from bench.servers import Server
-from scripts.processes import HOST, free_port
+from bench.http_bench import HEALTH, check_multiply, checked_kind, wrk_at
+from scripts.harness.servers import Server, server_env
+from scripts.harness.wrk import Kind, find_wrk
 
 SECONDS = 3
-
-
-class TreeServer(Server):
-    """``python -m service`` started in another source tree."""
-
-    def __init__(self, name: str, tree: Path) -> None:
-        port = free_port()
-        env = {**os.environ, "VERSOR_LOG_LEVEL": "warning", "VERSOR_WORKERS": "1"}
-        argv = [sys.executable, "-m", "service", "--host", HOST, "--port", str(port)]
-        super().__init__(name, argv, port, env)
-        self.tree = tree
-
-    def launch(self) -> None:
-        # ServerProcess starts its command in the project directory: this tree's, here.
-        project = scripts.processes.PROJECT_DIR
-        scripts.processes.PROJECT_DIR = self.tree
-        try:
-            super().launch()
-        finally:
-            scripts.processes.PROJECT_DIR = project
 
 
 def main() -> None:
@@ -52,25 +29,23 @@ def main() -> None:
     args = parser.parse_args()
     trees = {name: Path(path).resolve() for name, path in (t.split("=", 1) for t in args.trees)}
     wrk = find_wrk(None)
-    servers = [TreeServer(name, tree) for name, tree in trees.items()]
-    for server in servers:
-        server.__enter__()
+    env = server_env(1, blas_threads=None)
+    servers = [Server(name, env, cwd=tree, ready_path=HEALTH) for name, tree in trees.items()]
     try:
-        bodies = {server.name: check_small(Client(server.port)) for server in servers}
+        for server in servers:
+            server.__enter__()
+        kinds: dict[str, list[Kind]] = {
+            s.name: [check_multiply(s.base_url), checked_kind("health", s.base_url, HEALTH, None)]
+            for s in servers
+        }
         rates: dict[tuple[str, str], list[float]] = {}
         for _ in range(args.rounds):
-            for endpoint, path in (("multiply", MULTIPLY), ("health", HEALTH)):
+            for index in range(2):
 
-                def measure(server: TreeServer, endpoint: str = endpoint, path: str = path) -> None:
-                    result = run_wrk(
-                        wrk,
-                        f"http://{HOST}:{server.port}{path}",
-                        threads=1,
-                        connections=args.connections,
-                        seconds=SECONDS,
-                        body=bodies[server.name] if endpoint == "multiply" else None,
-                    )
-                    rates.setdefault((endpoint, server.name), []).append(result["requests_per_s"])
+                def measure(server: Server, index: int = index) -> None:
+                    kind = kinds[server.name][index]
+                    result = wrk_at(wrk, server, kind, args.connections, SECONDS)
+                    rates.setdefault((kind.name, server.name), []).append(result["requests_per_s"])
 
                 threads = [threading.Thread(target=measure, args=(s,)) for s in servers]
                 for thread in threads:

@@ -36,7 +36,7 @@ from bench.core_bench import (
     unit_quaternions,
     xyzw,
 )
-from bench.servers import BenchError
+from scripts.harness.servers import ToolError
 from service.core import quaternion, rotation, screw, transforms
 from service.core.transforms import Transform
 
@@ -88,7 +88,7 @@ def validated_from_matrix(m: FloatArray) -> Transform:
         and (rotation.orthonormality_error(parts.rotation_matrix) <= MATRIX_TOLERANCE).all()
         and (rotation.determinant(parts.rotation_matrix) > 0).all()
     ):
-        raise BenchError("transforms from_matrix: a generated matrix failed validation")
+        raise ToolError("transforms from_matrix: a generated matrix failed validation")
     return Transform(rotation.from_matrix(parts.rotation_matrix), parts.translation)
 
 
@@ -100,7 +100,7 @@ def validated_from_dual(d: FloatArray) -> Transform:
         (np.abs(checked.real_norm - 1) <= UNIT_TOLERANCE).all()
         and (np.abs(checked.real_dot_dual) <= UNIT_TOLERANCE).all()
     ):
-        raise BenchError("transforms from_dual_quaternion: a generated item failed validation")
+        raise ToolError("transforms from_dual_quaternion: a generated item failed validation")
     return transforms.from_dual_quaternion(d)
 
 

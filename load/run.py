@@ -18,31 +18,29 @@ that fails the run is not met, 2 when the run itself could not be carried out.
 """
 
 import argparse
-import datetime
-import json
+import dataclasses
 import os
 import platform
 import sys
-import tempfile
 import threading
 import time
-from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from load.procs import (
-    LOAD_DIR,
+from load.traffic import BATCH_POINTS, build_kinds, kinds_table, precompute
+from scripts.harness.report import Goal, finish, say, stamp
+from scripts.harness.servers import (
     IdleWatcher,
-    LoadError,
     RssSample,
     RssSampler,
     Server,
+    ToolError,
     find_ss,
     server_env,
 )
-from load.traffic import BATCH_POINTS, Kind, WrkRun, build_kinds, find_wrk, precompute
+from scripts.harness.wrk import Wrk, find_wrk, run_all
 
-RESULTS_DIR = LOAD_DIR / "results"
+RESULTS_DIR = Path(__file__).resolve().parent / "results"
 TOTAL_CONNECTIONS = 64
 MAIN_WORKERS = 2
 OVERLOAD_LIMIT = 4
@@ -52,60 +50,30 @@ RSS_GROWTH_LIMIT = 0.10
 SHORT_SECONDS = 10
 
 
-@dataclass(frozen=True)
-class Goal:
-    name: str
-    met: bool
-    detail: str
-    fails_run: bool = True
-
-    def line(self) -> str:
-        verdict = "met" if self.met else "NOT MET"
-        if not self.fails_run:
-            verdict += ", not judged in this run"
-        return f"  [{verdict}] {self.name}: {self.detail}"
-
-
-def say(text: str) -> None:
-    print(text, flush=True)
-
-
 def mib(kib: float) -> str:
     return f"{kib / 1024:.1f} MiB"
-
-
-def ms(us: float) -> str:
-    return f"{us / 1000:.1f}"
 
 
 # -- the main load ------------------------------------------------------------------------------
 
 
-def run_kinds(wrk: str, base_url: str, kinds: list[Kind], seconds: int) -> dict[str, Any]:
-    """One wrk process per kind, all at once, each with its kind's connections; their results."""
-    runs = [
-        WrkRun(wrk, base_url, kind, connections=kind.connections, threads=1, seconds=seconds)
-        for kind in kinds
-    ]
-    try:
-        for run in runs:
-            run.start()
-        return {run.kind.name: run.result() for run in runs}
-    finally:
-        for run in runs:
-            run.stop()
-
-
-def main_load(wrk: str, ss: str, warmup: int, seconds: int, workdir: Path) -> dict[str, Any]:
+def main_load(wrk: str, ss: str, warmup: int, seconds: int) -> dict[str, Any]:
     kinds, checks = build_kinds()
     if sum(kind.connections for kind in kinds) != TOTAL_CONNECTIONS:
-        raise LoadError(f"the kinds' connections do not add up to {TOTAL_CONNECTIONS}")
+        raise ToolError(f"the kinds' connections do not add up to {TOTAL_CONNECTIONS}")
+
+    def load(duration: int) -> dict[str, dict[str, Any]]:
+        return run_all(
+            [
+                Wrk(wrk, server.base_url, k, connections=k.connections, threads=1, seconds=duration)
+                for k in kinds
+            ]
+        )
+
     say(f"Starting the server: python -m service, VERSOR_WORKERS={MAIN_WORKERS} ...")
-    with Server("server", server_env(MAIN_WORKERS), MAIN_WORKERS) as server:
+    with Server("server", server_env(MAIN_WORKERS), workers=MAIN_WORKERS) as server:
         workers = server.worker_pids()
         precompute(server.base_url, kinds, checks)
-        for kind in kinds:
-            kind.write_files(workdir)
         say(f"  ready on loopback, workers {workers}; every kind's answer checked against the core")
         sampler = RssSampler(server.pid)
         sampler.start()
@@ -117,10 +85,10 @@ def main_load(wrk: str, ss: str, warmup: int, seconds: int, workdir: Path) -> di
                 f"Warm-up: {len(kinds)} wrk processes at once, {TOTAL_CONNECTIONS} connections, "
                 f"{warmup} s ..."
             )
-            warm_started = time.monotonic() - sampler.started
-            warm = run_kinds(wrk, server.base_url, kinds, warmup)
+            warm_started = time.monotonic()
+            warm = load(warmup)
             say(f"Main load: the same again, new connections, {seconds} s ...")
-            load_started = time.monotonic() - sampler.started
+            load_started = time.monotonic()
             spread: dict[int, int] = {}
 
             def snapshot() -> None:
@@ -129,13 +97,13 @@ def main_load(wrk: str, ss: str, warmup: int, seconds: int, workdir: Path) -> di
 
             spreader = threading.Thread(target=snapshot, daemon=True)
             spreader.start()
-            results = run_kinds(wrk, server.base_url, kinds, seconds)
-            load_ended = time.monotonic() - sampler.started
+            results = load(seconds)
+            load_ended = time.monotonic()
             spreader.join()
         finally:
             watcher.stop()
         if watcher.error is not None or watcher.snapshots == 0:
-            raise LoadError(f"watching the connections failed: {watcher.error or 'no snapshot'}")
+            raise ToolError(f"watching the connections failed: {watcher.error or 'no snapshot'}")
         time.sleep(0.5)
         sampler.stop()
         alive = server.running()
@@ -178,144 +146,84 @@ def rss_summary(
 ) -> dict[str, Any]:
     """RSS over the main load (after the warm-up): at its start and end, and the mean over its
     first and last thirds; and the RSS of the idle server before the warm-up."""
-    during = [s for s in samples if started <= s.seconds <= ended]
+    during = [s for s in samples if started <= s.t <= ended]
     if len(during) < 6:
-        raise LoadError(f"only {len(during)} RSS samples during the load")
+        raise ToolError(f"only {len(during)} RSS samples during the load")
     third = (ended - started) / 3
-    first = [s.total_kib for s in during if s.seconds <= started + third]
-    last = [s.total_kib for s in during if s.seconds >= ended - third]
-    before = [s for s in samples if s.seconds < started][-1:] or during[:1]
-    after = [s for s in samples if s.seconds > ended][:1] or during[-1:]
-    first_mean = sum(first) / len(first)
-    last_mean = sum(last) / len(last)
-    idle = [s for s in samples if s.seconds < warm_started][-1:] or samples[:1]
+    first = [s.total_kib for s in during if s.t <= started + third]
+    last = [s.total_kib for s in during if s.t >= ended - third]
+    before = ([s for s in samples if s.t < started][-1:] or during[:1])[0]
+    after = ([s for s in samples if s.t > ended][:1] or during[-1:])[0]
+    first_mean, last_mean = sum(first) / len(first), sum(last) / len(last)
+    idle = ([s for s in samples if s.t < warm_started][-1:] or samples[:1])[0]
     return {
         "interval_s": 0.5,
         "samples": len(during),
-        "idle_kib": idle[0].total_kib,
-        "start_kib": before[0].total_kib,
-        "end_kib": after[0].total_kib,
-        "start_per_process_kib": {str(p): v for p, v in before[0].kib.items()},
-        "end_per_process_kib": {str(p): v for p, v in after[0].kib.items()},
-        "peak_kib": max(s.total_kib for s in [*during, *after]),
+        "idle_kib": idle.total_kib,
+        "start_kib": before.total_kib,
+        "end_kib": after.total_kib,
+        "start_per_process_kib": {str(p): v for p, v in before.kib.items()},
+        "end_per_process_kib": {str(p): v for p, v in after.kib.items()},
+        "peak_kib": max(s.total_kib for s in [*during, after]),
         "first_third_mean_kib": first_mean,
         "last_third_mean_kib": last_mean,
         "growth": last_mean / first_mean - 1,
         # Seconds since the main load started (negative: the warm-up), total KiB.
-        "series": [[round(s.seconds - started, 2), s.total_kib] for s in samples],
+        "series": [[round(s.t - started, 2), s.total_kib] for s in samples],
     }
 
 
 # -- the overload check -------------------------------------------------------------------------
 
 
-def overload(wrk: str, seconds: int, workdir: Path) -> dict[str, Any]:
+def overload(wrk: str, seconds: int) -> dict[str, Any]:
     kinds, checks = build_kinds()
     batch = next(kind for kind in kinds if kind.name == "batch-json")
-    batch.name = "overload"
     say(
         f"Overload check: a server with 1 worker and VERSOR_MAX_CONCURRENCY={OVERLOAD_LIMIT}, "
         f"{TOTAL_CONNECTIONS} connections of {BATCH_POINTS}-point batches, {seconds} s ..."
     )
     env = server_env(1, {"VERSOR_MAX_CONCURRENCY": str(OVERLOAD_LIMIT)})
-    with Server("overload server", env, 1) as server:
-        precompute(server.base_url, [batch], {"overload": checks["batch-json"]})
-        batch.write_files(workdir)
-        load = WrkRun(
+    with Server("overload server", env) as server:
+        precompute(server.base_url, [batch], checks)
+        url, probe = server.base_url, dataclasses.replace(batch, name="probe")
+        load = Wrk(
             wrk,
-            server.base_url,
+            url,
             batch,
             connections=TOTAL_CONNECTIONS - OVERLOAD_PROBES,
             threads=2,
             seconds=seconds,
             extra_args=("allow_503=1",),
         )
-        probe = WrkRun(
+        timed = Wrk(
             wrk,
-            server.base_url,
-            batch,
+            url,
+            probe,
             connections=OVERLOAD_PROBES,
             threads=OVERLOAD_PROBES,
             seconds=seconds,
             extra_args=("allow_503=1", "timed=1"),
         )
-        try:
-            load.start()
-            probe.start()
-            results = {"load": load.result(), "probe": probe.result()}
-        finally:
-            load.stop()
-            probe.stop()
+        results = run_all([load, timed])
         alive = server.running()
-    return {"seconds": seconds, "limit": OVERLOAD_LIMIT, "server_alive": alive, "wrk": results}
+    return {
+        "seconds": seconds,
+        "limit": OVERLOAD_LIMIT,
+        "server_alive": alive,
+        "wrk": {"load": results["batch-json"], "probe": results["probe"]},
+    }
 
 
 # -- report -------------------------------------------------------------------------------------
 
 
-def kind_row(name: str, connections: int, wrk: dict[str, Any]) -> list[str]:
-    counters = wrk["counters"]
-    return [
-        name,
-        str(connections),
-        str(wrk["requests"]),
-        f"{wrk['requests_per_s']:.1f}",
-        ms(wrk["p50_us"]),
-        ms(wrk["p99_us"]),
-        ms(wrk["p999_us"]),
-        str(counters["class_2xx"]),
-        str(counters["class_4xx"]),
-        str(counters["class_5xx"]),
-        str(counters["mismatched"] + counters["unexpected"]),
-        str(wrk["dropped"]),
-    ]
-
-
-def table(rows: list[list[str]]) -> str:
-    widths = [max(len(row[i]) for row in rows) for i in range(len(rows[0]))]
-    lines = []
-    for n, row in enumerate(rows):
-        cells = [row[0].ljust(widths[0])] + [
-            c.rjust(w) for c, w in zip(row[1:], widths[1:], strict=True)
-        ]
-        lines.append("  " + "  ".join(cells))
-        if n == 0:
-            lines.append("  " + "  ".join("-" * w for w in widths))
-    return "\n".join(lines)
-
-
-HEADER = ["kind", "conn", "requests", "req/s", "p50 ms", "p99 ms", "p99.9 ms"]
-HEADER += ["2xx", "4xx", "5xx", "wrong", "dropped"]
-
-
 def report_main(main: dict[str, Any]) -> None:
-    rows = [HEADER]
-    rows += [kind_row(kind["name"], kind["connections"], kind["wrk"]) for kind in main["kinds"]]
-    results = [kind["wrk"] for kind in main["kinds"]]
-    total = [
-        "all",
-        str(sum(kind["connections"] for kind in main["kinds"])),
-        str(sum(r["requests"] for r in results)),
-        f"{sum(r['requests_per_s'] for r in results):.1f}",
-        "",
-        "",
-        "",
-    ]
-    total += [
-        str(sum(r["counters"][counter] for r in results))
-        for counter in ("class_2xx", "class_4xx", "class_5xx")
-    ]
-    total.append(
-        str(sum(r["counters"]["mismatched"] + r["counters"]["unexpected"] for r in results))
-    )
-    total.append(str(sum(r["dropped"] for r in results)))
-    rows.append(total)
-    say("")
     say(
-        f"Main load: {main['seconds']} s after a {main['warmup_seconds']} s warm-up, "
+        f"\nMain load: {main['seconds']} s after a {main['warmup_seconds']} s warm-up, "
         f"{MAIN_WORKERS} workers, {TOTAL_CONNECTIONS} connections"
     )
-    say(table(rows))
+    say(kinds_table([(k["name"], k["connections"], k["wrk"]) for k in main["kinds"]]))
     say(
         "  wrong = answers that were not byte-identical to the checked answer (or had another "
         "status); dropped = wrk's connect + read + write + timeout errors + stalled connections"
@@ -325,13 +233,11 @@ def report_main(main: dict[str, Any]) -> None:
         f"  warm-up before it ({main['warmup_seconds']} s, the same load, not in the table): "
         f"{sum(r['requests'] for r in warm)} requests, "
         f"{sum(r['counters']['class_5xx'] for r in warm)} 5xx, "
-        f"{sum(r['counters']['mismatched'] + r['counters']['unexpected'] for r in warm)} wrong, "
-        f"{sum(r['dropped'] for r in warm)} dropped"
+        f"{sum(r['wrong'] for r in warm)} wrong, {sum(r['dropped'] for r in warm)} dropped"
     )
     for kind in main["kinds"]:
         say(f"  {kind['name']}: {kind['description']}")
-    spread = ", ".join(f"{n}" for n in main["connections_per_worker"].values())
-    say(f"  connections per worker: {spread}")
+    say(f"  connections per worker: {', '.join(map(str, main['connections_per_worker'].values()))}")
     idle = main["idle"]
     say(
         f"  connections on which nothing moved for {idle['threshold_ms'] / 1000:.0f} s "
@@ -339,8 +245,9 @@ def report_main(main: dict[str, Any]) -> None:
         f"seen {idle['max_idle_ms']} ms"
     )
     rss = main["rss"]
-    say("")
-    say(f"Server RSS (the uvicorn process and its children, sampled every {rss['interval_s']} s):")
+    say(
+        f"\nServer RSS (the uvicorn process and its children, sampled every {rss['interval_s']} s):"
+    )
     say(f"  idle before the warm-up {mib(rss['idle_kib'])}")
     say(
         f"  main load: start {mib(rss['start_kib'])}, end {mib(rss['end_kib'])}, "
@@ -362,27 +269,27 @@ def report_main(main: dict[str, Any]) -> None:
 
 def report_overload(over: dict[str, Any]) -> None:
     load, probe = over["wrk"]["load"], over["wrk"]["probe"]
-    rows = [HEADER, kind_row("batch", TOTAL_CONNECTIONS - OVERLOAD_PROBES, load)]
-    rows.append(kind_row("batch (timed)", OVERLOAD_PROBES, probe))
-    say("")
     say(
-        f"Overload check: {over['seconds']} s, 1 worker, VERSOR_MAX_CONCURRENCY={over['limit']}, "
+        f"\nOverload check: {over['seconds']} s, 1 worker, VERSOR_MAX_CONCURRENCY={over['limit']}, "
         f"{TOTAL_CONNECTIONS} connections"
     )
-    say(table(rows))
-    got_503 = load["counters"]["got_503"] + probe["counters"]["got_503"]
+    rows = [("batch", TOTAL_CONNECTIONS - OVERLOAD_PROBES, load)]
+    say(kinds_table([*rows, ("batch (timed)", OVERLOAD_PROBES, probe)], total=False))
+    counters = [load["counters"], probe["counters"]]
     timed = probe["timed"]
+
+    def latency(status: str) -> str:
+        t = timed[status]
+        return f"p50 {t['p50_us'] / 1000:.1f} ms, p99 {t['p99_us'] / 1000:.1f} ms ({t['count']})"
+
     say(
-        f"  503s: {got_503}; without Retry-After: "
-        f"{load['counters']['no_retry_after'] + probe['counters']['no_retry_after']}; "
-        f"not problem+json: {load['counters']['not_problem'] + probe['counters']['not_problem']}"
+        f"  503s: {sum(c['got_503'] for c in counters)}; without Retry-After: "
+        f"{sum(c['no_retry_after'] for c in counters)}; "
+        f"not problem+json: {sum(c['not_problem'] for c in counters)}"
     )
     say(
         f"  latency by status (the {OVERLOAD_PROBES} timed connections): "
-        f"503 p50 {ms(timed['503']['p50_us'])} ms, p99 {ms(timed['503']['p99_us'])} ms "
-        f"({timed['503']['count']}); "
-        f"200 p50 {ms(timed['expected']['p50_us'])} ms, p99 {ms(timed['expected']['p99_us'])} ms "
-        f"({timed['expected']['count']})"
+        f"503 {latency('503')}; 200 {latency('expected')}"
     )
 
 
@@ -395,30 +302,22 @@ def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]
         return sum(r["counters"][key] if key in r["counters"] else r[key] for r in phases[name])
 
     five = sum(total(k["name"], "class_5xx") for k in kinds)
-    dropped = {k["name"]: total(k["name"], "dropped") for k in kinds}
-    dropped = {name: n for name, n in dropped.items() if n}
+    dropped = {k["name"]: n for k in kinds if (n := total(k["name"], "dropped"))}
     idle = main["idle"]["connections"]
-    valid = [k for k in kinds if k["valid"]]
-    invalid = [k for k in kinds if not k["valid"]]
 
-    def wrong(group: list[dict[str, Any]]) -> dict[str, int]:
-        found = {}
-        for k in group:
-            n = total(k["name"], "mismatched") + total(k["name"], "unexpected")
-            if n:
-                found[k["name"]] = n
-        return found
-
-    def first_problems(group: list[dict[str, Any]]) -> str:
-        problems = [
-            f"{k['name']}: {(k['warmup_wrk']['first_problem'] or k['wrk']['first_problem'])[:160]}"
+    def wrong(valid: bool) -> tuple[int, dict[str, int], str]:
+        group = [k for k in kinds if k["valid"] == valid]
+        found = {k["name"]: n for k in group if (n := total(k["name"], "wrong"))}
+        problems = "; ".join(
+            f"{k['name']}: {problem[:160]}"
             for k in group
-        ]
-        return "; ".join(p for p in problems if not p.endswith(": "))
+            if (problem := k["warmup_wrk"]["first_problem"] or k["wrk"]["first_problem"])
+        )
+        count = sum(total(k["name"], "requests") for k in group)
+        return count, found, f" ({problems})" if found else ""
 
-    valid_wrong, invalid_wrong = wrong(valid), wrong(invalid)
-    valid_count = sum(total(k["name"], "requests") for k in valid)
-    invalid_count = sum(total(k["name"], "requests") for k in invalid)
+    valid_count, valid_wrong, valid_problems = wrong(True)
+    invalid_count, invalid_wrong, invalid_problems = wrong(False)
     rss = main["rss"]
     stable = (
         main["server_alive"]
@@ -426,19 +325,16 @@ def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]
         and len(main["workers_before"]) == MAIN_WORKERS
     )
     workers = f"{len(main['workers_before'])} workers {main['workers_before']}"
-    load, probe = over["wrk"]["load"], over["wrk"]["probe"]
-    both = (load, probe)
+    both = (over["wrk"]["load"], over["wrk"]["probe"])
     o_503 = sum(r["counters"]["got_503"] for r in both)
     o_headers = sum(r["counters"]["no_retry_after"] + r["counters"]["not_problem"] for r in both)
-    o_other = sum(r["counters"]["unexpected"] + r["counters"]["mismatched"] for r in both)
+    o_other = sum(r["wrong"] for r in both)
     o_dropped = sum(r["dropped"] for r in both)
     o_p99 = max(r["p99_us"] for r in both) / 1000
     o_200 = sum(r["counters"]["as_expected"] for r in both)
     overload_ok = (
         o_503 > 0
-        and o_headers == 0
-        and o_other == 0
-        and o_dropped == 0
+        and o_headers == o_other == o_dropped == 0
         and o_p99 < OVERLOAD_P99_LIMIT_MS
         and over["server_alive"]
     )
@@ -449,11 +345,7 @@ def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]
     if short:
         memory_detail += f"; a {main['seconds']} s load is too short to judge memory"
     return [
-        Goal(
-            "zero 5xx",
-            five == 0,
-            f"{five} 5xx answers in the warm-up and the main load",
-        ),
+        Goal("zero 5xx", five == 0, f"{five} 5xx answers in the warm-up and the main load"),
         Goal(
             "zero dropped connections",
             not dropped and o_dropped == 0 and idle == 0,
@@ -464,15 +356,13 @@ def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]
         Goal(
             "every valid request answered 200 with the right result",
             not valid_wrong,
-            f"{valid_count} valid requests, wrong: {valid_wrong or 0}"
-            + (f" ({first_problems(valid)})" if valid_wrong else "")
-            + "; each answer byte-identical to the one checked against the core to 1e-12",
+            f"{valid_count} valid requests, wrong: {valid_wrong or 0}{valid_problems}; each "
+            "answer byte-identical to the one checked against the core to 1e-12",
         ),
         Goal(
             "every invalid request answered its 4xx problem",
             not invalid_wrong,
-            f"{invalid_count} invalid requests, wrong: {invalid_wrong or 0}"
-            + (f" ({first_problems(invalid)})" if invalid_wrong else ""),
+            f"{invalid_count} invalid requests, wrong: {invalid_wrong or 0}{invalid_problems}",
         ),
         Goal(
             "the server stays up",
@@ -494,14 +384,6 @@ def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]
             f"{OVERLOAD_P99_LIMIT_MS:.0f} ms)",
         ),
     ]
-
-
-def write_results(document: dict[str, Any], short: bool) -> Path:
-    RESULTS_DIR.mkdir(exist_ok=True)
-    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
-    path = RESULTS_DIR / f"load-{'short' if short else 'full'}-{stamp}.json"
-    path.write_text(json.dumps(document, indent=1) + "\n")
-    return path
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -529,48 +411,34 @@ def main(argv: list[str] | None = None) -> int:
             "the measured load (--duration minus --warmup) must be at least 3 s, the warm-up "
             "and --overload-seconds at least 1 s"
         )
+    mode = "short" if args.short else "full"
     say(
-        f"versor load run ({'short' if args.short else 'full'}): loopback only; the load "
-        f"generator and the server share this machine's {os.cpu_count()} CPUs, so the rates "
-        "are for comparison between runs on one machine only."
+        f"versor load run ({mode}): loopback only; the load generator and the server share this "
+        f"machine's {os.cpu_count()} CPUs, so the rates are for comparison between runs on one "
+        "machine only."
     )
     started = time.monotonic()
-    started_utc = datetime.datetime.now(datetime.UTC).isoformat(timespec="seconds")
+    started_utc = stamp()
     try:
-        wrk = find_wrk(args.wrk)
-        ss = find_ss()
-        with tempfile.TemporaryDirectory(prefix="versor-load-") as directory:
-            main_result = main_load(wrk, ss, warmup, seconds, Path(directory))
-            over_result = overload(wrk, args.overload_seconds, Path(directory))
-    except LoadError as exc:
+        wrk, ss = find_wrk(args.wrk), find_ss()
+        main_result = main_load(wrk, ss, warmup, seconds)
+        over_result = overload(wrk, args.overload_seconds)
+    except ToolError as exc:
         say(f"\nInfrastructure failure: the load run could not be carried out:\n{exc}")
         return 2
     report_main(main_result)
     report_overload(over_result)
-    verdicts = goals(main_result, over_result, args.short)
-    say("")
-    say("Goals:")
-    for goal in verdicts:
-        say(goal.line())
-    failed = [goal.name for goal in verdicts if not goal.met and goal.fails_run]
+    wall = time.monotonic() - started
     document = {
-        "mode": "short" if args.short else "full",
+        "mode": mode,
         "started_utc": started_utc,
-        "wall_seconds": round(time.monotonic() - started, 1),
+        "wall_seconds": round(wall, 1),
         "machine": {"cpus": os.cpu_count(), "python": platform.python_version()},
         "main": main_result,
         "overload": over_result,
-        "goals": [goal.__dict__ for goal in verdicts],
-        "passed": not failed,
     }
-    path = write_results(document, args.short)
-    say("")
-    say(f"Results: {path.relative_to(LOAD_DIR.parent)} ({document['wall_seconds']:.0f} s)")
-    if failed:
-        say(f"FAILED: {', '.join(failed)}")
-        return 1
-    say("PASSED")
-    return 0
+    path = RESULTS_DIR / f"load-{mode}-{started_utc}.json"
+    return finish(goals(main_result, over_result, args.short), path, document, wall)
 
 
 if __name__ == "__main__":

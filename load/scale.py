@@ -26,13 +26,10 @@ depend on what else the machine runs.
 
 import argparse
 import csv
-import datetime
 import io
-import json
 import os
 import subprocess
 import sys
-import tempfile
 import threading
 import time
 from collections.abc import Callable
@@ -42,10 +39,12 @@ from typing import Any
 
 import httpx
 
-from load.procs import LOAD_DIR, LoadError
-from load.traffic import BATCH_POINTS, WrkRun, build_kinds, find_wrk, precompute
+from load.traffic import BATCH_POINTS, build_kinds, kinds_table, precompute
+from scripts.harness.report import Goal, finish, say, stamp
+from scripts.harness.servers import ToolError
+from scripts.harness.wrk import Wrk, find_wrk
 
-RESULTS_DIR = LOAD_DIR / "results"
+RESULTS_DIR = Path(__file__).resolve().parent / "results"
 SERVICE = "versor"
 SCALE_CONNECTIONS = 8
 SCALE_ORDER = (3, 2, 1, 1, 2, 3)
@@ -60,10 +59,6 @@ STOP_TIMEOUT = 15
 TWO_REPLICAS_GOAL = 1.3
 
 
-def say(text: str) -> None:
-    print(text, flush=True)
-
-
 # -- the containers -------------------------------------------------------------------------
 
 
@@ -72,7 +67,7 @@ def podman(*args: str, timeout: float = 60) -> str:
         ["podman", *args], capture_output=True, text=True, timeout=timeout, check=False
     )
     if done.returncode != 0:
-        raise LoadError(f"podman {' '.join(args)}: {done.stderr.strip()[-500:]}")
+        raise ToolError(f"podman {' '.join(args)}: {done.stderr.strip()[-500:]}")
     return done.stdout.strip()
 
 
@@ -134,7 +129,7 @@ def balancer_pid(project: str) -> int:
         "{{.Names}}",
     ).split()
     if len(name) != 1:
-        raise LoadError(f"expected one running balancer container, found {name}")
+        raise ToolError(f"expected one running balancer container, found {name}")
     return int(podman("inspect", "--format", "{{.State.Pid}}", name[0]))
 
 
@@ -172,16 +167,16 @@ def read_stats(client: httpx.Client, url: str) -> Stats:
         elif row.get("addr"):
             servers[row["addr"]] = row
     if not backend:
-        raise LoadError(f"no {SERVICE} backend in HAProxy's statistics at {url}")
+        raise ToolError(f"no {SERVICE} backend in HAProxy's statistics at {url}")
     return Stats(servers, backend)
 
 
 def wait_for(what: str, condition: Callable[[], bool], timeout: float) -> float:
-    """Poll ``condition`` every 0.1 s; the seconds it took, or a LoadError after ``timeout``."""
+    """Poll ``condition`` every 0.1 s; the seconds it took, or a ToolError after ``timeout``."""
     started = time.monotonic()
     while not condition():
         if time.monotonic() - started > timeout:
-            raise LoadError(f"{what}: not after {timeout:g} s")
+            raise ToolError(f"{what}: not after {timeout:g} s")
         time.sleep(0.1)
     return time.monotonic() - started
 
@@ -223,12 +218,10 @@ class Timeline:
 
 
 def faults(
-    wrk: str, url: str, stats_url: str, replicas: list[Replica], seconds: int, workdir: Path
+    wrk: str, url: str, stats_url: str, replicas: list[Replica], seconds: int
 ) -> dict[str, Any]:
     kinds, checks = build_kinds()
     precompute(url, kinds, checks)
-    for kind in kinds:
-        kind.write_files(workdir)
     killed, terminated = replicas[0], replicas[1]
     with httpx.Client(timeout=5.0, trust_env=False) as client:
 
@@ -244,7 +237,7 @@ def faults(
             f"balancer to {len(replicas)} replicas"
         )
         runs = [
-            WrkRun(wrk, url, kind, connections=kind.connections, threads=1, seconds=seconds)
+            Wrk(wrk, url, kind, connections=kind.connections, threads=1, seconds=seconds)
             for kind in kinds
         ]
         timeline = Timeline()
@@ -333,7 +326,7 @@ def faults(
     return report
 
 
-def fault_goals(report: dict[str, Any]) -> list[tuple[str, bool, str]]:
+def fault_goals(report: dict[str, Any]) -> list[Goal]:
     results = [kind["wrk"] for kind in report["kinds"]]
 
     def total(key: str) -> int:
@@ -341,13 +334,13 @@ def fault_goals(report: dict[str, Any]) -> list[tuple[str, bool, str]]:
 
     requests = total("requests")
     five = total("class_5xx")
-    wrong = total("mismatched") + total("unexpected")
+    wrong = total("wrong")
     dropped = total("dropped")
     served = report["served_after_restart"]
     balancer = report["balancer"]
     return [
-        ("zero 5xx seen by the clients", five == 0, f"{five} of {requests} answers"),
-        (
+        Goal("zero 5xx seen by the clients", five == 0, f"{five} of {requests} answers"),
+        Goal(
             "every answer right",
             wrong == 0,
             f"{wrong} of {requests} answers not byte-identical to the checked one"
@@ -357,29 +350,29 @@ def fault_goals(report: dict[str, Any]) -> list[tuple[str, bool, str]]:
                 if k["wrk"]["first_problem"]
             ),
         ),
-        (
+        Goal(
             "zero dropped connections",
             dropped == 0,
             f"{dropped} (wrk connect + read + write + timeout errors + stalled connections)",
         ),
-        (
+        Goal(
             "the SIGKILLed replica died at once",
             report["killed_exit_code"] == 137,
             f"{report['killed']} exited {report['killed_exit_code']} (137 = SIGKILL)",
         ),
-        (
+        Goal(
             "the SIGTERMed replica shut down cleanly",
             report["terminated_exit_code"] == 0
             and report["terminated_stop_seconds"] < STOP_TIMEOUT - 1,
             f"{report['terminated']} exited {report['terminated_exit_code']} in "
             f"{report['terminated_stop_seconds']:.1f} s (podman stop kills at {STOP_TIMEOUT} s)",
         ),
-        (
+        Goal(
             "every replica serves again after the restarts",
             all(n > 0 for n in served.values()),
             ", ".join(f"{name}: {n} connections" for name, n in served.items()),
         ),
-        (
+        Goal(
             "the faults hit requests, which the balancer sent again",
             balancer["wretr"] + balancer["wredis"] > 0,
             f"{balancer['wretr']} retries, {balancer['wredis']} redispatches to another "
@@ -399,12 +392,10 @@ def scaling(
     project: str,
     replicas: list[Replica],
     window: int,
-    workdir: Path,
 ) -> dict[str, Any]:
     kinds, checks = build_kinds()
     batch = next(kind for kind in kinds if kind.name == "batch-json")
-    precompute(url, [batch], {"batch-json": checks["batch-json"]})
-    batch.write_files(workdir)
+    precompute(url, [batch], checks)
     haproxy = balancer_pid(project)
     windows: list[dict[str, Any]] = []
     say(
@@ -427,7 +418,7 @@ def scaling(
 
             wait_for(f"exactly {count} replicas UP in HAProxy", exactly, 30)
             pids = [r.pid() for r in serving]
-            run = WrkRun(wrk, url, batch, connections=SCALE_CONNECTIONS, threads=2, seconds=window)
+            run = Wrk(wrk, url, batch, connections=SCALE_CONNECTIONS, threads=2, seconds=window)
             busy0 = machine_busy_seconds()
             replica0 = sum(cpu_seconds(p) for p in pids)
             haproxy0 = cpu_seconds(haproxy)
@@ -445,9 +436,9 @@ def scaling(
                 run.stop()
             elapsed = time.monotonic() - t0
             counters = result["counters"]
-            bad = counters["mismatched"] + counters["unexpected"] + result["dropped"]
+            bad = result["wrong"] + result["dropped"]
             if bad or counters["class_5xx"]:
-                raise LoadError(
+                raise ToolError(
                     f"scaling window with {count} replicas: {bad} wrong or dropped, "
                     f"{counters['class_5xx']} 5xx: {result['first_problem']}"
                 )
@@ -505,48 +496,12 @@ def scaling_table(result: dict[str, Any]) -> list[dict[str, Any]]:
 # -- report ---------------------------------------------------------------------------------
 
 
-def report_faults(report: dict[str, Any]) -> list[tuple[str, bool, str]]:
+def report_faults(report: dict[str, Any]) -> None:
     say("")
-    header = ["kind", "conn", "requests", "req/s", "p99 ms", "max ms", "2xx", "4xx", "5xx"]
-    header += ["wrong", "dropped"]
-    rows = [header]
-    for kind in report["kinds"]:
-        wrk = kind["wrk"]
-        c = wrk["counters"]
-        rows.append(
-            [
-                kind["name"],
-                str(kind["connections"]),
-                str(wrk["requests"]),
-                f"{wrk['requests_per_s']:.1f}",
-                f"{wrk['p99_us'] / 1000:.0f}",
-                f"{wrk['max_us'] / 1000:.0f}",
-                str(c["class_2xx"]),
-                str(c["class_4xx"]),
-                str(c["class_5xx"]),
-                str(c["mismatched"] + c["unexpected"]),
-                str(wrk["dropped"]),
-            ]
-        )
-    widths = [max(len(row[i]) for row in rows) for i in range(len(header))]
-    for n, row in enumerate(rows):
-        say(
-            "  "
-            + "  ".join(
-                [row[0].ljust(widths[0])]
-                + [c.rjust(w) for c, w in zip(row[1:], widths[1:], strict=True)]
-            )
-        )
-        if n == 0:
-            say("  " + "  ".join("-" * w for w in widths))
-    goals = fault_goals(report)
-    say("\nGoals (faults under load):")
-    for name, met, detail in goals:
-        say(f"  [{'met' if met else 'NOT MET'}] {name}: {detail}")
-    return goals
+    say(kinds_table([(k["name"], k["connections"], k["wrk"]) for k in report["kinds"]]))
 
 
-def report_scaling(rows: list[dict[str, Any]]) -> None:
+def report_scaling(rows: list[dict[str, Any]]) -> Goal:
     say("\nThroughput of 10 000-point JSON rotations through the balancer (mean of 2 windows):")
     say("  replicas   req/s   points/s   ratio   p99 ms   CPU %: replicas  balancer  wrk  machine")
     for row in rows:
@@ -557,12 +512,10 @@ def report_scaling(rows: list[dict[str, Any]]) -> None:
             f"  {row['ratio']:5.2f}×  {row['p99_ms']:7.0f}  {cpu['replicas']:16.0f}"
             f"  {cpu['balancer']:8.0f}  {cpu['wrk']:3.0f}  {cpu['machine']:7.0f}"
         )
+    say(f"  CPU % is of one CPU, {100 * CPUS} for the machine")
     two = next(row["ratio"] for row in rows if row["replicas"] == 2)
-    verdict = "met" if two >= TWO_REPLICAS_GOAL else "NOT MET"
-    say(
-        f"  [{verdict}, reported] 2 replicas vs 1: {two:.2f}× (goal ≥ {TWO_REPLICAS_GOAL}×); "
-        f"CPU % is of one CPU, {100 * (CPUS or 1)} for the machine"
-    )
+    detail = f"{two:.2f}× (goal ≥ {TWO_REPLICAS_GOAL}×)"
+    return Goal("2 replicas vs 1", two >= TWO_REPLICAS_GOAL, detail, fails_run=False)
 
 
 def main(argv: list[str] | None = None) -> int:
@@ -582,45 +535,29 @@ def main(argv: list[str] | None = None) -> int:
         host = httpx.URL(url).host
         if host not in ("127.0.0.1", "localhost", "::1"):
             parser.error(f"{url}: loopback addresses only")
-    started = time.monotonic()
+    started, started_utc = time.monotonic(), stamp()
     try:
         wrk = find_wrk(args.wrk)
         replicas = replicas_of(args.project)
         if len(replicas) < 3:
-            raise LoadError(f"project {args.project}: {len(replicas)} replicas, 3 needed")
-        with tempfile.TemporaryDirectory(prefix="versor-scale-") as directory:
-            fault_report = faults(
-                wrk, args.url, args.stats, replicas, args.seconds, Path(directory)
-            )
-            goals = report_faults(fault_report)
-            scale_result = scaling(
-                wrk, args.url, args.stats, args.project, replicas[:3], args.window, Path(directory)
-            )
-    except LoadError as exc:
+            raise ToolError(f"project {args.project}: {len(replicas)} replicas, 3 needed")
+        fault_report = faults(wrk, args.url, args.stats, replicas, args.seconds)
+        report_faults(fault_report)
+        scale_result = scaling(wrk, args.url, args.stats, args.project, replicas[:3], args.window)
+    except ToolError as exc:
         say(f"\nInfrastructure failure: the scale run could not be carried out:\n{exc}")
         return 2
     rows = scaling_table(scale_result)
-    report_scaling(rows)
-    failed = [name for name, met, _ in goals if not met]
-    RESULTS_DIR.mkdir(exist_ok=True)
-    stamp = datetime.datetime.now(datetime.UTC).strftime("%Y%m%dT%H%M%SZ")
-    path = RESULTS_DIR / f"scale-{stamp}.json"
+    goals = [*fault_goals(fault_report), report_scaling(rows)]
+    wall = time.monotonic() - started
     document = {
-        "wall_seconds": round(time.monotonic() - started, 1),
+        "wall_seconds": round(wall, 1),
         "cpus": CPUS,
         "faults": fault_report,
-        "goals": [{"name": n, "met": m, "detail": d} for n, m, d in goals],
         "scaling": scale_result,
         "scaling_table": rows,
-        "passed": not failed,
     }
-    path.write_text(json.dumps(document, indent=1) + "\n")
-    say(f"\nResults: {path.relative_to(LOAD_DIR.parent)} ({document['wall_seconds']:.0f} s)")
-    if failed:
-        say(f"FAILED: {', '.join(failed)}")
-        return 1
-    say("PASSED")
-    return 0
+    return finish(goals, RESULTS_DIR / f"scale-{started_utc}.json", document, wall)
 
 
 if __name__ == "__main__":

@@ -44,17 +44,25 @@ def debian_command(command: str, package: str) -> str | None:
 
 
 class ServerProcess:
-    """A server command in its own process group on ``HOST``:``port``, its output kept in a
-    temporary file. ``launch`` starts it, ``wait_ready`` polls ``GET ready_path`` for a 200,
-    ``stop`` ends the whole group (SIGTERM, then SIGKILL), so no worker outlives it. As a
-    context manager it launches, waits, and always stops. Failures raise ``error``."""
+    """A server command in its own process group on ``HOST``:``port``, run in ``cwd`` (this
+    project), its output kept in a temporary file. ``launch`` starts it, ``wait_ready`` polls
+    ``GET ready_path`` for a 200, ``stop`` ends the whole group (SIGTERM, then SIGKILL), so no
+    worker outlives it. As a context manager it launches, waits, and always stops. Failures
+    raise ``error``."""
 
     error: type[Exception] = RuntimeError
 
     def __init__(
-        self, name: str, argv: list[str], port: int, env: dict[str, str], ready_path: str
+        self,
+        name: str,
+        argv: list[str],
+        port: int,
+        env: dict[str, str],
+        ready_path: str,
+        cwd: Path | None = None,
     ) -> None:
         self.name = name
+        self.cwd = cwd or PROJECT_DIR
         self.argv = argv
         self.port = port
         self.env = env
@@ -81,7 +89,7 @@ class ServerProcess:
         self._log = tempfile.TemporaryFile()  # noqa: SIM115
         self._process = subprocess.Popen(
             self.argv,
-            cwd=PROJECT_DIR,
+            cwd=self.cwd,
             env=self.env,
             stdin=subprocess.DEVNULL,
             stdout=self._log,

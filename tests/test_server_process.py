@@ -12,13 +12,13 @@ import sys
 import threading
 import time
 from collections.abc import Callable, Iterator
-from pathlib import Path
 from typing import Any
 
 import httpx
 import pytest
 from fastapi import FastAPI, Request
 
+from scripts.harness.servers import rss_mib
 from scripts.processes import HOST, ServerProcess, free_port
 from scripts.raw_http import connect, parse, read_until_closed, unread_by_server
 from service.api.serving import offload
@@ -50,13 +50,6 @@ def _server(**settings: str) -> ServerProcess:
     return ServerProcess("versor", argv, port, env, ready_path="/ready")
 
 
-def _rss_mib(pid: int) -> float:
-    for line in Path(f"/proc/{pid}/status").read_text().splitlines():
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1]) / 1024
-    raise AssertionError("no VmRSS")
-
-
 @pytest.fixture
 def server() -> Iterator[ServerProcess]:
     with _server(VERSOR_BODY_TIMEOUT="20") as process:
@@ -73,7 +66,7 @@ def test_bodies_announced_but_never_sent_reserve_no_memory(
     ).encode()
     # One request served first: its first-use costs are not what is measured.
     assert httpx.post(server.base_url + MULTIPLY, json=PAIR, timeout=30).status_code == 200
-    idle = _rss_mib(server.pid)
+    idle = rss_mib(server.pid)
     socks = [connect(server.base_url, timeout=30) for _ in range(16)]
     try:
         for sock in socks:
@@ -88,7 +81,7 @@ def test_bodies_announced_but_never_sent_reserve_no_memory(
         assert httpx.get(server.base_url + "/ready", timeout=30).status_code == 200
         # 16 x 64 MiB announced; before, the server reserved all of it (1 GiB) at once. The
         # bound leaves room for what the allocator keeps, not for any body.
-        assert _rss_mib(server.pid) - idle < 32
+        assert rss_mib(server.pid) - idle < 32
     finally:
         for sock in socks:
             sock.close()

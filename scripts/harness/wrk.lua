@@ -1,11 +1,12 @@
--- wrk script for the load run: one request kind per wrk process.
+-- wrk script of the bench, load and scale runs: one request kind per wrk process.
 --
 -- Arguments (after wrk's "--"), each key=value:
---   method, path, content_type, accept (optional)  the request line and headers
---   body=FILE            the request body, read as bytes
+--   method, path, content_type, accept  the request line and headers (empty: none sent)
+--   body=FILE            the request body, read as bytes (an empty file: no body)
 --   status=N             the status every answer must have
---   expect=FILE          the exact body every answer with that status must have
---   expect_type=T        the media type those answers must have (Content-Type prefix)
+--   expect=FILE          the exact body every answer with that status must have (empty: any)
+--   expect_type=T        the media type those answers must have (Content-Type prefix; empty:
+--                        any)
 --   allow_503=1          503s are expected too (the overload check): each must carry
 --                        Retry-After and be an application/problem+json document
 --   timed=1              time each request from request() to response(); only meaningful
@@ -18,13 +19,13 @@
 -- most requests outstanding at once in a thread, over the last second or two, is its number of
 -- live connections; the shortfall from connections_per_thread is reported as "stalled".
 --
--- done() prints one line, "LOAD_RESULT {json}", that load/traffic.py parses: wrk's totals,
+-- done() prints one line, "LOAD_RESULT {json}", that scripts/harness/wrk.py parses: wrk's totals,
 -- latency percentiles in microseconds, socket errors, and this script's counters summed over
 -- the threads.
 
 local has_ffi, ffi = pcall(require, "ffi")
 if not has_ffi then
-  error("load.lua needs a wrk built with LuaJIT (its ffi module gives it a clock)")
+  error("wrk.lua needs a wrk built with LuaJIT (its ffi module gives it a clock)")
 end
 ffi.cdef([[
   typedef struct { long tv_sec; long tv_nsec; } load_timespec;
@@ -56,7 +57,7 @@ local function header(headers, wanted)
 end
 
 local function starts_with(text, prefix)
-  return text ~= nil and string.sub(text, 1, #prefix) == prefix
+  return prefix == "" or (text ~= nil and string.sub(text, 1, #prefix) == prefix)
 end
 
 -- Per-thread state. The counters are globals so that done() can read them with thread:get().
@@ -98,15 +99,19 @@ function init(args)
   end
   wrk.method = assert(config.method, "method= is required")
   wrk.path = assert(config.path, "path= is required")
-  wrk.headers["Content-Type"] = assert(config.content_type, "content_type= is required")
-  if config.accept ~= nil and config.accept ~= "" then
-    wrk.headers["Accept"] = config.accept
+  for name, key in pairs({["Content-Type"] = "content_type", Accept = "accept"}) do
+    if config[key] ~= nil and config[key] ~= "" then
+      wrk.headers[name] = config[key]
+    end
   end
-  wrk.body = slurp(assert(config.body, "body= is required"))
+  local body = slurp(assert(config.body, "body= is required"))
+  if body ~= "" then
+    wrk.body = body
+  end
   request_bytes = wrk.format()
   expected_status = assert(tonumber(config.status), "status= is required")
   expected_body = slurp(assert(config.expect, "expect= is required"))
-  expected_type = assert(config.expect_type, "expect_type= is required")
+  expected_type = config.expect_type or ""
   allow_503 = config.allow_503 == "1"
   timed = config.timed == "1"
   connections_per_thread =
@@ -159,7 +164,8 @@ function response(status, headers, body)
   end
   if status == expected_status then
     as_expected = as_expected + 1
-    if body ~= expected_body or not starts_with(header(headers, "content-type"), expected_type) then
+    local wrong_body = expected_body ~= "" and body ~= expected_body
+    if wrong_body or not starts_with(header(headers, "content-type"), expected_type) then
       mismatched = mismatched + 1
       note(status, body)
     end

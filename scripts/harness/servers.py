@@ -1,7 +1,6 @@
-"""The server under load, in its own process group on a free loopback port, and what ``/proc``
-says about it: the processes of its tree, their resident memory, and which worker holds which
-client connection.
-"""
+"""Server processes on free loopback ports, and what ``/proc`` says about them: their process
+tree, which worker holds which connection, and their resident memory (sampled in a thread, or
+its exact peak since a reset)."""
 
 import http.client
 import os
@@ -16,16 +15,47 @@ from typing import Self
 
 from scripts.processes import HOST, ServerProcess, debian_command, free_port
 
-LOAD_DIR = Path(__file__).resolve().parent
+BLAS_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
 TCP_ESTABLISHED = "01"
 TCP_LISTEN = "0A"
 
 
-class LoadError(RuntimeError):
-    """The run could not be carried out as designed: an infrastructure failure."""
+class ToolError(RuntimeError):
+    """The run could not be carried out as designed (a server did not start, a tool is
+    missing, a path answered wrongly before anything was measured)."""
 
 
 # -- /proc --------------------------------------------------------------------------------------
+
+
+def status_kib(pid: int, name: str = "VmRSS") -> int | None:
+    """A ``kB`` field of ``/proc/<pid>/status`` (VmRSS, VmHWM), or None once it has exited."""
+    try:
+        lines = Path(f"/proc/{pid}/status").read_text().splitlines()
+    except OSError:
+        return None
+    for line in lines:
+        if line.startswith(name + ":"):
+            return int(line.split()[1])
+    return None
+
+
+def rss_mib(pid: int) -> float:
+    """VmRSS of a running process, in MiB."""
+    kib = status_kib(pid)
+    if kib is None:
+        raise ToolError(f"process {pid} has no VmRSS")
+    return kib / 1024
+
+
+def reset_peak(pid: int) -> bool:
+    """Reset VmHWM of ``pid`` to its VmRSS now (Linux's clear_refs), so that VmHWM then reads
+    the exact peak since this call; False where the kernel refuses."""
+    try:
+        Path(f"/proc/{pid}/clear_refs").write_text("5")
+    except OSError:
+        return False
+    return True
 
 
 def parent_of(pid: int) -> int | None:
@@ -41,28 +71,14 @@ def descendants(root: int) -> list[int]:
     """``root`` and every process below it, parents before children."""
     children: dict[int, list[int]] = {}
     for entry in Path("/proc").iterdir():
-        if entry.name.isdigit():
-            ppid = parent_of(int(entry.name))
-            if ppid is not None:
-                children.setdefault(ppid, []).append(int(entry.name))
+        if entry.name.isdigit() and (ppid := parent_of(int(entry.name))) is not None:
+            children.setdefault(ppid, []).append(int(entry.name))
     tree, queue = [], [root]
     while queue:
         pid = queue.pop(0)
         tree.append(pid)
         queue.extend(sorted(children.get(pid, [])))
     return tree
-
-
-def rss_kib(pid: int) -> int | None:
-    """VmRSS of ``pid`` in KiB, or None once it has exited."""
-    try:
-        lines = Path(f"/proc/{pid}/status").read_text().splitlines()
-    except OSError:
-        return None
-    for line in lines:
-        if line.startswith("VmRSS:"):
-            return int(line.split()[1])
-    return None
 
 
 def socket_inodes(pid: int) -> set[int]:
@@ -93,20 +109,48 @@ def tcp_sockets(port: int, state: str) -> list[tuple[int, int]]:
     return found
 
 
-# -- the server ---------------------------------------------------------------------------------
+# -- servers ------------------------------------------------------------------------------------
+
+
+def server_env(
+    workers: int = 1,
+    extra: dict[str, str] | None = None,
+    *,
+    blas_threads: int | None = 1,
+    log_level: str | None = "warning",
+) -> dict[str, str]:
+    """A server's environment: ours without any ``VERSOR_*`` setting (the run decides those),
+    ``blas_threads`` BLAS threads and ``log_level`` (None: as they are), ``workers``, then
+    ``extra``."""
+    env = {name: value for name, value in os.environ.items() if not name.startswith("VERSOR_")}
+    if blas_threads is not None:
+        env.update(dict.fromkeys(BLAS_VARIABLES, str(blas_threads)))
+    if log_level is not None:
+        env["VERSOR_LOG_LEVEL"] = log_level
+    return env | {"VERSOR_WORKERS": str(workers), **(extra or {})}
 
 
 class Server(ServerProcess):
-    """``python -m service`` with ``env`` on a free loopback port; a context manager that starts
-    it, waits for ``GET /ready`` and for every worker to accept connections, and always stops
-    the whole process group again."""
+    """``python -m service`` (or ``command``, given the port after it) with ``env`` on a free
+    loopback port. As a context manager it starts, waits for ``GET ready_path`` and, with
+    several workers, for every worker to accept connections, and always stops the whole
+    process group again."""
 
-    error = LoadError
+    error = ToolError
 
-    def __init__(self, name: str, env: dict[str, str], workers: int) -> None:
+    def __init__(
+        self,
+        name: str,
+        env: dict[str, str],
+        *,
+        workers: int = 1,
+        command: list[str] | None = None,
+        ready_path: str = "/ready",
+        cwd: Path | None = None,
+    ) -> None:
         port = free_port()
-        argv = [sys.executable, "-m", "service", "--host", HOST, "--port", str(port)]
-        super().__init__(name, argv, port, env, ready_path="/ready")
+        command = command or [sys.executable, "-m", "service", "--host", HOST]
+        super().__init__(name, [*command, "--port", str(port)], port, env, ready_path, cwd)
         self.workers = workers
 
     def worker_pids(self) -> list[int]:
@@ -114,20 +158,23 @@ class Server(ServerProcess):
         socket, or the server process itself when it runs without worker processes."""
         listening = {inode for _, inode in tcp_sockets(self.port, TCP_LISTEN)}
         tree = descendants(self.pid)
-        children = [pid for pid in tree[1:] if socket_inodes(pid) & listening]
-        return children or tree[:1]
+        return [pid for pid in tree[1:] if socket_inodes(pid) & listening] or tree[:1]
 
     def connections_per_worker(self) -> dict[int, int]:
         """How many established client connections each worker holds right now."""
         established = {inode for _, inode in tcp_sockets(self.port, TCP_ESTABLISHED)}
         return {pid: len(socket_inodes(pid) & established) for pid in self.worker_pids()}
 
+    def rss_kib(self) -> int:
+        """VmRSS of the whole process tree."""
+        return sum(status_kib(pid) or 0 for pid in descendants(self.pid))
+
     def wait_workers(self, timeout: float = 90.0) -> list[int]:
         """Wait until all ``workers`` processes have started and each has accepted and answered
-        a connection, so the load is spread over every one of them from its first second.
+        a connection, so that load spreads over every one of them from its first second.
 
         Keeps opening connections (each answers ``GET /ready`` and stays open) until every
-        worker holds one; the kernel hands each new connection to whichever worker accepts
+        worker holds one: the kernel hands each new connection to whichever worker accepts
         first, and a worker still starting accepts none.
         """
         deadline = time.monotonic() + timeout
@@ -135,7 +182,7 @@ class Server(ServerProcess):
         try:
             while time.monotonic() < deadline:
                 if not self.running():
-                    raise LoadError(f"{self.name} exited during start-up:\n{self.log_tail()}")
+                    raise ToolError(f"{self.name} exited during start-up:\n{self.log_tail()}")
                 counts = self.connections_per_worker()
                 if len(counts) == self.workers and all(counts.values()):
                     return sorted(counts)
@@ -150,11 +197,11 @@ class Server(ServerProcess):
                 response = conn.getresponse()
                 response.read()
                 if response.status != 200:
-                    raise LoadError(f"{self.name}: GET /ready answered {response.status}")
-            counts = self.connections_per_worker()
-            raise LoadError(
+                    raise ToolError(f"{self.name}: GET /ready answered {response.status}")
+            raise ToolError(
                 f"{self.name}: expected {self.workers} workers each accepting connections, "
-                f"found {counts} within {timeout:.0f} s:\n{self.log_tail()}"
+                f"found {self.connections_per_worker()} within {timeout:.0f} s:\n"
+                f"{self.log_tail()}"
             )
         finally:
             for conn in held:
@@ -162,35 +209,24 @@ class Server(ServerProcess):
 
     def __enter__(self) -> Self:
         super().__enter__()
-        try:
-            self.wait_workers()
-        except BaseException:
-            self.stop()
-            raise
+        if self.workers > 1:
+            try:
+                self.wait_workers()
+            except BaseException:
+                self.stop()
+                raise
         return self
 
 
-def server_env(workers: int, extra: dict[str, str] | None = None) -> dict[str, str]:
-    """The environment of a server process: ours without any ``VERSOR_*`` setting (the run
-    decides those), one BLAS thread, quiet logs, ``workers``, then ``extra``."""
-    env = {name: value for name, value in os.environ.items() if not name.startswith("VERSOR_")}
-    for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
-        env[variable] = "1"
-    env["VERSOR_WORKERS"] = str(workers)
-    env["VERSOR_LOG_LEVEL"] = "warning"
-    env.update(extra or {})
-    return env
-
-
-# -- connections that stopped moving ---------------------------------------------------------
+# -- connections that stopped moving -----------------------------------------------------------
 
 
 def find_ss() -> str:
     """The ``ss`` executable (iproute2), installed with apt-get when missing and running as
-    root, else a LoadError."""
+    root, else a ToolError."""
     found = debian_command("ss", "iproute2")
     if not found:
-        raise LoadError("ss is not installed: apt-get install iproute2 (Debian, Ubuntu)")
+        raise ToolError("ss is not installed: apt-get install iproute2 (Debian, Ubuntu)")
     return found
 
 
@@ -258,13 +294,13 @@ class IdleWatcher:
             self._thread.join()
 
 
-# -- resident memory over the run ---------------------------------------------------------------
+# -- memory over time ---------------------------------------------------------------------------
 
 
 @dataclass(frozen=True)
 class RssSample:
-    seconds: float  # since the sampler started
-    kib: dict[int, int]  # VmRSS per process of the server's tree
+    t: float  # time.monotonic(), the same clock in every process of this machine
+    kib: dict[int, int]  # VmRSS per process of the tree
 
     @property
     def total_kib(self) -> int:
@@ -273,25 +309,18 @@ class RssSample:
 
 @dataclass
 class RssSampler:
-    """Samples the VmRSS of every process in the server's tree every ``interval`` seconds, in a
-    thread, between ``start()`` and ``stop()``."""
+    """The VmRSS of every process of ``root``'s tree every ``interval`` seconds, in a thread,
+    between ``start()`` and ``stop()``."""
 
     root: int
     interval: float = 0.5
     samples: list[RssSample] = field(default_factory=list)
-    pids_seen: set[int] = field(default_factory=set)
     _stop: threading.Event = field(default_factory=threading.Event)
     _thread: threading.Thread | None = None
-    started: float = 0.0
 
     def sample(self) -> RssSample:
-        kib = {}
-        for pid in descendants(self.root):
-            value = rss_kib(pid)
-            if value is not None:
-                kib[pid] = value
-        self.pids_seen.update(kib)
-        return RssSample(time.monotonic() - self.started, kib)
+        kib = {pid: v for pid in descendants(self.root) if (v := status_kib(pid)) is not None}
+        return RssSample(time.monotonic(), kib)
 
     def _run(self) -> None:
         while not self._stop.is_set():
@@ -299,7 +328,6 @@ class RssSampler:
             self._stop.wait(self.interval)
 
     def start(self) -> None:
-        self.started = time.monotonic()
         self._thread = threading.Thread(target=self._run, name="rss-sampler", daemon=True)
         self._thread.start()
 
@@ -308,3 +336,30 @@ class RssSampler:
         if self._thread is not None:
             self._thread.join()
         self.samples.append(self.sample())
+
+    def peak_kib(self, start: float = float("-inf"), end: float = float("inf")) -> int:
+        return max((s.total_kib for s in self.samples if start <= s.t <= end), default=0)
+
+
+# -- a busy neighbour ---------------------------------------------------------------------------
+
+
+class CpuHog:
+    """A separate process spinning on one core (at most ``seconds``, so it ends by itself if
+    its owner dies), for a measurement on a busy machine."""
+
+    def __init__(self, seconds: float = 300.0) -> None:
+        code = (
+            f"import time\nend = time.monotonic() + {seconds}\nwhile time.monotonic() < end: pass"
+        )
+        self.argv = [sys.executable, "-c", code]
+        self._process: subprocess.Popen[bytes] | None = None
+
+    def __enter__(self) -> Self:
+        self._process = subprocess.Popen(self.argv, stdin=subprocess.DEVNULL)
+        return self
+
+    def __exit__(self, *exc: object) -> None:
+        if self._process is not None:
+            self._process.kill()
+            self._process.wait()

@@ -1,0 +1,271 @@
+"""The peak memory of every endpoint at its item limit, JSON and .npy, read from the spec.
+
+Every POST operation of openapi/openapi.json with a documented JSON example is sent with each
+of its batch fields (one item or a list of them) holding ``max_items`` items, the example's
+own items repeated (a field documented as increasing counts on from its example instead), and
+each count documented as "at most VERSOR_MAX_ITEMS" set to it; where the body would pass the
+body limit, with as many items as fit. Its .npy form, where the spec documents one, is the
+layout that takes every field as columns, each row the example's items side by side. So a new
+endpoint is measured without a change here.
+
+Each request runs alone on a server configured like the Kubernetes manifest (its workers,
+every other setting at its default). Its peak is exact: the worker's VmHWM, reset to its VmRSS
+just before the request (Linux's clear_refs), minus the server's idle level; between requests
+the server hands its memory back, or is started afresh when it does not.
+"""
+
+import functools
+import json
+import re
+import time
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+from urllib.parse import urlencode
+
+import numpy as np
+import yaml  # type: ignore[import-untyped]
+
+from scripts.harness.servers import Server, ToolError, reset_peak, server_env, status_kib
+from scripts.harness.wire import JSON, NPY, Client, npy_bytes
+from scripts.processes import PROJECT_DIR
+
+SPEC = PROJECT_DIR / "openapi" / "openapi.json"
+MANIFEST = PROJECT_DIR / "deploy" / "kubernetes" / "deployment.yaml"
+MB = 1e6
+# A request's peak above the idle level, per worker: two of them at once (the heavy threads of
+# a worker on 2 cores) and the idle worker (about 70 MB) stay within the manifest's 1 GiB.
+BOUND_MB = 400.0
+# Back to within this much of the idle level between requests, or the server is restarted.
+SETTLED_MB = 16.0
+SETTLE_SECONDS = 5.0
+LAYOUT = re.compile(r"an? (\(N.*\)) array of rows of (.+?)(?: with \?.*)?$", re.I)
+
+
+@dataclass(frozen=True)
+class Request:
+    endpoint: str  # the path, and the query of a .npy request
+    tag: str
+    form: str  # "JSON" or ".npy"
+    items: int
+    body: bytes
+    small: bytes  # the same with 2 items, to warm the server up
+
+    @property
+    def content_type(self) -> str:
+        return JSON if self.form == "JSON" else NPY
+
+
+# -- the requests, from the spec ----------------------------------------------------------------
+
+
+def _resolve(spec: dict[str, Any], schema: dict[str, Any]) -> dict[str, Any]:
+    while "$ref" in schema:
+        *_, name = schema["$ref"].split("/")
+        schema = spec["components"]["schemas"][name]
+    return schema
+
+
+def _batch_item(schema: dict[str, Any]) -> dict[str, Any] | None:
+    """The item schema of a batch field (one item or a list of them, or a list), else None."""
+    if schema.get("type") == "array" and schema.get("items", {}).get("type") == "array":
+        return dict(schema["items"])
+    for pair in (schema.get("oneOf"), *(s.get("oneOf") for s in schema.get("anyOf", []))):
+        if (
+            pair
+            and len(pair) == 2
+            and pair[1].get("type") == "array"
+            and pair[1].get("items") == pair[0]
+        ):
+            return dict(pair[0])
+    return None
+
+
+def _depth(schema: dict[str, Any]) -> int:
+    return 1 + _depth(schema["items"]) if schema.get("type") == "array" else 0
+
+
+def _items(value: Any, item: dict[str, Any]) -> list[Any]:
+    """The example's items of a batch field (its one item, or its list)."""
+    depth, probe = 0, value
+    while isinstance(probe, list) and probe:
+        depth, probe = depth + 1, probe[0]
+    return list(value) if depth > _depth(item) else [value]
+
+
+def _repeated(items: list[Any], n: int, increasing: bool) -> bytes:
+    """A JSON array of ``n`` items: ``items`` again and again, or counting on by their step."""
+    if increasing:
+        step = items[-1] - items[-2] if len(items) > 1 else 1
+        return ("[" + ",".join(repr(items[0] + step * i) for i in range(n)) + "]").encode()
+    texts = [json.dumps(item, separators=(",", ":")).encode() for item in items]
+    whole, part = divmod(n, len(texts))
+    return b"[" + b",".join(texts * whole + texts[:part]) + b"]"
+
+
+def _json_body(properties: dict[str, Any], example: dict[str, Any], n: int) -> bytes:
+    fields: list[bytes] = []
+    for name, value in example.items():
+        field = properties.get(name, {})
+        item = _batch_item(field)
+        if item is not None:
+            increasing = "increasing" in field.get("description", "")
+            text = _repeated(_items(value, item), n, increasing)
+        elif field.get("type") == "integer" and "VERSOR_MAX_ITEMS" in field.get("description", ""):
+            text = str(n).encode()
+        else:
+            text = json.dumps(value).encode()
+        fields.append(json.dumps(name).encode() + b":" + text)
+    return b"{" + b",".join(fields) + b"}"
+
+
+def _layout(layouts: str) -> tuple[str, list[str]]:
+    """The .npy layout that takes every field as columns: its shapes, and its fields."""
+    for layout in layouts.split(". ")[0].split("; or "):
+        match = LAYOUT.match(layout.strip())
+        if match is not None and "with ?" not in layout:
+            return match.group(1), match.group(2).split(" then ")
+    raise ToolError(f"no .npy layout of every field in {layouts!r}")
+
+
+def _npy_body(properties: dict[str, Any], example: dict[str, Any], layouts: str, n: int) -> bytes:
+    shapes, names = _layout(layouts)
+    columns = []
+    for name in names:
+        item = _batch_item(properties[name]) or {}
+        columns.append(np.ravel(np.asarray(_items(example[name], item)[0], dtype=np.float64)))
+    row = np.concatenate(columns)
+    for dims in re.findall(r"\(N((?:, \d+)*)\)", shapes):
+        shape = tuple(int(d) for d in dims.split(",") if d.strip())
+        if int(np.prod(shape)) == row.size:
+            return npy_bytes(np.broadcast_to(row.reshape(shape), (n, *shape)).copy())
+    raise ToolError(f"{layouts!r}: a row of the example has {row.size} numbers")
+
+
+def _query_value(value: Any) -> str:
+    if isinstance(value, bool):
+        return str(value).lower()
+    if isinstance(value, list):
+        return ",".join(map(str, np.ravel(value).tolist()))
+    return str(value)
+
+
+def requests_at_limit(max_items: int, max_body: int, spec_path: Path = SPEC) -> list[Request]:
+    spec = json.loads(spec_path.read_text())
+    found = []
+    for path, operations in spec["paths"].items():
+        operation = operations.get("post") or {}
+        content = operation.get("requestBody", {}).get("content", {})
+        example = content.get(JSON, {}).get("example")
+        if example is None:
+            continue
+        properties = _resolve(spec, content[JSON]["schema"])["properties"]
+        layouts = content.get(NPY, {}).get("schema", {}).get("description", "")
+        tag = (operation.get("tags") or [""])[0]
+        builders = {"JSON": functools.partial(_json_body, properties, example)}
+        if layouts:
+            builders[".npy"] = functools.partial(_npy_body, properties, example, layouts)
+        # The .npy form takes the example's other fields as its documented query parameters.
+        names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
+        names -= set(_layout(layouts)[1]) if layouts else set()
+        query = urlencode({k: _query_value(v) for k, v in example.items() if k in names})
+        for form, build in builders.items():
+            n, full = max_items, build(max_items)
+            for _ in range(8):  # fewer items until the body is within the limit
+                if len(full) <= max_body:
+                    break
+                n = int(n * max_body / len(full) * 0.999)
+                full = build(n)
+            target = f"{path}?{query}" if form == ".npy" and query else path
+            found.append(Request(target, tag, form, n, full, build(2)))
+    return found
+
+
+def manifest_settings(path: Path = MANIFEST) -> tuple[dict[str, str], int]:
+    """The environment the manifest gives the versor container, and its memory limit (bytes)."""
+    for document in yaml.safe_load_all(path.read_text()):
+        if document and document.get("kind") == "Deployment":
+            container = document["spec"]["template"]["spec"]["containers"][0]
+            env = {e["name"]: str(e["value"]) for e in container.get("env", []) if "value" in e}
+            limit = container["resources"]["limits"]["memory"]
+            units = {"Ki": 2**10, "Mi": 2**20, "Gi": 2**30}
+            number, unit = re.fullmatch(r"(\d+)(Ki|Mi|Gi)?", limit).groups()  # type: ignore[union-attr]
+            return env, int(number) * units.get(unit, 1)
+    raise ToolError(f"{path}: no Deployment")
+
+
+def subset(requests: list[Request], worst: int = 3) -> list[Request]:
+    """The quick form: the largest bodies of each form and the first endpoint of each tag."""
+    chosen: dict[tuple[str, str], Request] = {}
+    for form in ("JSON", ".npy"):
+        mine = sorted((r for r in requests if r.form == form), key=lambda r: -len(r.body))
+        chosen |= {(r.endpoint, r.form): r for r in mine[:worst]}
+    for tag in dict.fromkeys(r.tag for r in requests):
+        first = next(r for r in requests if r.tag == tag)
+        chosen.setdefault((first.endpoint, first.form), first)
+    return list(chosen.values())
+
+
+# -- measuring ----------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class Peak:
+    request: Request
+    status: int
+    answer_bytes: int
+    growth_mb: float
+    seconds: float
+
+
+@contextmanager
+def deployed_server(env: dict[str, str]) -> Iterator[Server]:
+    with Server("versor (as deployed)", server_env(int(env.get("VERSOR_WORKERS", "1")), env)) as s:
+        yield s
+
+
+def _warm(server: Server, requests: list[Request]) -> float:
+    """Every endpoint once with a small body, then the idle level (MB) once it has settled."""
+    client = Client(server.base_url, timeout=120)
+    for request in requests:
+        client.post(request.endpoint, request.small, request.content_type)
+    time.sleep(1.0)
+    return _rss_mb(server)
+
+
+def _rss_mb(server: Server, name: str = "VmRSS") -> float:
+    return (status_kib(server.pid, name) or 0) * 1024 / MB
+
+
+def _settled(server: Server, idle: float) -> bool:
+    """Wait for the server's memory to come back within SETTLED_MB of ``idle``."""
+    deadline = time.monotonic() + SETTLE_SECONDS
+    while _rss_mb(server) > idle + SETTLED_MB:
+        if time.monotonic() > deadline:
+            return False
+        time.sleep(0.1)
+    return True
+
+
+def measure(requests: list[Request], env: dict[str, str], say: Any) -> list[Peak]:
+    """Each request alone, its peak above the idle level of a worker that has served: on a
+    server just started, or one whose memory has settled and whose peak could be reset."""
+    peaks: list[Peak] = []
+    pending = list(requests)
+    while pending:
+        with deployed_server(env) as server:
+            if server.worker_pids() != [server.pid]:
+                raise ToolError("the memory case needs a server with one worker")
+            client = Client(server.base_url, timeout=300)
+            idle, fresh = _warm(server, pending), True
+            while pending and (fresh or _settled(server, idle)):
+                if not reset_peak(server.pid) and not fresh:
+                    break  # VmHWM holds an earlier peak: a fresh server for the rest
+                fresh, request = False, pending.pop(0)
+                reply = client.post(request.endpoint, request.body, request.content_type)
+                growth = _rss_mb(server, "VmHWM") - idle
+                peaks.append(Peak(request, reply.status, len(reply.body), growth, reply.seconds))
+                say(f"  {request.endpoint} {request.form}: {reply.status}, {growth:.0f} MB")
+    return peaks
