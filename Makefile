@@ -13,7 +13,7 @@ PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 .PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
 	container-test fuzz bench bench-smoke load load-smoke browser-test screenshots vendor-web \
 	scale-test client-check attack attack-smoke image container-health compose-up compose-ps \
-	compose-down deploy-check
+	compose-down deploy-check test-latest
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -60,6 +60,9 @@ typecheck: $(STAMP)  ## mypy --strict
 
 unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz); fails if a process it started outlives it
 	$(BIN)/python -m scripts.leftovers $(BIN)/pytest -m "not browser"
+
+test-latest:  ## The suite against the newest FastAPI, pydantic, uvicorn, NumPy, orjson... (.venv-latest)
+	$(PYTHON) scripts/test_latest.py
 
 fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
 	$(BIN)/python -m scripts.fuzz --max-examples 500
@@ -140,5 +143,5 @@ vendor-web: $(STAMP)  ## Re-vendor Swagger UI and ReDoc from the npm registry (n
 	$(BIN)/python -m scripts.vendor_web_assets
 
 clean:  ## Remove .venv and caches
-	rm -rf $(VENV) .mypy_cache .pytest_cache .ruff_cache .hypothesis
+	rm -rf $(VENV) .venv-latest .mypy_cache .pytest_cache .ruff_cache .hypothesis
 	find . -name __pycache__ -type d -prune -exec rm -rf {} +
