@@ -169,51 +169,13 @@ def below_ms(section: str, goal: str, threshold: float, measured: float | None) 
     return Goal(goal, met, detail, f"< {threshold:g} ms", section=section)
 
 
-def core_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
-    by = {(r["operation"], r["n"]): r["ratio"] for r in rows}
-    goals = [
-        at_least("core", f"rotate 1-to-N vs SciPy, N={fmt_n(n)}", 1.0, by.get(("rotate 1-to-N", n)))
-        for n in config.core_1_to_n_goal_ns
-    ]
-    wanted = [
-        ("rotate N-to-N", "rotate N-to-N vs SciPy", 1.3),
-        ("multiply", "multiply vs SciPy", 10.0),
-        ("quaternion → matrix", "quaternion → matrix vs SciPy", 1.0),
-        (
-            "matrix → quaternion (validated)",
-            "matrix → quaternion, validated, vs SciPy validated",
-            1.5,
-        ),
-    ]
-    for operation, text, threshold in wanted:
-        goals.extend(
-            at_least("core", f"{text}, N={fmt_n(n)}", threshold, by.get((operation, n)))
-            for n in config.core_ns
-        )
-    # The conversions to and from other representations: at least SciPy's speed on batches.
-    for operation in CONVERSIONS:
-        goals.extend(
-            at_least("core", f"{operation} vs SciPy, N={fmt_n(n)}", 1.0, by.get((operation, n)))
-            for n in config.core_1_to_n_goal_ns
-        )
-    # Working with rotations: at least SciPy's speed on large batches.
-    for operation in ("slerp", "mean", "angle between", "align vectors"):
-        goals.extend(
-            at_least("core", f"{operation} vs SciPy, N={fmt_n(n)}", 1.0, by.get((operation, n)))
-            for n in config.core_1_to_n_goal_ns
-        )
-    return goals
+Row = dict[str, Any]
 
 
-def transforms_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
-    """Every rigid-transform operation at least SciPy's speed on large batches."""
-    by = {(r["operation"], r["n"]): r["ratio"] for r in rows}
-    operations = list(dict.fromkeys(r["operation"] for r in rows))
-    return [
-        at_least("transforms", f"{operation} vs SciPy, N={fmt_n(n)}", 1.0, by.get((operation, n)))
-        for operation in operations
-        for n in config.core_1_to_n_goal_ns
-    ]
+def lookup(rows: list[Row], *keys: str) -> Callable[..., Any]:
+    """``get(*values, field)``: ``field`` of the row whose ``keys`` have ``values``, or None."""
+    by = {tuple(r[k] for k in keys): r for r in rows}
+    return lambda *args: by.get(tuple(args[:-1]), {}).get(args[-1])
 
 
 CONVERSIONS = (
@@ -224,91 +186,92 @@ CONVERSIONS = (
     "quaternion → MRP",
     "MRP → quaternion",
 )
+# Operation, the goal's words, the least ratio to SciPy, and at which sizes (all: every N).
+CORE_GOALS = [
+    ("rotate 1-to-N", "rotate 1-to-N vs SciPy", 1.0, "large"),
+    ("rotate N-to-N", "rotate N-to-N vs SciPy", 1.3, "all"),
+    ("multiply", "multiply vs SciPy", 10.0, "all"),
+    ("quaternion → matrix", "quaternion → matrix vs SciPy", 1.0, "all"),
+    (
+        "matrix → quaternion (validated)",
+        "matrix → quaternion, validated, vs SciPy validated",
+        1.5,
+        "all",
+    ),
+    # The conversions to and from other representations, and working with rotations: at
+    # least SciPy's speed on large batches.
+    *((op, f"{op} vs SciPy", 1.0, "large") for op in CONVERSIONS),
+    *(
+        (op, f"{op} vs SciPy", 1.0, "large")
+        for op in ("slerp", "mean", "angle between", "align vectors")
+    ),
+]
 
 
-def small_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
-    by = {(r["endpoint"], r["concurrency"]): r for r in rows}
+def core_goals(rows: list[Row], config: Config) -> list[Goal]:
+    get = lookup(rows, "operation", "n")
+    return [
+        at_least("core", f"{text}, N={fmt_n(n)}", least, get(operation, n, "ratio"))
+        for operation, text, least, sizes in CORE_GOALS
+        for n in (config.core_ns if sizes == "all" else config.core_1_to_n_goal_ns)
+    ]
+
+
+def transforms_goals(rows: list[Row], config: Config) -> list[Goal]:
+    """Every rigid-transform operation at least SciPy's speed on large batches."""
+    get = lookup(rows, "operation", "n")
+    return [
+        at_least("transforms", f"{op} vs SciPy, N={fmt_n(n)}", 1.0, get(op, n, "ratio"))
+        for op in dict.fromkeys(r["operation"] for r in rows)
+        for n in config.core_1_to_n_goal_ns
+    ]
+
+
+def small_goals(rows: list[Row], config: Config) -> list[Goal]:
+    get = lookup(rows, "endpoint", "concurrency")
+    text = "multiply req/s vs /health req/s, c="
     goals = [
-        at_least(
-            "small",
-            f"multiply req/s vs /health req/s, c={c}",
-            0.9,
-            by[("multiply", c)]["ratio_to_health"] if ("multiply", c) in by else None,
-        )
+        at_least("small", f"{text}{c}", 0.9, get("multiply", c, "ratio_to_health"))
         for c in config.concurrencies
     ]
-    p99 = by[("multiply", 1)]["p99_ms"] if ("multiply", 1) in by else None
-    goals.append(below_ms("small", "multiply p99 latency, c=1", 2, p99))
-    return goals
+    return [*goals, below_ms("small", "multiply p99 latency, c=1", 2, get("multiply", 1, "p99_ms"))]
 
 
-def batch_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
-    by = {r["n"]: r for r in rows}
+def batch_goals(rows: list[Row], config: Config) -> list[Goal]:
+    get = lookup(rows, "n")
     goals = [
-        at_least(
-            "batch",
-            f"JSON vs naive baseline, N={fmt_n(n)}",
-            5.0,
-            by[n]["json_over_naive"] if n in by else None,
-        )
+        at_least("batch", f"JSON vs naive baseline, N={fmt_n(n)}", 5.0, get(n, "json_over_naive"))
         for n in config.naive_goal_ns
     ]
-    goals.extend(
-        at_least(
-            "batch",
-            f"JSON vs JSON floor, N={fmt_n(n)}",
-            1.0,
-            by[n]["json_over_floor"] if n in by else None,
-        )
+    goals += [
+        at_least("batch", f"JSON vs JSON floor, N={fmt_n(n)}", 1.0, get(n, "json_over_floor"))
         for n in config.batch_ns
-    )
-    row = by.get(config.npy_goal_n)
-    if row is not None and "npy" in row["unavailable"]:
-        goals.append(
-            at_least(
-                "batch",
-                f".npy vs JSON, N={fmt_n(config.npy_goal_n)}",
-                20.0,
-                None,
-                f"status {row['unavailable']['npy']}",
-            )
-        )
-    else:
-        goals.append(
-            at_least(
-                "batch",
-                f".npy vs JSON, N={fmt_n(config.npy_goal_n)}",
-                20.0,
-                None if row is None else row.get("npy_over_json"),
-            )
-        )
-    return goals
-
-
-def memory_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
-    by = {r["kind"]: r for r in rows}
-    goals = []
-    for kind, label, threshold in (("json", "JSON", 4.0), (".npy", ".npy", 3.0)):
-        row = by.get(kind.lstrip("."))
-        text = f"peak RSS growth ÷ body, {label} N={fmt_n(config.memory_n)}"
-        if row is not None and "unavailable" in row:
-            goals.append(at_most("memory", text, threshold, None, f"status {row['unavailable']}"))
-        else:
-            goals.append(
-                at_most("memory", text, threshold, None if row is None else row["growth_over_body"])
-            )
-    return goals
-
-
-def client_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
-    by = {r["n"]: r for r in rows}
+    ]
+    n = config.npy_goal_n
+    status = (get(n, "unavailable") or {}).get("npy")
+    note = f"status {status}" if status else ""
     return [
-        at_most(
-            "client",
-            f"client.rotate time ÷ its raw .npy request, N={fmt_n(n)}",
-            1.2,
-            by[n]["client_over_raw"] if n in by else None,
-        )
+        *goals,
+        at_least("batch", f".npy vs JSON, N={fmt_n(n)}", 20.0, get(n, "npy_over_json"), note),
+    ]
+
+
+def memory_goals(rows: list[Row], config: Config) -> list[Goal]:
+    get = lookup(rows, "kind")
+    goals = []
+    for kind, label, threshold in (("json", "JSON", 4.0), ("npy", ".npy", 3.0)):
+        status = get(kind, "unavailable")
+        text = f"peak RSS growth ÷ body, {label} N={fmt_n(config.memory_n)}"
+        note = f"status {status}" if status else ""
+        goals.append(at_most("memory", text, threshold, get(kind, "growth_over_body"), note))
+    return goals
+
+
+def client_goals(rows: list[Row], config: Config) -> list[Goal]:
+    get = lookup(rows, "n")
+    text = "client.rotate time ÷ its raw .npy request, N="
+    return [
+        at_most("client", f"{text}{fmt_n(n)}", 1.2, get(n, "client_over_raw"))
         for n in config.client_ns
     ]
 
@@ -316,203 +279,162 @@ def client_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
 PEER_GOAL_ENDPOINTS = ("multiply", "to-matrix", "rotate", "from-axis-angle")
 
 
-def peer_goals(rows: list[dict[str, Any]], config: Config) -> list[Goal]:
-    by = {(r["endpoint"], r["concurrency"]): r for r in rows}
+def peer_goals(rows: list[Row], config: Config) -> list[Goal]:
+    get = lookup(rows, "endpoint", "concurrency")
     goals = [
-        at_least(
-            "peer",
-            f"{name} req/s vs FastAPI peer, c={c}",
-            1.0,
-            by[(name, c)]["ratio"] if (name, c) in by else None,
-        )
+        at_least("peer", f"{name} req/s vs FastAPI peer, c={c}", 1.0, get(name, c, "ratio"))
         for c in config.concurrencies
         for name in PEER_GOAL_ENDPOINTS
     ]
-    for name in PEER_GOAL_ENDPOINTS:
-        p99 = by[(name, 1)]["versor_p99_ms"] if (name, 1) in by else None
-        goals.append(below_ms("peer", f"{name} p99 latency, c=1", 1, p99))
-    return goals
+    return goals + [
+        below_ms("peer", f"{name} p99 latency, c=1", 1, get(name, 1, "versor_p99_ms"))
+        for name in PEER_GOAL_ENDPOINTS
+    ]
 
 
 # -- section tables -----------------------------------------------------------------------------
 
+Column = tuple[str, Callable[[Row], str]]
 
-def core_table(rows: list[dict[str, Any]], scipy_from_matrix: str) -> str:
-    body = [
-        [
-            r["operation"],
-            fmt_n(r["n"]),
-            fmt_rate(r["versor_per_s"]),
-            fmt_rate(r["scipy_per_s"]),
-            fmt_ratio(r["ratio"]),
-            fmt_ratio(r["kernel_ratio"]),
-            f"{r['rotate_over_copy']:.1f}" if "rotate_over_copy" in r else "",
-            f"{r['copy_gb_per_s']:.1f}" if "copy_gb_per_s" in r else "",
-        ]
-        for r in rows
+
+def field_of(name: str, fmt: Callable[[Any], str] = str, missing: str = "") -> Callable[[Row], str]:
+    return lambda r: fmt(r[name]) if name in r else missing
+
+
+def ms(name: str) -> Callable[[Row], str]:
+    return field_of(name, lambda v: f"{v:.3f}")
+
+
+def per_s(name: str) -> Callable[[Row], str]:
+    return field_of(name, lambda v: f"{v:,.0f}")
+
+
+def render(columns: list[Column], rows: list[Row], note: str = "") -> str:
+    text = table(
+        [header for header, _ in columns], [[cell(r) for _, cell in columns] for r in rows]
+    )
+    return text + ("\n" + wrap(note) if note else "")
+
+
+def core_table(rows: list[Row], scipy_from_matrix: str) -> str:
+    columns: list[Column] = [
+        ("operation", field_of("operation")),
+        ("N", field_of("n", fmt_n)),
+        ("versor/s", field_of("versor_per_s", fmt_rate)),
+        ("SciPy/s", field_of("scipy_per_s", fmt_rate)),
+        ("ratio", field_of("ratio", fmt_ratio)),
+        ("kernel ratio", field_of("kernel_ratio", fmt_ratio)),
+        ("÷ copy", field_of("rotate_over_copy", lambda v: f"{v:.1f}")),
+        ("copy GB/s", field_of("copy_gb_per_s", lambda v: f"{v:.1f}")),
     ]
-    headers = [
-        "operation",
-        "N",
-        "versor/s",
-        "SciPy/s",
-        "ratio",
-        "kernel ratio",
-        "÷ copy",
-        "copy GB/s",
-    ]
-    notes = (
+    return render(
+        columns,
+        rows,
         "Items (points, pairs, matrices) per second. ratio = SciPy time ÷ versor time for the "
         "same work: versor normalizes like SciPy's from_quat, and matrix → quaternion is "
         f"validated on both sides (SciPy: {scipy_from_matrix}). kernel ratio = the bare "
         "kernels (SciPy: Rotation(q, normalize=False), from_matrix(m, assume_valid=True)). "
         "÷ copy = versor rotate time ÷ np.copyto of the (N, 3) points, the memory-bandwidth "
-        "reference."
+        "reference.",
     )
-    return table(headers, body) + "\n" + wrap(notes)
 
 
-def transforms_table(rows: list[dict[str, Any]]) -> str:
-    body = [
-        [
-            r["operation"],
-            fmt_n(r["n"]),
-            fmt_rate(r["versor_per_s"]),
-            fmt_rate(r["scipy_per_s"]),
-            fmt_ratio(r["ratio"]),
-            fmt_rate(r["versor_kernel_per_s"]),
-            fmt_rate(r["scipy_kernel_per_s"]),
-            fmt_ratio(r["kernel_ratio"]),
-        ]
-        for r in rows
+def transforms_table(rows: list[Row]) -> str:
+    columns: list[Column] = [
+        ("operation", field_of("operation")),
+        ("N", field_of("n", fmt_n)),
+        ("versor/s", field_of("versor_per_s", fmt_rate)),
+        ("SciPy/s", field_of("scipy_per_s", fmt_rate)),
+        ("ratio", field_of("ratio", fmt_ratio)),
+        ("versor kernel/s", field_of("versor_kernel_per_s", fmt_rate)),
+        ("SciPy kernel/s", field_of("scipy_kernel_per_s", fmt_rate)),
+        ("kernel ratio", field_of("kernel_ratio", fmt_ratio)),
     ]
-    headers = [
-        "operation",
-        "N",
-        "versor/s",
-        "SciPy/s",
-        "ratio",
-        "versor kernel/s",
-        "SciPy kernel/s",
-        "kernel ratio",
-    ]
-    notes = (
+    return render(
+        columns,
+        rows,
         "Transforms (points for apply) per second. ratio = SciPy time ÷ versor time for the "
         "same work, from a quaternion and a translation (or a matrix, exponential coordinates, "
         "a dual quaternion) to the answer's arrays: versor normalizes like SciPy's from_quat, "
         "SciPy builds RigidTransform.from_components and reads transforms back with "
         "as_components; matrices and dual quaternions are validated on both sides. kernel "
         "ratio = the bare operations (SciPy on a RigidTransform built beforehand, which stores "
-        "4×4 matrices: its as_matrix is a copy)."
+        "4×4 matrices: its as_matrix is a copy).",
     )
-    return table(headers, body) + "\n" + wrap(notes)
 
 
-def small_table(rows: list[dict[str, Any]]) -> str:
-    body = [
-        [
-            ("POST /v1/quaternions/multiply" if r["endpoint"] == "multiply" else "GET /health"),
-            str(r["concurrency"]),
-            f"{r['requests_per_s']:,.0f}",
-            f"{r['p50_ms']:.3f}",
-            f"{r['p99_ms']:.3f}",
-            fmt_ratio(r["ratio_to_health"]),
-        ]
-        for r in rows
+def small_table(rows: list[Row]) -> str:
+    endpoint = {"multiply": "POST /v1/quaternions/multiply", "health": "GET /health"}
+    columns: list[Column] = [
+        ("endpoint", field_of("endpoint", endpoint.__getitem__)),
+        ("conns", field_of("concurrency")),
+        ("req/s", per_s("requests_per_s")),
+        ("p50 ms", ms("p50_ms")),
+        ("p99 ms", ms("p99_ms")),
+        ("÷ /health", field_of("ratio_to_health", fmt_ratio)),
     ]
-    return table(["endpoint", "conns", "req/s", "p50 ms", "p99 ms", "÷ /health"], body)
+    return render(columns, rows)
 
 
-def batch_table(rows: list[dict[str, Any]]) -> str:
-    def rate(r: dict[str, Any], name: str) -> str:
-        if name in r["unavailable"]:
-            return f"unavailable (status {r['unavailable'][name]})"
-        return fmt_rate(r.get(f"{name}_points_per_s"))
+def batch_table(rows: list[Row]) -> str:
+    def rate(name: str) -> Callable[[Row], str]:
+        def cell(r: Row) -> str:
+            if name in r["unavailable"]:
+                return f"unavailable (status {r['unavailable'][name]})"
+            return fmt_rate(r.get(f"{name}_points_per_s"))
 
-    body = [
-        [
-            fmt_n(r["n"]),
-            fmt_mb(r["json_body_bytes"]),
-            fmt_mb(r["npy_body_bytes"]),
-            rate(r, "json"),
-            rate(r, "npy"),
-            rate(r, "naive"),
-            fmt_rate(r["floor_points_per_s"]),
-            fmt_ratio(r["json_over_naive"]),
-            fmt_ratio(r["json_over_floor"]),
-            fmt_ratio(r.get("npy_over_json")),
-        ]
-        for r in rows
+        return cell
+
+    columns: list[Column] = [
+        ("N", field_of("n", fmt_n)),
+        ("JSON MB", field_of("json_body_bytes", fmt_mb)),
+        (".npy MB", field_of("npy_body_bytes", fmt_mb)),
+        ("JSON pts/s", rate("json")),
+        (".npy pts/s", rate("npy")),
+        ("naive pts/s", rate("naive")),
+        ("floor pts/s", field_of("floor_points_per_s", fmt_rate)),
+        ("JSON÷naive", field_of("json_over_naive", fmt_ratio)),
+        ("JSON÷floor", field_of("json_over_floor", fmt_ratio)),
+        (".npy÷JSON", field_of("npy_over_json", fmt_ratio, "-")),
     ]
-    headers = [
-        "N",
-        "JSON MB",
-        ".npy MB",
-        "JSON pts/s",
-        ".npy pts/s",
-        "naive pts/s",
-        "floor pts/s",
-        "JSON÷naive",
-        "JSON÷floor",
-        ".npy÷JSON",
-    ]
-    note = (
+    return render(
+        columns,
+        rows,
         "Points per second over whole round trips (best of several, a new connection each). "
         "floor = in-process orjson.loads of the request + np.asarray + orjson.dumps of the "
-        "result, no HTTP."
+        "result, no HTTP.",
     )
-    return table(headers, body) + "\n" + wrap(note)
 
 
-def memory_table(rows: list[dict[str, Any]]) -> str:
-    body = []
-    for r in rows:
-        label = "JSON" if r["kind"] == "json" else ".npy"
-        if "unavailable" in r:
-            body.append(
-                [label, fmt_n(r["n"]), f"unavailable (status {r['unavailable']})", "", "", ""]
-            )
-            continue
-        body.append(
-            [
-                label,
-                fmt_n(r["n"]),
-                fmt_mb(r["body_bytes"]),
-                fmt_mb(r["rss_before_bytes"]),
-                fmt_mb(r["growth_bytes"]),
-                fmt_ratio(r["growth_over_body"]),
-            ]
-        )
+def memory_table(rows: list[Row]) -> str:
+    columns: list[Column] = [
+        ("request", field_of("kind", {"json": "JSON", "npy": ".npy"}.__getitem__)),
+        ("N", field_of("n", fmt_n)),
+        ("body MB", lambda r: fmt_mb(r["body_bytes"]) if "body_bytes" in r else "unavailable"),
+        ("RSS before MB", field_of("rss_before_bytes", fmt_mb)),
+        ("peak growth MB", field_of("growth_bytes", fmt_mb)),
+        ("growth÷body", field_of("growth_over_body", fmt_ratio)),
+    ]
     note = "A fresh server per request; growth = VmHWM after the request − VmRSS before it."
-    return (
-        table(["request", "N", "body MB", "RSS before MB", "peak growth MB", "growth÷body"], body)
-        + "\n"
-        + note
-    )
+    return render(columns, rows) + "\n" + note
 
 
-def client_table(rows: list[dict[str, Any]], crossover: list[dict[str, Any]]) -> str:
+def client_table(rows: list[Row], crossover: list[Row]) -> str:
     from bench.client_bench import CLIENT_DEFAULT, crossover_n
 
-    body = [
-        [
-            fmt_n(r["n"]),
-            f"{r['raw_seconds'] * 1e3:.1f}",
-            f"{r['client_seconds'] * 1e3:.1f}",
-            f"{r['json_seconds'] * 1e3:.1f}",
-            fmt_ratio(r["client_over_raw"]),
-            fmt_ratio(r["json_over_client"]),
-        ]
-        for r in rows
+    def milliseconds(name: str) -> Callable[[Row], str]:
+        return field_of(name, lambda v: f"{v * 1e3:.1f}")
+
+    columns: list[Column] = [
+        ("N", field_of("n", fmt_n)),
+        ("raw .npy ms", milliseconds("raw_seconds")),
+        ("client ms", milliseconds("client_seconds")),
+        ("client JSON ms", milliseconds("json_seconds")),
+        ("client÷raw", field_of("client_over_raw", fmt_ratio)),
+        ("JSON÷client", field_of("json_over_client", fmt_ratio)),
     ]
-    first = table(
-        ["N", "raw .npy ms", "client ms", "client JSON ms", "client÷raw", "JSON÷client"], body
-    )
     names = [key for key in crossover[0] if key != "n"] if crossover else []
-    second = table(
-        ["N", *names],
-        [[fmt_n(r["n"]), *(fmt_ratio(r[name]) for name in names)] for r in crossover],
-    )
+    ratios = [(name, field_of(name, fmt_ratio)) for name in names]
     found = crossover_n(crossover)
     note = (
         "client.rotate(q, points) of N points by one quaternion: arrays in and out (it sends "
@@ -523,50 +445,32 @@ def client_table(rows: list[dict[str, Any]], crossover: list[dict[str, Any]]) ->
         f"{found if found is not None else '(not within the sizes measured)'}; the client "
         f"switches to .npy from N = {CLIENT_DEFAULT} (versor_client.NPY_MIN_ITEMS)."
     )
-    return first + "\n\n" + second + "\n" + wrap(note)
+    return render(columns, rows) + "\n\n" + render([columns[0], *ratios], crossover, note)
 
 
-def peer_table(rows: list[dict[str, Any]]) -> str:
-    def span(r: dict[str, Any], server: str) -> str:
-        low, high = r[f"{server}_range"]
-        return f"{low:,.0f}–{high:,.0f}"
+def peer_table(rows: list[Row]) -> str:
+    def span(server: str) -> Callable[[Row], str]:
+        return field_of(f"{server}_range", lambda r: f"{r[0]:,.0f}–{r[1]:,.0f}")
 
-    body = [
-        [
-            r["endpoint"],
-            str(r["concurrency"]),
-            f"{r['versor_requests_per_s']:,.0f}",
-            f"{r['peer_requests_per_s']:,.0f}",
-            fmt_ratio(r["ratio"]),
-            f"{r['versor_p50_ms']:.3f}",
-            f"{r['versor_p99_ms']:.3f}",
-            f"{r['peer_p99_ms']:.3f}",
-            span(r, "versor"),
-            span(r, "peer"),
-        ]
-        for r in rows
-    ]
-    headers = [
-        "endpoint",
-        "conns",
-        "versor req/s",
-        "peer req/s",
-        "ratio",
-        "versor p50",
-        "versor p99",
-        "peer p99",
-        "versor range",
-        "peer range",
+    columns: list[Column] = [
+        ("endpoint", field_of("endpoint")),
+        ("conns", field_of("concurrency")),
+        ("versor req/s", per_s("versor_requests_per_s")),
+        ("peer req/s", per_s("peer_requests_per_s")),
+        ("ratio", field_of("ratio", fmt_ratio)),
+        ("versor p50", ms("versor_p50_ms")),
+        ("versor p99", ms("versor_p99_ms")),
+        ("peer p99", ms("peer_p99_ms")),
+        ("versor range", span("versor")),
+        ("peer range", span("peer")),
     ]
     if rows and "baseline" in rows[0]["servers"]:
-        for cells, r in zip(body, rows, strict=True):
-            cells += [
-                f"{r['baseline_requests_per_s']:,.0f}",
-                fmt_ratio(r["baseline_ratio"]),
-                f"{r['baseline_p99_ms']:.3f}",
-            ]
-        headers += ["baseline req/s", "baseline ratio", "baseline p99"]
-    return table(headers, body)
+        columns += [
+            ("baseline req/s", per_s("baseline_requests_per_s")),
+            ("baseline ratio", field_of("baseline_ratio", fmt_ratio)),
+            ("baseline p99", ms("baseline_p99_ms")),
+        ]
+    return render(columns, rows)
 
 
 # -- the run ------------------------------------------------------------------------------------
