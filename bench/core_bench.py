@@ -16,6 +16,7 @@ Two comparisons are made per operation:
   copy=False)`` (or ``from_matrix(m, assume_valid=True)``).
 """
 
+import functools
 import inspect
 import math
 import time
@@ -425,45 +426,49 @@ def conversions(rng: np.random.Generator, n: int) -> list[Operation]:
     ]
 
 
+def timed(
+    op: Operation, n: int, *, repeats: int, min_sample: float, extra: dict[str, Thunk] | None = None
+) -> tuple[dict[str, Any], dict[str, float]]:
+    """``op`` checked, then timed against SciPy (and ``extra``): its row and the seconds."""
+    op.check()
+    contenders = {"versor": op.versor, "scipy": op.scipy}
+    if op.versor_kernel is not op.versor:  # else no separate kernel (multiply, from-*, align)
+        contenders["versor_kernel"] = op.versor_kernel
+    if op.scipy_kernel is not op.scipy:
+        contenders["scipy_kernel"] = op.scipy_kernel
+    seconds = compare(contenders | (extra or {}), repeats=repeats, min_sample=min_sample)
+    versor, scipy = seconds["versor"], seconds["scipy"]
+    versor_kernel = seconds.get("versor_kernel", versor)
+    scipy_kernel = seconds.get("scipy_kernel", scipy)
+    row = {
+        "operation": op.name,
+        "n": n,
+        "versor_seconds": versor,
+        "scipy_seconds": scipy,
+        "versor_per_s": n / versor,
+        "scipy_per_s": n / scipy,
+        "ratio": scipy / versor,
+        "versor_kernel_seconds": versor_kernel,
+        "scipy_kernel_seconds": scipy_kernel,
+        "versor_kernel_per_s": n / versor_kernel,
+        "scipy_kernel_per_s": n / scipy_kernel,
+        "kernel_ratio": scipy_kernel / versor_kernel,
+    }
+    return row, seconds
+
+
 def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> list[dict[str, Any]]:
     """One row per (operation, N): items per second of both contenders and their ratios."""
     rng = np.random.default_rng(seed)
     rows: list[dict[str, Any]] = []
     for n in ns:
         source = rng.uniform(-1.0, 1.0, size=(n, 3))
-        copy_out = np.empty_like(source)
-
-        def copy(source: FloatArray = source, out: FloatArray = copy_out) -> None:
-            np.copyto(out, source)
-
+        copy = functools.partial(np.copyto, np.empty_like(source), source)
         for op in [*operations(rng, n), *conversions(rng, n)]:
-            op.check()
-            contenders = {
-                "versor": op.versor,
-                "scipy": op.scipy,
-                "versor_kernel": op.versor_kernel,
-                "scipy_kernel": op.scipy_kernel,
-            }
-            if op.versor_kernel is op.versor:  # no separate kernel (multiply, from-*, align)
-                del contenders["versor_kernel"]
-            if op.scipy_kernel is op.scipy:
-                del contenders["scipy_kernel"]
-            if op.name.startswith("rotate"):
-                contenders["copy"] = copy
-            seconds = compare(contenders, repeats=repeats, min_sample=min_sample)
-            versor_kernel = seconds.get("versor_kernel", seconds["versor"])
-            row: dict[str, Any] = {
-                "operation": op.name,
-                "n": n,
-                "versor_seconds": seconds["versor"],
-                "scipy_seconds": seconds["scipy"],
-                "versor_per_s": n / seconds["versor"],
-                "scipy_per_s": n / seconds["scipy"],
-                "ratio": seconds["scipy"] / seconds["versor"],
-                "versor_kernel_seconds": versor_kernel,
-                "scipy_kernel_seconds": seconds.get("scipy_kernel", seconds["scipy"]),
-                "kernel_ratio": seconds.get("scipy_kernel", seconds["scipy"]) / versor_kernel,
-            }
+            extra: dict[str, Thunk] | None = (
+                {"copy": copy} if op.name.startswith("rotate") else None
+            )
+            row, seconds = timed(op, n, repeats=repeats, min_sample=min_sample, extra=extra)
             if "copy" in seconds:
                 row["copy_seconds"] = seconds["copy"]
                 row["copy_gb_per_s"] = 2 * source.nbytes / seconds["copy"] / 1e9

@@ -20,8 +20,6 @@ Two comparisons are made per operation:
   matrix per transform, so its ``as_matrix`` is a copy, and composing is a 4×4 product.
 """
 
-from collections.abc import Callable
-from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -30,9 +28,10 @@ from scipy.spatial.transform import RigidTransform, Rotation
 from bench.core_bench import (
     MATRIX_TOLERANCE,
     FloatArray,
+    Operation,
     as_array,
     check_close,
-    compare,
+    timed,
     unit_quaternions,
     xyzw,
 )
@@ -40,19 +39,8 @@ from scripts.harness.servers import ToolError
 from service.core import quaternion, rotation, screw, transforms
 from service.core.transforms import Transform
 
-Thunk = Callable[[], object]
 # The service's unit-norm tolerance for quaternions (VERSOR_UNIT_TOLERANCE's default).
 UNIT_TOLERANCE = 1e-6
-
-
-@dataclass(frozen=True)
-class Operation:
-    name: str
-    versor: Thunk
-    scipy: Thunk
-    versor_kernel: Thunk
-    scipy_kernel: Thunk
-    check: Callable[[], None]
 
 
 def scipy_transform(q: FloatArray, t: FloatArray) -> Any:
@@ -284,34 +272,8 @@ def operations(rng: np.random.Generator, n: int) -> list[Operation]:
 def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> list[dict[str, Any]]:
     """One row per (operation, N): items per second of both contenders and their ratios."""
     rng = np.random.default_rng(seed)
-    rows: list[dict[str, Any]] = []
-    for n in ns:
-        for op in operations(rng, n):
-            op.check()
-            contenders = {
-                "versor": op.versor,
-                "scipy": op.scipy,
-                "versor_kernel": op.versor_kernel,
-                "scipy_kernel": op.scipy_kernel,
-            }
-            if op.versor_kernel is op.versor:  # no separate kernel (from exp coords)
-                del contenders["versor_kernel"]
-            seconds = compare(contenders, repeats=repeats, min_sample=min_sample)
-            versor_kernel = seconds.get("versor_kernel", seconds["versor"])
-            rows.append(
-                {
-                    "operation": op.name,
-                    "n": n,
-                    "versor_seconds": seconds["versor"],
-                    "scipy_seconds": seconds["scipy"],
-                    "versor_per_s": n / seconds["versor"],
-                    "scipy_per_s": n / seconds["scipy"],
-                    "ratio": seconds["scipy"] / seconds["versor"],
-                    "versor_kernel_seconds": versor_kernel,
-                    "scipy_kernel_seconds": seconds["scipy_kernel"],
-                    "versor_kernel_per_s": n / versor_kernel,
-                    "scipy_kernel_per_s": n / seconds["scipy_kernel"],
-                    "kernel_ratio": seconds["scipy_kernel"] / versor_kernel,
-                }
-            )
-    return rows
+    return [
+        timed(op, n, repeats=repeats, min_sample=min_sample)[0]
+        for n in ns
+        for op in operations(rng, n)
+    ]
