@@ -138,7 +138,7 @@ def precompute(base_url: str, kinds: list[Kind], checks: dict[str, Any]) -> None
         kind.expected_body = reply.body
 
 
-HEADER = ["kind", "conn", "requests", "req/s", "p50 ms", "p99 ms", "p99.9 ms", "max ms"]
+HEADER = ["kind", "conn", "requests", "req/s", "p50 ms", "p99 ms", "p99.9 ms"]
 HEADER += ["2xx", "4xx", "5xx", "wrong", "dropped"]
 
 
@@ -151,11 +151,8 @@ def kinds_table(rows: list[tuple[str, int, dict[str, Any]]], total: bool = True)
         def count(key: str) -> str:
             return str(sum(r["counters"][key] if key in r["counters"] else r[key] for r in runs))
 
-        rates = (
-            ["", "", "", ""]
-            if wrk is None
-            else [f"{wrk[key] / 1000:.1f}" for key in ("p50_us", "p99_us", "p999_us", "max_us")]
-        )
+        percentiles = ("p50_us", "p99_us", "p999_us")
+        rates = [f"{wrk[key] / 1000:.1f}" if wrk else "" for key in percentiles]
         rate = f"{sum(r['requests_per_s'] for r in runs):.1f}"
         counts = [count(key) for key in ("class_2xx", "class_4xx", "class_5xx", "wrong", "dropped")]
         return [name, str(connections), count("requests"), rate, *rates, *counts]
