@@ -82,10 +82,10 @@ load-smoke: $(STAMP)  ## The load run in 10 s: fails on any 5xx or dropped conne
 client-check: $(STAMP)  ## pip install ./clients/python into a fresh venv; its README example vs a server
 	$(BIN)/python -m scripts.client_check
 
-attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, about a minute (attack/run.py)
+attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, then every endpoint at its item limit (~4 min)
 	$(BIN)/python -m attack.run
 
-attack-smoke: $(STAMP)  ## The attack run in its short form (~30 s), as CI runs it
+attack-smoke: $(STAMP)  ## The attack run in its short form (~90 s), as CI runs it
 	$(BIN)/python -m attack.run --short
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app

@@ -38,7 +38,9 @@ MB = 1e6
 # A request's peak above the idle level, per worker: two of them at once (the heavy threads of
 # a worker on 2 cores) and the idle worker (about 70 MB) stay within the manifest's 1 GiB.
 BOUND_MB = 400.0
-# Back to within this much of the idle level between requests, or the server is restarted.
+# Back to within this much of the idle level between requests, or the server is restarted:
+# what stays resident of one request may be reused by the next, so a peak above idle is
+# over-stated by at most this, never under-stated.
 SETTLED_MB = 16.0
 SETTLE_SECONDS = 5.0
 LAYOUT = re.compile(r"an? (\(N.*\)) array of rows of (.+?)(?: with \?.*)?$", re.I)
@@ -196,16 +198,14 @@ def manifest_settings(path: Path = MANIFEST) -> tuple[dict[str, str], int]:
     raise ToolError(f"{path}: no Deployment")
 
 
-def subset(requests: list[Request], worst: int = 3) -> list[Request]:
-    """The quick form: the largest bodies of each form and the first endpoint of each tag."""
-    chosen: dict[tuple[str, str], Request] = {}
-    for form in ("JSON", ".npy"):
-        mine = sorted((r for r in requests if r.form == form), key=lambda r: -len(r.body))
-        chosen |= {(r.endpoint, r.form): r for r in mine[:worst]}
-    for tag in dict.fromkeys(r.tag for r in requests):
-        first = next(r for r in requests if r.tag == tag)
-        chosen.setdefault((first.endpoint, first.form), first)
-    return list(chosen.values())
+def worst(requests: list[Request], peaks: list["Peak"], count: int = 3) -> list[Request]:
+    """The quick form: the requests whose forms peaked highest in ``peaks`` (a measurement at
+    fewer items), the ``count`` worst of all and the worst of each tag."""
+    ranked = sorted(peaks, key=lambda p: -p.growth_mb)
+    tags = dict.fromkeys(p.request.tag for p in ranked)
+    first = [next(p for p in ranked if p.request.tag == tag) for tag in tags]
+    chosen = {(p.request.endpoint, p.request.form) for p in ranked[:count] + first}
+    return [r for r in requests if (r.endpoint, r.form) in chosen]
 
 
 # -- measuring ----------------------------------------------------------------------------------
@@ -239,17 +239,17 @@ def _rss_mb(server: Server, name: str = "VmRSS") -> float:
     return (status_kib(server.pid, name) or 0) * 1024 / MB
 
 
-def _settled(server: Server, idle: float) -> bool:
-    """Wait for the server's memory to come back within SETTLED_MB of ``idle``."""
+def _settled(server: Server, idle: float, within: float) -> bool:
+    """Wait for the server's memory to come back within ``within`` MB of ``idle``."""
     deadline = time.monotonic() + SETTLE_SECONDS
-    while _rss_mb(server) > idle + SETTLED_MB:
+    while _rss_mb(server) > idle + within:
         if time.monotonic() > deadline:
             return False
         time.sleep(0.1)
     return True
 
 
-def measure(requests: list[Request], env: dict[str, str], say: Any) -> list[Peak]:
+def measure(requests: list[Request], env: dict[str, str], within: float = SETTLED_MB) -> list[Peak]:
     """Each request alone, its peak above the idle level of a worker that has served: on a
     server just started, or one whose memory has settled and whose peak could be reset."""
     peaks: list[Peak] = []
@@ -260,12 +260,11 @@ def measure(requests: list[Request], env: dict[str, str], say: Any) -> list[Peak
                 raise ToolError("the memory case needs a server with one worker")
             client = Client(server.base_url, timeout=300)
             idle, fresh = _warm(server, pending), True
-            while pending and (fresh or _settled(server, idle)):
+            while pending and (fresh or _settled(server, idle, within)):
                 if not reset_peak(server.pid) and not fresh:
                     break  # VmHWM holds an earlier peak: a fresh server for the rest
                 fresh, request = False, pending.pop(0)
                 reply = client.post(request.endpoint, request.body, request.content_type)
                 growth = _rss_mb(server, "VmHWM") - idle
                 peaks.append(Peak(request, reply.status, len(reply.body), growth, reply.seconds))
-                say(f"  {request.endpoint} {request.form}: {reply.status}, {growth:.0f} MB")
     return peaks

@@ -18,7 +18,7 @@ and at a p99 within it during the burst; after the burst, memory back within 20 
 level (read after one warm-up request, as a serving server idles); every endpoint's peak at
 its item limit within ``memory.BOUND_MB`` above idle. Prints tables and the goals; exits 1
 when a goal is not met, 2 when the run could not be carried out. ``--short`` (for CI) uses
-fewer connections, a smaller burst and a few endpoints at their limit: about a minute; the
+fewer connections, a smaller burst and a few endpoints at their limit: about 90 s; the
 full run takes a few minutes.
 """
 
@@ -228,16 +228,20 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
 
 
 def memory_at_limit(mode: str) -> Goal:
-    """Every endpoint (the short form: a few) at its item limit, on a server as deployed."""
+    """Every endpoint at its item limit (the short form: the worst few and the worst of each
+    tag at a tenth of it), on a server configured as deployed."""
     env, limit = memory.manifest_settings()
     env.pop("VERSOR_LOG_LEVEL", None)
     settings = server_env(int(env.get("VERSOR_WORKERS", "1")), env)
     max_items, max_body = 1_000_000, 64 * 1024 * 1024  # the defaults the manifest keeps
     requests = memory.requests_at_limit(max_items, max_body)
-    if mode == "short":
-        requests = memory.subset(requests)
     say(f"\nMemory at the item limit ({max_items} items, bodies within {max_body} bytes):")
-    peaks = memory.measure(requests, settings, lambda text: None)
+    if mode == "short":  # the worst at a tenth of the limit, then those at the limit
+        small = memory.requests_at_limit(max_items // 10, max_body)
+        tenth = memory.measure(small, settings, within=4 * memory.SETTLED_MB)  # a ranking
+        requests = memory.worst(requests, tenth)
+        say(f"  the short form: the worst {len(requests)} of {len(tenth)} at {max_items // 10}")
+    peaks = memory.measure(requests, settings)
     peaks.sort(key=lambda p: -p.growth_mb)
     rows = [
         [
@@ -276,7 +280,7 @@ def memory_at_limit(mode: str) -> Goal:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m attack.run", description=__doc__)
-    parser.add_argument("--short", action="store_true", help="the CI form, about a minute")
+    parser.add_argument("--short", action="store_true", help="the CI form, about 90 s")
     names = [name for name, _ in CASES]
     parser.add_argument(
         "--only", action="append", choices=names, metavar="CASE", help=f"one of {names}"

@@ -124,3 +124,18 @@ def test_goals_that_fail_the_run_are_the_unmet_ones_that_count() -> None:
 
 def test_the_status_of_a_process_that_does_not_exist_is_none() -> None:
     assert status_kib(2**22 + 1) is None  # above Linux's largest pid
+
+
+def test_the_quick_form_takes_the_worst_and_the_worst_of_each_tag() -> None:
+    requests = _requests()
+    growth = {(r.endpoint, r.form): float(i) for i, r in enumerate(requests)}
+    peaks = [memory.Peak(r, 200, 0, growth[(r.endpoint, r.form)], 0.0) for r in requests]
+    chosen = memory.worst(requests, peaks, count=2)
+    by_growth = sorted(requests, key=lambda r: -growth[(r.endpoint, r.form)])
+    tags = {r.tag for r in requests}
+    assert {r.tag for r in chosen} == tags
+    assert by_growth[0] in chosen
+    assert by_growth[1] in chosen
+    assert len(chosen) <= 2 + len(tags)
+    for tag in tags:
+        assert next(r for r in by_growth if r.tag == tag) in chosen
