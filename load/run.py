@@ -62,13 +62,13 @@ def main_load(wrk: str, ss: str, warmup: int, seconds: int) -> dict[str, Any]:
     if sum(kind.connections for kind in kinds) != TOTAL_CONNECTIONS:
         raise ToolError(f"the kinds' connections do not add up to {TOTAL_CONNECTIONS}")
 
-    def load(duration: int) -> dict[str, dict[str, Any]]:
-        return run_all(
-            [
-                Wrk(wrk, server.base_url, k, connections=k.connections, threads=1, seconds=duration)
-                for k in kinds
-            ]
-        )
+    def load(duration: int, warm_up: bool = False) -> dict[str, dict[str, Any]]:
+        runs = [
+            Wrk(wrk, server.base_url, k, connections=k.connections, threads=1, seconds=duration)
+            for k in kinds
+        ]
+        # A 10 000-point batch may take longer than a short warm-up on a busy machine.
+        return run_all(runs, require_answers=not warm_up)
 
     say(f"Starting the server: python -m service, VERSOR_WORKERS={MAIN_WORKERS} ...")
     with Server("server", server_env(MAIN_WORKERS), workers=MAIN_WORKERS) as server:
@@ -86,7 +86,7 @@ def main_load(wrk: str, ss: str, warmup: int, seconds: int) -> dict[str, Any]:
                 f"{warmup} s ..."
             )
             warm_started = time.monotonic()
-            warm = load(warmup)
+            warm = load(warmup, warm_up=True)
             say(f"Main load: the same again, new connections, {seconds} s ...")
             load_started = time.monotonic()
             spread: dict[int, int] = {}

@@ -100,9 +100,10 @@ class Wrk:
             self._process.wait()
         self._files.cleanup()
 
-    def result(self) -> dict[str, Any]:
+    def result(self, require_answers: bool = True) -> dict[str, Any]:
         """wrk's totals and latencies (µs) and the script's counters; ``dropped`` = socket
-        errors + stalled connections."""
+        errors + stalled connections. A run that completed no request is a ToolError unless
+        ``require_answers`` is false (a warm-up shorter than a request on a busy machine)."""
         if self._process is None:
             raise ToolError(f"wrk for {self.kind.name} was not started")
         try:
@@ -118,7 +119,7 @@ class Wrk:
                 f"{stdout[-800:]}{stderr[-800:]}"
             )
         result: dict[str, Any] = json.loads(lines[-1].removeprefix("LOAD_RESULT "))
-        if result["requests"] == 0:
+        if result["requests"] == 0 and require_answers:
             raise ToolError(f"wrk for {self.kind.name} completed no request: {stdout[-800:]}")
         if result["counters"]["responses"] != result["requests"]:
             raise ToolError(
@@ -129,16 +130,16 @@ class Wrk:
         sockets = errors["connect"] + errors["read"] + errors["write"] + errors["timeout"]
         result["dropped"] = sockets + result["stalled"]
         result["wrong"] = result["counters"]["mismatched"] + result["counters"]["unexpected"]
-        result["requests_per_s"] = result["requests"] / (result["duration_us"] / 1e6)
+        result["requests_per_s"] = result["requests"] / max(result["duration_us"] / 1e6, 1e-6)
         return result
 
 
-def run_all(runs: list[Wrk]) -> dict[str, dict[str, Any]]:
+def run_all(runs: list[Wrk], require_answers: bool = True) -> dict[str, dict[str, Any]]:
     """Start every run at once; their results by kind name once all have ended."""
     try:
         for run in runs:
             run.start()
-        return {run.kind.name: run.result() for run in runs}
+        return {run.kind.name: run.result(require_answers) for run in runs}
     finally:
         for run in runs:
             run.stop()
