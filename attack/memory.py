@@ -5,8 +5,8 @@ of its batch fields (one item or a list of them) holding ``max_items`` items, th
 own items repeated (a field documented as increasing counts on from its example instead), and
 each count documented as "at most VERSOR_MAX_ITEMS" set to it; where the body would pass the
 body limit, with as many items as fit. Its .npy form, where the spec documents one, is the
-layout that takes every field as columns, each row the example's items side by side. So a new
-endpoint is measured without a change here.
+documented form (``x-versor-npy``) that takes the most fields as columns, each row the
+example's items side by side. So a new endpoint is measured without a change here.
 
 Each request runs alone on a server configured like the Kubernetes manifest (its workers,
 every other setting at its default). Its peak is exact: the worker's VmHWM, reset to its VmRSS
@@ -43,7 +43,6 @@ BOUND_MB = 400.0
 # over-stated by at most this, never under-stated.
 SETTLED_MB = 16.0
 SETTLE_SECONDS = 5.0
-LAYOUT = re.compile(r"an? (\(N.*\)) array of rows of (.+?)(?: with \?.*)?$", re.I)
 
 
 @dataclass(frozen=True)
@@ -123,27 +122,23 @@ def _json_body(properties: dict[str, Any], example: dict[str, Any], n: int) -> b
     return b"{" + b",".join(fields) + b"}"
 
 
-def _layout(layouts: str) -> tuple[str, list[str]]:
-    """The .npy layout that takes every field as columns: its shapes, and its fields."""
-    for layout in layouts.split(". ")[0].split("; or "):
-        match = LAYOUT.match(layout.strip())
-        if match is not None and "with ?" not in layout:
-            return match.group(1), match.group(2).split(" then ")
-    raise ToolError(f"no .npy layout of every field in {layouts!r}")
+def _npy_form(operation: dict[str, Any]) -> dict[str, list[str]] | None:
+    """The documented .npy form (``x-versor-npy``) that takes the most fields as columns."""
+    forms = operation.get("x-versor-npy", {}).get("forms", [])
+    return min(forms, key=lambda f: len(f["query"]), default=None)
 
 
-def _npy_body(properties: dict[str, Any], example: dict[str, Any], layouts: str, n: int) -> bytes:
-    shapes, names = _layout(layouts)
-    columns = []
-    for name in names:
-        item = _batch_item(properties[name]) or {}
-        columns.append(np.ravel(np.asarray(_items(example[name], item)[0], dtype=np.float64)))
-    row = np.concatenate(columns)
-    for dims in re.findall(r"\(N((?:, \d+)*)\)", shapes):
-        shape = tuple(int(d) for d in dims.split(",") if d.strip())
-        if int(np.prod(shape)) == row.size:
-            return npy_bytes(np.broadcast_to(row.reshape(shape), (n, *shape)).copy())
-    raise ToolError(f"{layouts!r}: a row of the example has {row.size} numbers")
+def _npy_body(
+    properties: dict[str, Any], example: dict[str, Any], rows: list[str], n: int
+) -> bytes:
+    """``n`` rows of the fields ``rows`` side by side, each the example's first item: one
+    field keeps its item's shape, several are flattened into (N, k) columns."""
+    items = [
+        np.asarray(_items(example[f], _batch_item(properties[f]) or {})[0], np.float64)
+        for f in rows
+    ]
+    row = items[0] if len(items) == 1 else np.concatenate([np.ravel(i) for i in items])
+    return npy_bytes(np.broadcast_to(row, (n, *row.shape)).copy())
 
 
 def _query_value(value: Any) -> str:
@@ -164,15 +159,18 @@ def requests_at_limit(max_items: int, max_body: int, spec_path: Path = SPEC) -> 
         if example is None:
             continue
         properties = _resolve(spec, content[JSON]["schema"])["properties"]
-        layouts = content.get(NPY, {}).get("schema", {}).get("description", "")
         tag = (operation.get("tags") or [""])[0]
         builders = {"JSON": functools.partial(_json_body, properties, example)}
-        if layouts:
-            builders[".npy"] = functools.partial(_npy_body, properties, example, layouts)
-        # The .npy form takes the example's other fields as its documented query parameters.
-        names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
-        names -= set(_layout(layouts)[1]) if layouts else set()
-        query = urlencode({k: _query_value(v) for k, v in example.items() if k in names})
+        npy_form = _npy_form(operation) if NPY in content else None
+        query = ""
+        if npy_form is not None:
+            rows = npy_form["rows"]
+            builders[".npy"] = functools.partial(_npy_body, properties, example, rows)
+            # The example's other fields as the form's query parameters.
+            given = {k: _query_value(example[k]) for k in npy_form["query"]}
+            names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
+            given |= {k: _query_value(v) for k, v in example.items() if k in names - set(rows)}
+            query = urlencode(given)
         for form, build in builders.items():
             n, full = max_items, build(max_items)
             for _ in range(8):  # fewer items until the body is within the limit
