@@ -10,7 +10,7 @@ COMPOSE_STAMP := $(VENV)/.installed-compose
 PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 
 .DEFAULT_GOAL := help
-.PHONY: help install run test lint typecheck unit k8s-validate openapi lock clean \
+.PHONY: help install run test test-all lint typecheck unit unit-all k8s-validate openapi lock clean \
 	container-test fuzz bench bench-smoke load load-smoke browser-test screenshots vendor-web \
 	scale-test client-check attack attack-smoke image container-health compose-up compose-ps \
 	compose-down deploy-check
@@ -49,7 +49,9 @@ install: $(STAMP)  ## Create .venv from the lock files, dev tools included (done
 run: $(RUNTIME_STAMP)  ## Start the server (VERSOR_HOST, VERSOR_PORT, ... are honoured)
 	$(BIN)/python -m service
 
-test: lint typecheck unit k8s-validate  ## Lint, type-check, the whole test suite, the manifests
+test: lint typecheck unit k8s-validate  ## Lint, type-check, the fast tests, the manifests (~2 min)
+
+test-all: lint typecheck unit-all k8s-validate browser-test  ## All of make test's checks, the slow tests too, the browser tests (~8 min)
 
 lint: $(STAMP)  ## ruff check and ruff format --check
 	$(BIN)/ruff check .
@@ -58,8 +60,16 @@ lint: $(STAMP)  ## ruff check and ruff format --check
 typecheck: $(STAMP)  ## mypy --strict
 	$(BIN)/mypy
 
-unit: $(STAMP)  ## pytest (property, reference, contract over real HTTP, spec, fuzz); fails if a process it started outlives it
-	$(BIN)/python -m scripts.leftovers $(BIN)/pytest -m "not browser"
+# pytest-xdist: one process per core, each with its own in-process server; scripts.leftovers
+# fails the run if a process it started outlives it.
+PYTEST_WORKERS ?= auto
+PYTEST := $(BIN)/python -m scripts.leftovers $(BIN)/pytest -n $(PYTEST_WORKERS) --dist worksteal
+
+unit: $(STAMP)  ## The fast tests in parallel: property (fewer examples), reference, contract over real HTTP
+	$(PYTEST) -m "not slow and not browser"
+
+unit-all: $(STAMP)  ## Every test but the browser's, the slow ones too, hypothesis at full example counts
+	HYPOTHESIS_PROFILE=full $(PYTEST) -m "not browser"
 
 fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few minutes)
 	$(BIN)/python -m scripts.fuzz --max-examples 500
@@ -131,7 +141,7 @@ k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kuberne
 
 browser-test: $(STAMP)  ## The playground and docs pages in headless Chromium (installs Debian's chromium if missing)
 	$(BIN)/python -m scripts.browser --install
-	$(BIN)/pytest -m browser tests/test_browser_pages.py
+	$(BIN)/pytest -m browser tests/web/test_browser_pages.py
 
 screenshots: $(STAMP)  ## Regenerate docs/playground.png, the README's picture (headless Chromium)
 	$(BIN)/python -m scripts.browser --install --screenshot docs/playground.png

@@ -1,6 +1,6 @@
 """Print the README's table of bad requests, built from the catalogue the tests send.
 
-tests/test_api_errors.py holds one row per kind of bad request with the exact status and
+tests/support/errors.py holds one row per kind of bad request with the exact status and
 errors it must get; the README shows the same rows (a test checks they agree). Run it after
 changing the catalogue (``--write`` puts the table between the README's markers).
 """
@@ -8,7 +8,7 @@ changing the catalogue (``--write`` puts the table between the README's markers)
 import sys
 from pathlib import Path
 
-from tests.test_api_errors import CATALOGUE
+from tests.support.errors import CATALOGUE
 
 BEGIN = "<!-- errors table: python -m scripts.errors_table --write -->"
 END = "<!-- end of errors table -->"
@@ -29,7 +29,7 @@ def table() -> str:
     return "\n".join([BEGIN, *lines, END])
 
 
-# Rows whose tests need a server with other settings, or a large body (same file).
+# Rows whose tests need a server with other settings, or a large body (tests/api/test_errors.py).
 ELSEWHERE = [
     ("a body over VERSOR_MAX_BODY_BYTES", 413, "detail: the limit, in bytes; refused unread"),
     ("a field over VERSOR_MAX_ITEMS items", 413, "`/points` 11 items, limit 10"),
@@ -39,7 +39,7 @@ ELSEWHERE = [
     ("an Accept the route cannot serve", 406, "detail: the media types it answers in"),
     ("a body slower than VERSOR_BODY_TIMEOUT", 408, "detail: the timeout"),
     ("over VERSOR_MAX_CONCURRENCY in flight", 503, "detail: the limit; `Retry-After: 1`"),
-    # Answered by the HTTP protocol itself (service/protocol.py; tests/test_connection_limits.py)
+    # Answered by the HTTP protocol itself (service/protocol.py; tests/server/test_protocol.py)
     ("a malformed request line or header, bad framing", 400, "detail: what the parser refused"),
     ("a Transfer-Encoding in an HTTP/1.0 request", 400, "detail: faulty framing (RFC 9112 6.1)"),
     (

@@ -42,7 +42,7 @@ def fuzz(url: str, max_examples: int, seed: int) -> int:
         "--checks", "all",
         "--no-color",
     ]  # fmt: skip
-    env = {**os.environ, "SCHEMATHESIS_HOOKS": "tests.fuzz_hooks", "PYTHONPATH": str(ROOT)}
+    env = {**os.environ, "SCHEMATHESIS_HOOKS": "tests.support.fuzz_hooks", "PYTHONPATH": str(ROOT)}
     return subprocess.run(command, cwd=ROOT, env=env, check=False).returncode
 
 

@@ -1,0 +1,637 @@
+"""The playground and the docs pages in a real browser (``make browser-test``).
+
+Headless Chromium from Debian's packages, driven by Selenium, against ``python -m service`` on
+a loopback port (or the server at ``VERSOR_TEST_BASE_URL``). Every number the playground shows
+is compared with what the API answers for the same request; every test fails on a console
+error or on a request to another origin. The one kind of console entry allowed is Chromium's
+note that an API request got a 4xx answer: the page sends what is typed, half-typed numbers
+included, and shows the API's problem; those answers are what the page is for (the tests check
+the messages shown). The forms for endpoints the server does not list in /openapi.json must be
+disabled, and are exercised when it does. Screenshots go to build/browser/.
+"""
+
+import itertools
+import json
+import math
+import os
+import re
+import shutil
+import struct
+import subprocess
+import time
+from collections.abc import Callable, Iterator
+from typing import Any
+
+import httpx
+import pytest
+from selenium.webdriver import Chrome
+from selenium.webdriver.common.action_chains import ActionChains
+from selenium.webdriver.common.by import By
+from selenium.webdriver.common.keys import Keys
+from selenium.webdriver.remote.webelement import WebElement
+from selenium.webdriver.support.ui import Select
+
+from scripts.browser import (
+    DESKTOP,
+    PHONE_WIDTH,
+    emulate_width,
+    find_browser,
+    foreign,
+    full_page_png,
+    requested_urls,
+    start_chromium,
+    versor_server,
+    wait_for,
+)
+from scripts.processes import PROJECT_DIR
+from service.app import create_app
+from service.settings import Settings
+from tests.support import ok
+from tests.support.servers import BASE_URL_VARIABLE, serve
+
+pytestmark = pytest.mark.browser
+
+API_REFUSAL = re.compile(
+    r"\S+/v1/\S+ - Failed to load resource: the server responded with a status of 4\d\d .*"
+)
+SHOTS = PROJECT_DIR / "build" / "browser"
+C = 0.7071067811865476
+# The endpoints that may or may not be there: the page enables their forms from the spec.
+OPTIONAL_PATHS = {
+    "euler": ("/v1/rotations/from-euler", "/v1/rotations/to-euler"),
+    "rotation-vector": ("/v1/rotations/from-rotation-vector", "/v1/rotations/to-rotation-vector"),
+    "slerp": ("/v1/rotations/slerp",),
+}
+
+
+class Page:
+    """The browser on one server: helpers to drive the playground and read what it shows."""
+
+    def __init__(self, driver: Chrome, base_url: str, api: httpx.Client) -> None:
+        self.driver = driver
+        self.base_url = base_url
+        self.api = api
+        self.spec: dict[str, Any] = api.get("/openapi.json").json()
+
+    def open(self, path: str = "/") -> None:
+        self.driver.get(self.base_url + path)
+        if path == "/":
+            wait_for(lambda: self.script("return document.body.dataset.ready"), what="playground")
+            self.settle()
+
+    def script(self, source: str, *args: Any) -> Any:
+        return self.driver.execute_script(source, *args)
+
+    def settle(self) -> None:
+        wait_for(lambda: self.script("return document.body.dataset.pending") == "0", what="answers")
+
+    def require(self, name: str) -> None:
+        """The form's endpoints must be listed: this project's server has them all. A server
+        elsewhere (VERSOR_TEST_BASE_URL) may be older, and its missing forms are skipped."""
+        missing = [path for path in OPTIONAL_PATHS[name] if path not in self.spec["paths"]]
+        if missing and os.environ.get(BASE_URL_VARIABLE):
+            pytest.skip(f"the server at {self.base_url} does not offer {', '.join(missing)}")
+        assert missing == [], f"the spec does not list {missing}"
+
+    def inputs(self, form: str, key: str) -> list[WebElement]:
+        found = self.driver.find_elements(By.CSS_SELECTOR, f"#{form} [data-key='{key}'] input")
+        assert found, (form, key)
+        return found
+
+    def type(self, form: str, key: str, values: list[Any]) -> None:
+        """Type ``values`` into the inputs of ``key``, as a person would, then wait."""
+        fields = self.inputs(form, key)
+        assert len(fields) == len(values)
+        for field, value in zip(fields, values, strict=True):
+            field.send_keys(Keys.CONTROL, "a")
+            field.send_keys(Keys.DELETE)
+            field.send_keys(str(value))
+        self.settle()
+
+    def numbers(self, form: str, key: str) -> list[float]:
+        return [float(field.get_attribute("value") or "nan") for field in self.inputs(form, key)]
+
+    def error(self, form: str, key: str) -> str:
+        node = self.driver.find_element(By.CSS_SELECTOR, f"#{form} [data-key='{key}'] .error")
+        return str(node.text) if node.is_displayed() else ""
+
+    def curls(self) -> list[str]:
+        return [pre.text for pre in self.driver.find_elements(By.CSS_SELECTOR, "#log .curl")]
+
+    def canvas_pixels(self) -> tuple[int, str]:
+        """How many pixels differ from the background, and the picture as a data URL."""
+        counted = self.script(
+            """const c = document.getElementById('view');
+            const d = c.getContext('2d').getImageData(0, 0, c.width, c.height).data;
+            let n = 0;
+            for (let i = 0; i < d.length; i += 4) {
+              if (d[i] !== 247 || d[i + 1] !== 248 || d[i + 2] !== 251) n++;
+            }
+            return [n, c.toDataURL()];"""
+        )
+        return int(counted[0]), str(counted[1])
+
+    def check_clean(self) -> None:
+        """No console error (but 4xx answers of the API), no request to another origin."""
+        log = self.driver.get_log("browser")  # type: ignore[no-untyped-call]
+        errors = [
+            entry["message"]
+            for entry in log
+            if entry["level"] == "SEVERE" and not API_REFUSAL.fullmatch(entry["message"])
+        ]
+        assert errors == [], errors
+        elsewhere = foreign(requested_urls(self.driver), self.base_url)
+        assert elsewhere == [], elsewhere
+
+
+@pytest.fixture(scope="module")
+def browser_paths() -> tuple[str, str]:
+    paths = find_browser(install=False)
+    if paths is None:
+        pytest.skip("chromium and chromedriver are not installed (make browser-test installs them)")
+    return paths
+
+
+@pytest.fixture(scope="module")
+def server_url() -> Iterator[str]:
+    external = os.environ.get(BASE_URL_VARIABLE)
+    if external:
+        yield external.rstrip("/")
+        return
+    with versor_server() as running:
+        yield running.base_url
+
+
+@pytest.fixture(scope="module")
+def driver(browser_paths: tuple[str, str]) -> Iterator[Chrome]:
+    chrome = start_chromium(browser_paths, *DESKTOP)
+    try:
+        yield chrome
+    finally:
+        chrome.quit()
+
+
+@pytest.fixture
+def page(driver: Chrome, server_url: str) -> Iterator[Page]:
+    emulate_width(driver, *DESKTOP)
+    with httpx.Client(base_url=server_url, timeout=30) as api:
+        browser = Page(driver, server_url, api)
+        driver.get_log("browser")  # type: ignore[no-untyped-call]  # what earlier tests left
+        requested_urls(driver)
+        yield browser
+        browser.check_clean()
+
+
+def test_typed_quaternion_shows_the_matrix_and_axis_angle_the_api_answers(page: Page) -> None:
+    page.open()
+    q = [0.9238795325112867, 0.0, 0.3826834323650898, 0.0]  # 45 degrees about y
+    page.type("form-quaternion", "quaternion", q)
+    matrix = ok(page.api, "/v1/rotations/to-matrix", {"quaternion": q})["matrix"]
+    assert page.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+    axis_angle = ok(page.api, "/v1/rotations/to-axis-angle", {"quaternion": q})
+    assert page.numbers("form-axis-angle", "axis") == axis_angle["axis"]
+    assert page.numbers("form-axis-angle", "angle") == [axis_angle["angle"]]
+
+
+def test_each_request_is_shown_as_a_curl_command_that_gives_the_same_answer(page: Page) -> None:
+    page.open()
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    commands = page.curls()
+    matrix_command = next(c for c in commands if "/v1/rotations/to-matrix" in c)
+    assert '{"quaternion": [0.5, 0.5, 0.5, 0.5]}' in matrix_command
+    if shutil.which("curl") is None:
+        pytest.skip("curl is not installed: the command's answer was not checked")
+    run = subprocess.run(["bash", "-c", matrix_command], capture_output=True, text=True, timeout=30)
+    assert json.loads(run.stdout) == {"matrix": [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]}
+
+
+def test_non_unit_quaternion_shows_the_api_message_and_normalize_fixes_it(page: Page) -> None:
+    page.open()
+    page.type("form-quaternion", "quaternion", [1.5, 0, 0, 0])
+    assert "norm 1.5 is not within 1e-06 of 1" in page.error("form-quaternion", "quaternion")
+    field = page.inputs("form-quaternion", "quaternion")[0]
+    assert field.get_attribute("aria-invalid") == "true"
+    page.driver.find_element(By.CSS_SELECTOR, "#form-quaternion button.normalize").click()
+    page.settle()
+    normalized = ok(page.api, "/v1/quaternions/normalize", {"quaternion": [1.5, 0, 0, 0]})
+    assert page.numbers("form-quaternion", "quaternion") == normalized["quaternion"]
+    assert page.error("form-quaternion", "quaternion") == ""
+    assert page.numbers("form-matrix", "matrix") == [1, 0, 0, 0, 1, 0, 0, 0, 1]
+
+
+def test_a_value_that_is_not_a_number_gets_the_api_message(page: Page) -> None:
+    page.open()
+    page.type("form-axis-angle", "axis", ["0", "x", "1"])
+    assert "expected a number, got a string" in page.error("form-axis-angle", "axis")
+    assert page.inputs("form-axis-angle", "axis")[1].get_attribute("aria-invalid") == "true"
+
+
+def test_axis_angle_and_matrix_forms_give_the_api_quaternion(page: Page) -> None:
+    page.open()
+    page.type("form-axis-angle", "axis", [0, 0, 2])
+    page.type("form-axis-angle", "angle", [1.5707963267948966])
+    answer = ok(
+        page.api, "/v1/rotations/from-axis-angle", {"axis": [0, 0, 2], "angle": 1.5707963267948966}
+    )
+    assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
+    matrix = [[0, 0, 1], [0, 1, 0], [-1, 0, 0]]
+    page.type("form-matrix", "matrix", [v for row in matrix for v in row])
+    answer = ok(page.api, "/v1/rotations/from-matrix", {"matrix": matrix})
+    assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
+    axis_angle = ok(page.api, "/v1/rotations/to-axis-angle", {"quaternion": answer["quaternion"]})
+    assert page.numbers("form-axis-angle", "axis") == axis_angle["axis"]
+
+
+def test_scalar_last_order_is_sent_to_the_api_and_labels_follow(page: Page) -> None:
+    page.open()
+    Select(page.driver.find_element(By.ID, "quaternion-order")).select_by_value("xyzw")
+    page.settle()
+    labels = page.driver.find_elements(By.CSS_SELECTOR, "#form-quaternion .cell label")
+    assert [label.text for label in labels] == ["x", "y", "z", "w"]
+    q = [0, 0, C, C]  # x, y, z, w: a quarter turn about z
+    page.type("form-quaternion", "quaternion", q)
+    matrix = ok(page.api, "/v1/rotations/to-matrix", {"quaternion": q, "order": "xyzw"})["matrix"]
+    assert page.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+    assert any('"order": "xyzw"' in command for command in page.curls())
+    page.type("form-axis-angle", "angle", [1.0])
+    axis = page.numbers("form-axis-angle", "axis")
+    answer = ok(
+        page.api, "/v1/rotations/from-axis-angle", {"axis": axis, "angle": 1.0, "order": "xyzw"}
+    )
+    assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
+
+
+def test_compose_shows_both_products_as_the_api_answers_them(page: Page) -> None:
+    page.open()
+    q1, q2 = [C, C, 0, 0], [C, 0, 0, C]
+    page.type("pair-inputs", "q1", q1)
+    page.type("pair-inputs", "q2", q2)
+    shown = [
+        json.loads(out.get_attribute("data-value") or "null")
+        for out in page.driver.find_elements(By.CSS_SELECTOR, "#compose output")
+    ]
+    assert shown == [
+        ok(page.api, "/v1/rotations/compose", {"rotations": [q1, q2]})["quaternion"],
+        ok(page.api, "/v1/rotations/compose", {"rotations": [q2, q1]})["quaternion"],
+    ]
+    assert shown[0] != shown[1]  # the order matters, and the page says which is which
+    assert "Rq2 Rq1 = Rq2·q1" in page.driver.find_element(By.CSS_SELECTOR, "#compose .rule").text
+    page.driver.find_element(By.CSS_SELECTOR, "#compose .use").click()
+    page.settle()
+    assert page.numbers("form-quaternion", "quaternion") == shown[0]
+
+
+def test_3d_view_draws_and_changes_with_the_rotation_and_the_camera(page: Page) -> None:
+    page.open()
+    drawn, before = page.canvas_pixels()
+    assert drawn > 5000  # frames, aircraft, axis and arc: far from blank
+    page.type("form-quaternion", "quaternion", [C, 0, 0, C])
+    _, turned = page.canvas_pixels()
+    assert turned != before
+    canvas = page.driver.find_element(By.ID, "view")
+    assert "90.0 degrees" in (canvas.get_attribute("aria-label") or "")
+    ActionChains(page.driver).click_and_hold(canvas).move_by_offset(60, 20).release().perform()
+    _, dragged = page.canvas_pixels()
+    assert dragged != turned
+    canvas.send_keys(Keys.ARROW_LEFT)
+    _, keyed = page.canvas_pixels()
+    assert keyed != dragged
+
+
+def test_forms_are_enabled_for_the_paths_the_server_lists(page: Page) -> None:
+    page.open()
+    for name in OPTIONAL_PATHS:
+        page.require(name)
+        form = page.driver.find_element(By.ID, name if name == "slerp" else f"form-{name}")
+        assert form.get_attribute("disabled") is None, name
+        assert "does not offer" not in form.text, name
+
+
+def test_forms_are_disabled_where_the_server_does_not_list_their_paths(
+    driver: Chrome, browser_paths: tuple[str, str]
+) -> None:
+    app = create_app(Settings())
+    spec = app.openapi()
+    listed = {path for paths in OPTIONAL_PATHS.values() for path in paths}
+    # What an older server's /openapi.json says: the same, without these paths.
+    app.openapi_schema = {
+        **spec,
+        "paths": {path: item for path, item in spec["paths"].items() if path not in listed},
+    }
+    with serve(app) as url, httpx.Client(base_url=url, timeout=30) as api:
+        emulate_width(driver, *DESKTOP)
+        driver.get_log("browser")  # type: ignore[no-untyped-call]  # what earlier tests left
+        requested_urls(driver)
+        older = Page(driver, url, api)
+        older.open()
+        for name, paths in OPTIONAL_PATHS.items():
+            form = driver.find_element(By.ID, name if name == "slerp" else f"form-{name}")
+            assert form.get_attribute("disabled") is not None, name
+            assert (form.get_attribute("data-missing") or "").split() == list(paths)
+            assert f"does not offer POST {paths[0]}" in form.text
+        # The rest of the page still works.
+        older.type("form-quaternion", "quaternion", [C, 0, 0, C])
+        matrix = ok(api, "/v1/rotations/to-matrix", {"quaternion": [C, 0, 0, C]})["matrix"]
+        assert older.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+        older.check_clean()
+
+
+def test_controls_have_names_for_screen_readers(page: Page) -> None:
+    page.open()
+    controls = page.driver.find_elements(By.CSS_SELECTOR, "input, select, button, canvas")
+    assert len(controls) > 30
+    unnamed = [c.get_attribute("id") or c.tag_name for c in controls if not c.accessible_name]
+    assert unnamed == []
+
+
+def test_the_page_fits_a_375_pixel_screen(page: Page) -> None:
+    emulate_width(page.driver, PHONE_WIDTH, 812, scale=2)
+    page.open()
+    assert page.script("return document.documentElement.scrollWidth") <= PHONE_WIDTH
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    assert page.numbers("form-matrix", "matrix") == [0, 0, 1, 1, 0, 0, 0, 1, 0]
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "playground-375.png").write_bytes(full_page_png(page.driver))
+
+
+def test_the_desktop_screenshot_shows_the_drawn_view(page: Page) -> None:
+    page.open()
+    drawn, _ = page.canvas_pixels()
+    assert drawn > 5000  # frames, aircraft, axis and arc: far from blank
+    box = page.script(
+        "const r = document.getElementById('view').getBoundingClientRect();"
+        "return [r.left, r.top, r.right, r.bottom];"
+    )
+    width, height = DESKTOP
+    assert 0 <= box[0] < box[2] <= width  # the view is in the picture
+    assert 0 <= box[1] < box[3] <= height
+    png = page.driver.get_screenshot_as_png()
+    assert png[:8] == b"\x89PNG\r\n\x1a\n"
+    assert struct.unpack(">II", png[16:24]) == DESKTOP  # IHDR: the whole desktop viewport
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "playground-desktop.png").write_bytes(png)
+
+
+def test_euler_sequence_picker_offers_exactly_the_24_sequences_the_api_accepts(
+    page: Page,
+) -> None:
+    page.open()
+    page.require("euler")
+    picker = Select(page.driver.find_element(By.ID, "euler-sequence"))
+    offered = [o.get_attribute("value") or "" for o in picker.options]
+    candidates = ["".join(letters) for letters in itertools.product("xyz", repeat=3)]
+    candidates += [c.upper() for c in candidates]
+    accepted = [
+        c
+        for c in candidates
+        if page.api.post(
+            "/v1/rotations/to-euler", json={"quaternion": [1, 0, 0, 0], "sequence": c}
+        ).status_code
+        == 200
+    ]
+    assert len(offered) == 24
+    assert sorted(offered) == sorted(accepted)
+    assert {o for o in offered if o.islower()} == {o.lower() for o in offered}
+    groups = page.driver.find_elements(By.CSS_SELECTOR, "#euler-sequence optgroup")
+    assert [g.get_attribute("label") for g in groups] == [
+        "Extrinsic: about the fixed axes",
+        "Intrinsic: about the body's axes",
+    ]
+    assert picker.first_selected_option.get_attribute("value") == "ZYX"
+    labels = page.driver.find_elements(By.CSS_SELECTOR, "#form-euler .cell label")
+    assert [label.text for label in labels] == ["about Z′ (°)", "about Y′ (°)", "about X′ (°)"]
+
+
+@pytest.mark.parametrize("sequence", ["xyz", "ZYX", "zxz", "YXY"])
+def test_euler_form_shows_the_api_answers_in_degrees_and_radians(page: Page, sequence: str) -> None:
+    page.open()
+    page.require("euler")
+    Select(page.driver.find_element(By.ID, "euler-sequence")).select_by_value(sequence)
+    page.settle()
+    degrees = page.driver.find_element(By.ID, "euler-degrees")
+    assert degrees.is_selected()
+    page.type("form-euler", "angles", [30, 20, 10])
+    body = {"sequence": sequence, "angles": [30, 20, 10], "degrees": True}
+    q = ok(page.api, "/v1/rotations/from-euler", body)["quaternion"]
+    assert page.numbers("form-quaternion", "quaternion") == q
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    for in_degrees in (True, False):
+        back = ok(
+            page.api,
+            "/v1/rotations/to-euler",
+            {"quaternion": [0.5, 0.5, 0.5, 0.5], "sequence": sequence, "degrees": in_degrees},
+        )
+        assert back["gimbal_lock"] is False
+        assert page.numbers("form-euler", "angles") == back["angles"]
+        assert not page.driver.find_element(By.ID, "euler-flag").is_displayed()
+        if in_degrees:
+            degrees.click()  # to radians: the page asks the API again
+            page.settle()
+    unit = page.driver.find_element(By.CSS_SELECTOR, "#form-euler .cell label").text
+    assert unit.endswith("(rad)")
+
+
+@pytest.mark.parametrize(
+    ("sequence", "angles"),
+    [("ZYX", [0.3, math.pi / 2, 0.2]), ("xyz", [0.3, -math.pi / 2, 0.2]), ("zxz", [0.3, 0.0, 0.2])],
+)
+def test_euler_form_flags_gimbal_lock_when_the_api_says_so(
+    page: Page, sequence: str, angles: list[float]
+) -> None:
+    page.open()
+    page.require("euler")
+    Select(page.driver.find_element(By.ID, "euler-sequence")).select_by_value(sequence)
+    page.driver.find_element(By.ID, "euler-degrees").click()  # radians
+    page.settle()
+    q = ok(page.api, "/v1/rotations/from-euler", {"sequence": sequence, "angles": angles})[
+        "quaternion"
+    ]
+    page.type("form-quaternion", "quaternion", q)
+    lock = ok(page.api, "/v1/rotations/to-euler", {"quaternion": q, "sequence": sequence})
+    assert lock["gimbal_lock"] is True
+    assert page.numbers("form-euler", "angles") == lock["angles"]
+    assert lock["angles"][2] == 0  # the API's choice, which the note states
+    flag = page.driver.find_element(By.ID, "euler-flag")
+    assert flag.is_displayed()
+    assert flag.text == "Gimbal lock"
+    card = page.driver.find_element(By.ID, "form-euler")
+    assert "flagged" in (card.get_attribute("class") or "")
+    note = page.driver.find_element(By.CSS_SELECTOR, "#form-euler .note")
+    assert note.is_displayed()
+    assert note.text.startswith("Gimbal lock:")
+    # Typed as Euler angles, the note also gives the angles the API reads back.
+    page.type("form-euler", "angles", angles)
+    assert flag.is_displayed()
+    assert json.loads(note.text[note.text.rindex("[") : -1]) == lock["angles"]
+    # Away from the lock, the flag goes.
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    assert not flag.is_displayed()
+    assert not note.is_displayed()
+
+
+def test_rotation_vector_form_gives_the_api_answers(page: Page) -> None:
+    page.open()
+    page.require("rotation-vector")
+    degrees = page.driver.find_element(By.ID, "rotation-vector-degrees")
+    assert not degrees.is_selected()
+    vector = [0.1, -0.2, math.pi / 2]
+    page.type("form-rotation-vector", "rotation_vector", vector)
+    q = ok(page.api, "/v1/rotations/from-rotation-vector", {"rotation_vector": vector})[
+        "quaternion"
+    ]
+    assert page.numbers("form-quaternion", "quaternion") == q
+    page.type("form-quaternion", "quaternion", [C, C, 0, 0])
+    for in_degrees in (False, True):
+        back = ok(
+            page.api,
+            "/v1/rotations/to-rotation-vector",
+            {"quaternion": [C, C, 0, 0], "degrees": in_degrees},
+        )
+        assert page.numbers("form-rotation-vector", "rotation_vector") == back["rotation_vector"]
+        if not in_degrees:
+            degrees.click()
+            page.settle()
+    page.type("form-rotation-vector", "rotation_vector", [0, 90, 0])
+    q = ok(
+        page.api,
+        "/v1/rotations/from-rotation-vector",
+        {"rotation_vector": [0, 90, 0], "degrees": True},
+    )["quaternion"]
+    assert page.numbers("form-quaternion", "quaternion") == q
+
+
+def slerp_shown(page: Page) -> Any:
+    output = page.driver.find_element(By.CSS_SELECTOR, "#slerp output[id^='slerp-0']")
+    return json.loads(output.get_attribute("data-value") or "null")
+
+
+def test_slerp_slider_goes_from_q1_to_q2_as_the_api_answers_and_moves_the_view(
+    page: Page,
+) -> None:
+    page.open()
+    page.require("slerp")
+    q1, q2 = [C, C, 0, 0], [0.5, 0.5, 0.5, 0.5]
+    page.type("pair-inputs", "q1", q1)
+    page.type("pair-inputs", "q2", q2)
+    slider = page.driver.find_element(By.ID, "slerp-t")
+
+    def api(t: float) -> Any:
+        return ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": t})["quaternion"]
+
+    slider.send_keys(Keys.HOME)
+    page.settle()
+    assert slider.get_attribute("value") == "0"
+    assert slerp_shown(page) == api(0) == q1
+    assert page.numbers("form-quaternion", "quaternion") != q1  # the view, not the forms
+    _, start = page.canvas_pixels()
+    for _ in range(25):
+        slider.send_keys(Keys.ARROW_RIGHT)
+    page.settle()
+    t = float(slider.get_attribute("value") or "nan")
+    assert t == pytest.approx(0.25)
+    assert slerp_shown(page) == api(t)
+    _, moved = page.canvas_pixels()
+    assert moved != start
+    slider.send_keys(Keys.END)
+    page.settle()
+    assert slider.get_attribute("value") == "1"
+    assert slerp_shown(page) == api(1) == q2
+    assert page.driver.find_element(By.ID, "slerp-t-value").text == "1.00"
+    assert "slerp(q1, q2, 1.00)" in page.driver.find_element(By.ID, "view-caption").text
+
+
+def test_slerp_play_animates_from_q1_to_q2(page: Page) -> None:
+    page.open()
+    page.require("slerp")
+    q1, q2 = [1, 0, 0, 0], [C, 0, 0, C]
+    page.type("pair-inputs", "q1", q1)
+    page.type("pair-inputs", "q2", q2)
+    play = page.driver.find_element(By.ID, "slerp-play")
+    play.click()
+    seen = set()
+    deadline = time.monotonic() + 30
+    while page.script("return document.body.dataset.pending") != "0":
+        seen.add(page.driver.find_element(By.ID, "slerp-t-value").text)
+        assert time.monotonic() < deadline, "Play did not finish"
+        time.sleep(0.05)
+    assert len(seen) >= 3  # it moved through the values on the way, not in one jump
+    assert play.text == "Play"
+    assert play.get_attribute("aria-pressed") == "false"
+    assert page.driver.find_element(By.ID, "slerp-t").get_attribute("value") == "1"
+    shown = slerp_shown(page)
+    assert (
+        shown == ok(page.api, "/v1/rotations/slerp", {"start": q1, "end": q2, "t": 1})["quaternion"]
+    )
+    assert shown == q2
+
+
+def found_in(element: WebElement, selector: str) -> Callable[[], list[WebElement]]:
+    return lambda: element.find_elements(By.CSS_SELECTOR, selector)
+
+
+def texts_in(element: WebElement, selector: str) -> Callable[[], list[str]]:
+    return lambda: [e.text for e in element.find_elements(By.CSS_SELECTOR, selector) if e.text]
+
+
+def operations(spec: dict[str, Any]) -> list[tuple[str, str, str]]:
+    """(method, path, summary) of every operation the spec lists."""
+    return [
+        (method, path, operation["summary"])
+        for path, item in spec["paths"].items()
+        for method, operation in item.items()
+    ]
+
+
+def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(page: Page) -> None:
+    page.open("/docs")
+    listed = operations(page.spec)
+    blocks = wait_for(
+        lambda: (
+            (found := page.driver.find_elements(By.CSS_SELECTOR, ".opblock"))
+            and len(found) == len(listed)
+            and found
+        ),
+        what="the operations",
+    )
+    assert {b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text for b in blocks} == {
+        path for _, path, _ in listed
+    }
+    SHOTS.mkdir(parents=True, exist_ok=True)
+    (SHOTS / "docs.png").write_bytes(page.driver.get_screenshot_as_png())
+    for block in blocks:
+        if "opblock-post" not in (block.get_attribute("class") or ""):
+            continue
+        path = block.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text
+        page.script("arguments[0].scrollIntoView({block: 'center'})", block)
+        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()
+        wait_for(found_in(block, "button.execute"), what=path)[0].click()
+        status = wait_for(
+            texts_in(block, ".live-responses-table tbody .response-col_status"),
+            what=f"the answer of {path}",
+        )
+        assert status == ["200"], path
+        body = block.find_element(
+            By.CSS_SELECTOR, ".live-responses-table tbody .response-col_description pre"
+        )
+        example = page.spec["paths"][path]["post"]["responses"]["200"]["content"][
+            "application/json"
+        ]["example"]
+        assert json.loads(body.text) == example, path
+        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()  # fold it again
+
+
+def test_redoc_lists_every_operation(page: Page) -> None:
+    page.open("/redoc")
+    listed = operations(page.spec)
+    sections = wait_for(
+        lambda: (
+            (found := page.driver.find_elements(By.CSS_SELECTOR, "[data-section-id^='operation/']"))
+            and len(found) == len(listed)
+            and found
+        ),
+        what="the operations",
+    )
+    text = page.driver.find_element(By.TAG_NAME, "body").text
+    for _, _, summary in listed:
+        assert summary in text, summary
+    assert len(sections) == len(listed)
