@@ -50,16 +50,22 @@ def test_random_count_is_limited_by_max_items(client_with: ServerFactory) -> Non
     ]
 
 
+GROUPS = [("I", 60), ("O", 24), ("T", 12), ("C1", 1), ("C5", 5), ("D1", 2), ("D6", 12)]
+
+
 @pytest.mark.parametrize(
-    ("name", "order"),
-    [("I", 60), ("O", 24), ("T", 12), ("C1", 1), ("C5", 5), ("D1", 2), ("D6", 12)],
+    ("name", "order", "axis"),
+    [
+        (name, order, axis)
+        for name, order in GROUPS
+        # "Z": SciPy's spelling; the polyhedral groups I, O and T take no axis
+        for axis in [None, "x", "y", "Z"]
+        if axis is None or name not in ("I", "O", "T")
+    ],
 )
-@pytest.mark.parametrize("axis", [None, "x", "y", "Z"])  # "Z": SciPy's spelling
 def test_group_is_scipys_group(
     client: httpx.Client, name: str, order: int, axis: str | None
 ) -> None:
-    if axis is not None and name in ("I", "O", "T"):
-        return
     body = {"group": name} if axis is None else {"group": name, "axis": axis}
     got = array(ok(client, GROUP, body)["quaternion"])
     assert got.shape == (order, 4)

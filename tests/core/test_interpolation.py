@@ -7,7 +7,7 @@ import zlib
 import mpmath
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 from mpmath import mpf
 from scipy.spatial.transform import RotationSpline, Slerp
@@ -102,8 +102,7 @@ def test_cubic_spline_whose_rates_converge_passes_through_its_keyframes(
     )
     times = np.cumsum(gaps)
     spline = interpolation.cubic_spline(times, rotations)
-    if not spline.converged:  # e.g. consecutive half turns in uneven time: refused (a 422)
-        return
+    assume(spline.converged)  # not, e.g., for consecutive half turns in uneven time (a 422)
     got = interpolation.evaluate_spline(spline, times)
     assert max_error_up_to_sign(got.quaternion, rotations) < 1e-12
 

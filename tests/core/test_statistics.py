@@ -7,7 +7,7 @@ import zlib
 import mpmath
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 from mpmath import mpf
 
@@ -145,8 +145,7 @@ def test_parallel_vectors_are_not_well_defined_and_have_no_sensitivity() -> None
 @given(q=unit_quaternions(size=1), b=points(min_size=3, bound=10.0))
 def test_align_vectors_of_b_and_r_b_recovers_r(q: FloatArray, b: FloatArray) -> None:
     # Needs at least two independent directions among b.
-    if np.linalg.matrix_rank(b, tol=1e-3 * max(1.0, float(np.abs(b).max()))) < 2:
-        return
+    assume(np.linalg.matrix_rank(b, tol=1e-3 * max(1.0, float(np.abs(b).max()))) >= 2)
     got = statistics.align_vectors(rotate(q, b), b)
     assert got.well_defined
     assert max_error_up_to_sign(got.quaternion[None], q) < 1e-9
@@ -203,8 +202,7 @@ def test_align_vectors_rotation_does_not_depend_on_the_scales(
 ) -> None:
     # a, b and the weights each scaled by its own power of two: the same rotation to the bit
     # (the vectors are scaled back exactly before any product), and the rssd scaled by a's.
-    if (np.abs(b).max(axis=1) < 1e-3).any():
-        return
+    assume(not (np.abs(b).max(axis=1) < 1e-3).any())
     a = rotate(q, b) + 0.1 * b[::-1]  # a fit that is not exact: an rssd that is not 0
     w = np.linspace(0.5, 2.0, len(b))
     base = statistics.align_vectors(a, b, w, primary=primary)

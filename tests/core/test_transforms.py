@@ -15,7 +15,7 @@ from typing import Any
 import mpmath
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 from mpmath import mpf
 from scipy.spatial.transform import RigidTransform, Rotation, Slerp
@@ -1106,8 +1106,7 @@ def test_interpolating_at_a_keyframe_gives_the_keyframe(
 ) -> None:
     gaps = data.draw(st.lists(finite_floats(1e-3, 1e3), min_size=k - 1, max_size=k - 1))
     times = np.cumsum([data.draw(finite_floats(-1e3, 1e3)), *gaps])
-    if len(np.unique(times)) < k:  # a gap lost to rounding: not strictly increasing
-        return
+    assume(len(np.unique(times)) == k)  # not where a gap is lost to rounding
     key = data.draw(transform_batches(k))
     got = screw.interpolate(times, *key, times, method=method)
     assert np.array_equal(got.translation, key.translation)

@@ -1,4 +1,10 @@
-"""Helpers for talking to the service in tests."""
+"""Helpers of the test suite; no test lives here. This module: requests that must succeed or
+fail (``ok``, ``problem``), waiting for a condition (``wait_until``), metrics, the committed
+spec. Its modules: ``servers`` (in-process servers, ``HeldRequest``), ``formats`` (one request
+in each body format), ``strategies`` (hypothesis strategies of the core),
+``hypothesis_profiles``, ``reference`` (SciPy and the hard cases), ``exact`` (mpmath at 256
+bits), ``errors`` (the catalogue of bad requests), ``processes`` (``python -m service``),
+``protocol`` (the protocol over a recording transport), ``client_cases``, ``fuzz_hooks``."""
 
 import json
 import time
