@@ -111,20 +111,23 @@ def test_heavy_work_runs_in_at_most_heavy_threads_at_once() -> None:
     running = 0
     most = 0
     lock = threading.Lock()
+    threads = 2
+    # The works meet in groups of `threads`: so many must run at once (with fewer threads the
+    # barrier breaks at its deadline), and with more, more would run at once.
+    together = threading.Barrier(threads, timeout=DEADLINE)
 
     def work() -> None:
         nonlocal running, most
         with lock:
             running += 1
             most = max(most, running)
-        time.sleep(0.05)
+        together.wait()
         with lock:
             running -= 1
 
     async def burst() -> None:
         await asyncio.gather(*(offload.run_heavy(work) for _ in range(4 * threads)))
 
-    threads = 2
     offload.set_heavy_threads(threads, workers=1)
     try:
         asyncio.run(burst())
