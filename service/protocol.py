@@ -32,7 +32,7 @@ arrives in pieces, one timer. What it adds:
 Upstream ground: uvicorn's HttpToolsProtocol is subclassed and passed as uvicorn's ``http=``
 setting; the overrides are the public parser callbacks and asyncio.Protocol's methods, each
 calling uvicorn's. What this relies on beyond that is marked ``# upstream:`` (three places)
-and pinned by tests/test_protocol_upstream.py. Everything versor adds to the subclass is
+and pinned by tests/server/test_protocol_upstream.py. Everything versor adds to the subclass is
 named ``versor``/``versor_...`` (the per-connection ``ConnectionState`` is ``self.versor``),
 so nothing of it can be taken for an attribute of uvicorn's.
 
@@ -340,7 +340,7 @@ class ConnectionState:
         # for a request that asks to upgrade: on_message_complete follows the head at once and
         # HttpParserUpgrade carries the offset of the next byte, so a body is never parsed
         # (uvicorn #2722). A second parser, primed with a head that declares the request's own
-        # framing, reads it instead. Pinned by tests/test_protocol_upstream.py::
+        # framing, reads it instead. Pinned by tests/server/test_protocol_upstream.py::
         # test_upstream_httptools_skips_the_body_of_a_request_that_asks_to_upgrade.
         if self.codings:  # chunked, alone (anything else was refused)
             framing = b"Transfer-Encoding: chunked"
@@ -469,7 +469,7 @@ class VersorParser(httptools.HttpRequestParser):
 # parser callbacks on_message_begin, on_url, on_header, on_headers_complete and
 # on_message_complete, each calling uvicorn's (on_message_complete withholds httptools' early
 # completion of an upgrade request until its body is read). Pinned by
-# tests/test_protocol_upstream.py::test_upstream_uvicorn_httptools_protocol_*.
+# tests/server/test_protocol_upstream.py::test_upstream_uvicorn_httptools_protocol_*.
 class HttpProtocol(HttpToolsProtocol):
     """uvicorn's httptools protocol with head limits, a head timeout, RFC 9112 framing checks
     and problem documents for its own refusals (see the module docstring)."""
@@ -483,7 +483,7 @@ class HttpProtocol(HttpToolsProtocol):
         # upstream: uvicorn's data_received hands every read to self.parser.feed_data, and its
         # on_headers_complete asks self.parser for the request's version, method, keep-alive
         # and upgrade: the parser set here sees every byte first, and decides keep-alive.
-        # Pinned by tests/test_protocol_upstream.py::
+        # Pinned by tests/server/test_protocol_upstream.py::
         # test_upstream_uvicorn_feeds_every_read_to_self_parser_and_asks_it_keep_alive.
         self.parser = VersorParser(self)
 

@@ -1,7 +1,7 @@
 // A page on another origin than versor's calls it with plain fetch: the browser's CORS rules
 // decide what the page may read. versor's base URL is the page's ?versor= parameter. When
 // every call has settled, window.versorCalls holds their outcomes, by name, and the body's
-// data-done attribute is set (tests/test_browser_pages.py reads both).
+// data-done attribute is set (tests/web/test_browser_pages.py reads both).
 "use strict";
 
 const VERSOR = new URLSearchParams(location.search).get("versor");
