@@ -31,14 +31,17 @@ from scripts.harness.wrk import find_wrk
 # (layer, prefixes): a frame belongs to the first layer with a prefix of its file (as py-spy
 # names it, from the package directory on), or of "function (file" for one function.
 LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
-    ("metrics", ("prometheus_client/", "RequestContextMiddleware._record (")),
+    ("metrics", ("prometheus_client/", "Recorder.record (")),
     ("access log", ("logging/", "service/logs.py")),
     ("FastAPI dependency solving", ("fastapi/dependencies/",)),
     (
         "FastAPI telemetry and body-limit wrappers",
         ("fastapi/telemetry/", "fastapi/_body_limit.py", "trace/", "metrics/", "logs/", "context/"),
     ),
-    ("request ids and concurrency limit", ("service/api/serving/middleware.py",)),
+    (
+        "request ids, concurrency limit, CORS, headers",
+        ("service/api/serving/middleware.py", "service/web/headers.py"),
+    ),
     (
         "routing, request handler, exception wrappers",
         (
@@ -50,18 +53,27 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
             "starlette/middleware/",
             "starlette/_exception_handler.py",
             "starlette/datastructures.py",
-            "service/api/serving/fast_path.py",
+            "service/app.py",
+            "service/api/serving/endpoint.py",
         ),
     ),
     (
         "body reading (content type, limit, timeout)",
-        ("service/api/wire/body.py", "service/api/wire/media.py", "starlette/requests.py"),
+        (
+            "service/api/wire/body.py",
+            "service/api/wire/media.py",
+            "starlette/requests.py",
+        ),
     ),
     (
         "decoding and validation",
         (
             "service/api/wire/json_body.py",
+            "service/api/wire/json_locate.py",
+            "service/api/wire/npy.py",
+            "service/api/wire/npy_header.py",
             "service/api/contract/schemas.py",
+            "service/api/contract/fields.py",
             "pydantic",
             "simdjson",
         ),
@@ -73,6 +85,7 @@ LAYERS: tuple[tuple[str, tuple[str, ...]], ...] = (
             "service/api/contract/checks.py",
             "service/api/routes/",
             "service/api/serving/offload.py",
+            "service/api/serving/dependencies.py",
         ),
     ),
     (
