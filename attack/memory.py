@@ -106,20 +106,53 @@ def _repeated(items: list[Any], n: int, increasing: bool) -> bytes:
     return b"[" + b",".join(texts * whole + texts[:part]) + b"]"
 
 
-def _json_body(properties: dict[str, Any], example: dict[str, Any], n: int) -> bytes:
-    fields: list[bytes] = []
-    for name, value in example.items():
-        field = properties.get(name, {})
-        item = _batch_item(field)
-        if item is not None:
-            increasing = "increasing" in field.get("description", "")
-            text = _repeated(_items(value, item), n, increasing)
-        elif field.get("type") == "integer" and "VERSOR_MAX_ITEMS" in field.get("description", ""):
-            text = str(n).encode()
-        else:
-            text = json.dumps(value).encode()
-        fields.append(json.dumps(name).encode() + b":" + text)
+def _elements(spec: dict[str, Any], field: dict[str, Any]) -> dict[str, Any] | None:
+    """The properties of the elements of a list-of-objects field (compose's transforms)."""
+    if field.get("type") != "array" or "$ref" not in field.get("items", {}):
+        return None
+    properties: dict[str, Any] | None = _resolve(spec, field["items"]).get("properties")
+    return properties
+
+
+def _json_value(spec: dict[str, Any], field: dict[str, Any], value: Any, n: int) -> bytes:
+    """A field of the example with its batches holding ``n`` items: a batch field repeated,
+    a count of items set to ``n``, each element of a list of objects the same way."""
+    item = _batch_item(field)
+    if item is not None:
+        increasing = "increasing" in field.get("description", "")
+        return _repeated(_items(value, item), n, increasing)
+    if field.get("type") == "integer" and "VERSOR_MAX_ITEMS" in field.get("description", ""):
+        return str(n).encode()
+    elements = _elements(spec, field)
+    if elements is not None and isinstance(value, list):
+        return b"[" + b",".join(_json_object(spec, elements, e, n) for e in value) + b"]"
+    return json.dumps(value).encode()
+
+
+def _json_object(spec: dict[str, Any], properties: dict[str, Any], example: Any, n: int) -> bytes:
+    fields = [
+        json.dumps(name).encode() + b":" + _json_value(spec, properties.get(name, {}), value, n)
+        for name, value in example.items()
+    ]
     return b"{" + b",".join(fields) + b"}"
+
+
+def _json_body(spec: dict[str, Any], properties: dict[str, Any], example: Any, n: int) -> bytes:
+    return _json_object(spec, properties, example, n)
+
+
+def _row_field(
+    spec: dict[str, Any], properties: dict[str, Any], example: Any, name: str
+) -> tuple[Any, dict[str, Any]]:
+    """The example's value and the schema of a .npy row field: a top-level field, or one of
+    an element's (``transforms/0/rotation``)."""
+    *outer, last = name.split("/")
+    value, schema = example, properties
+    while outer:
+        field, index = outer.pop(0), int(outer.pop(0))
+        value = value[field][index]
+        schema = _elements(spec, schema[field]) or {}
+    return value[last], schema[last]
 
 
 def _npy_form(operation: dict[str, Any]) -> dict[str, list[str]] | None:
@@ -129,14 +162,14 @@ def _npy_form(operation: dict[str, Any]) -> dict[str, list[str]] | None:
 
 
 def _npy_body(
-    properties: dict[str, Any], example: dict[str, Any], rows: list[str], n: int
+    spec: dict[str, Any], properties: dict[str, Any], example: Any, rows: list[str], n: int
 ) -> bytes:
     """``n`` rows of the fields ``rows`` side by side, each the example's first item: one
     field keeps its item's shape, several are flattened into (N, k) columns."""
-    items = [
-        np.asarray(_items(example[f], _batch_item(properties[f]) or {})[0], np.float64)
-        for f in rows
-    ]
+    items = []
+    for name in rows:
+        value, field = _row_field(spec, properties, example, name)
+        items.append(np.asarray(_items(value, _batch_item(field) or {})[0], np.float64))
     row = items[0] if len(items) == 1 else np.concatenate([np.ravel(i) for i in items])
     return npy_bytes(np.broadcast_to(row, (n, *row.shape)).copy())
 
@@ -160,12 +193,12 @@ def requests_at_limit(max_items: int, max_body: int, spec_path: Path = SPEC) -> 
             continue
         properties = _resolve(spec, content[JSON]["schema"])["properties"]
         tag = (operation.get("tags") or [""])[0]
-        builders = {"JSON": functools.partial(_json_body, properties, example)}
+        builders = {"JSON": functools.partial(_json_body, spec, properties, example)}
         npy_form = _npy_form(operation) if NPY in content else None
         query = ""
         if npy_form is not None:
             rows = npy_form["rows"]
-            builders[".npy"] = functools.partial(_npy_body, properties, example, rows)
+            builders[".npy"] = functools.partial(_npy_body, spec, properties, example, rows)
             # The example's other fields as the form's query parameters.
             given = {k: _query_value(example[k]) for k in npy_form["query"]}
             names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
