@@ -19,7 +19,8 @@ from pathlib import Path
 from scripts.processes import PROJECT_DIR
 
 GRACE_SECONDS = 5.0
-VENV = PROJECT_DIR / ".venv"
+# The environment this runs in: .venv, or .venv-latest under make test-latest.
+VENV = Path(sys.prefix)
 
 
 def _ours(pid: int) -> str | None:

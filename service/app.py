@@ -6,7 +6,8 @@ from contextlib import asynccontextmanager
 from typing import Any
 
 import numpy as np
-from fastapi import FastAPI
+from fastapi import APIRouter, FastAPI
+from starlette.routing import BaseRoute, Mount, Router
 from starlette.types import ASGIApp
 
 from service import __version__
@@ -40,19 +41,46 @@ of items; batch routes also take and answer `.npy` files. Every error is an
 `application/problem+json` document whose `errors` point into the request body.
 """
 
-# FastAPI's router tries the routes in the order they are included, each at a cost (a few
-# microseconds: two scans of the routes before the one that matches): the most called first,
-# the probes (a request every few seconds) last.
-ROUTERS = (
-    rotations.router,
-    quaternions.router,
-    representations.router,
-    interpolation.router,
-    statistics.router,
-    sampling.router,
-    transforms.router,
-    operations.router,
+# Every router with the path prefix of its resource, in the order of the spec.
+ROUTERS: tuple[tuple[str, APIRouter], ...] = (
+    (rotations.PREFIX, rotations.router),
+    (quaternions.PREFIX, quaternions.router),
+    (representations.PREFIX, representations.router),
+    (interpolation.PREFIX, interpolation.router),
+    (statistics.PREFIX, statistics.router),
+    (sampling.PREFIX, sampling.router),
+    (transforms.PREFIX, transforms.router),
+    (operations.PREFIX, operations.router),
 )
+
+
+def include_api(app: FastAPI) -> tuple[list[BaseRoute], list[Mount]]:
+    """Serve ``ROUTERS`` on ``app``: the routers of each prefix in one Starlette ``Mount``, the
+    routers without a prefix included. Returns the routes as the spec sees them (every router
+    included with its prefix, full paths), which the spec, the ``Allow`` of a 405 and the
+    preflights read, and the mounts.
+
+    Why mounts: FastAPI's router tries each included router in turn, and each tries all its
+    routes (the one that matches, twice), so a request paid for every route declared before
+    its own: ``/health``, last, spent about half its time there, a transform about a third. A
+    mount tests its prefix once and tries only the routes under it, so a request costs about
+    the same wherever its route is declared (``python -m bench.profile_layers``).
+    """
+    documented = APIRouter()
+    mounted: dict[str, list[BaseRoute]] = {}
+    for prefix, router in ROUTERS:
+        documented.include_router(router, prefix=prefix)
+        if prefix:
+            mounted.setdefault(prefix, []).extend(router.routes)
+        else:
+            app.include_router(router)
+    apps = []
+    for prefix, routes in mounted.items():
+        # No redirect for a trailing slash: the 404 names the path meant (see problems.py).
+        apps.append(Router(routes, redirect_slashes=False))
+        app.mount(prefix, apps[-1])
+    mounts = [r for r in app.router.routes if isinstance(r, Mount) and r.app in apps]
+    return list(documented.routes), mounts
 
 
 class Versor(FastAPI):
@@ -116,20 +144,24 @@ def create_app(settings: Settings | None = None) -> FastAPI:
     offload.set_heavy_threads(settings.heavy_threads, settings.workers)
     logging.getLogger("versor").setLevel(settings.log_level.upper())
     install_problem_handlers(app)
+    # The routes as the spec sees them, and the pages' (filled in below).
+    routes: list[BaseRoute] = []
+    app.state.routes = routes
     # Preflights inside the serving middleware: requests like any other (id, metrics, limit).
-    app.add_middleware(Preflights, routes=app.router.routes, settings=settings)
+    app.add_middleware(Preflights, routes=routes, settings=settings)
     app.add_middleware(
         ServingMiddleware,
         recorder=Recorder(app.state.metrics),
         in_flight=InFlight(settings.max_concurrency, operations.PROBE_PATHS),
     )
-    for router in ROUTERS:
-        app.include_router(router)
+    api, mounts = include_api(app)
     install_pages(app)
+    routes.extend(api)
+    routes.extend(route for route in app.router.routes if route not in mounts)
 
     def openapi() -> dict[str, Any]:
         if app.openapi_schema is None:
-            app.openapi_schema = build_openapi(app)
+            app.openapi_schema = build_openapi(app, api)
         return app.openapi_schema
 
     app.openapi = openapi  # type: ignore[method-assign]

@@ -183,10 +183,7 @@ def apply(q: FloatArray, t: FloatArray, points: FloatArray, *, inverse: bool = F
         if len(q) == 1 and len(t) in (1, len(points)):
             # One rotation: one matrix product for all the points (rotate's own path, which
             # blocks would redo block by block), then the translation added in place.
-            moved = rotation.rotate(q, points)
-            with np.errstate(over="ignore"):  # only where the exact sum is out of range: inf
-                moved += t
-            return moved
+            return _translated(rotation.rotate(q, points), t)
         return blockwise(_apply, q, t, points)
     with np.errstate(over="ignore", invalid="ignore"):
         difference = points - t
@@ -204,10 +201,17 @@ def apply(q: FloatArray, t: FloatArray, points: FloatArray, *, inverse: bool = F
 
 def _apply(q: FloatArray, t: FloatArray, points: FloatArray) -> FloatArray:
     # Block by block (``blockwise``), so that the sum reads the rotated block from cache.
-    moved = rotation.rotate(q, points)
+    return _translated(rotation.rotate(q, points), t)
+
+
+def _translated(moved: FloatArray, t: FloatArray) -> FloatArray:
+    """``moved + t``: in place where ``moved`` holds an item for every translation (one point
+    and N translations broadcast to N items instead)."""
     with np.errstate(over="ignore"):  # only where the exact sum is out of range: inf
-        moved += t
-    return moved
+        if len(moved) >= len(t):
+            moved += t
+            return moved
+        return moved + t
 
 
 def mean(q: FloatArray, t: FloatArray, weights: FloatArray | None = None) -> Transform:

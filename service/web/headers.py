@@ -129,7 +129,7 @@ class Preflights:
             await self.app(scope, receive, send)  # the 404 of the path
             return
         # Its template in the metrics and the access line, as for the route's own requests.
-        scope["route"] = found[0].original_route
+        scope["route"] = found[0]  # its path is the full one, a mounted route's too
         # What the routes declare: a mount (the static files) declares none.
         methods = frozenset(m for route in found for m in route.methods or ())
         headers = Headers(scope=scope)

@@ -24,8 +24,8 @@ from tests.support.hypothesis_profiles import examples
 pytestmark = pytest.mark.contract
 
 ROUTES: dict[str, type[BaseModel]] = {
-    route.path: route.response_model
-    for router in ROUTERS
+    prefix + route.path: route.response_model
+    for prefix, router in ROUTERS
     for route in router.routes
     if isinstance(route, APIRoute) and "POST" in (route.methods or ())
 }

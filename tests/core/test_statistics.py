@@ -220,7 +220,8 @@ def test_align_vectors_rotation_does_not_depend_on_the_scales(
         np.ldexp(a, ka), np.ldexp(b, ka), np.ldexp(w, 2 * (kw // 2)), primary=primary
     )
     assert np.array_equal(alike.quaternion, base.quaternion)
-    expected_rssd = float(np.ldexp(base.rssd, ka + kw // 2))
+    with np.errstate(over="ignore"):  # out of range: inf, and not compared below
+        expected_rssd = float(np.ldexp(base.rssd, ka + kw // 2))
     if 1e-290 < expected_rssd < 1e290:
         assert alike.rssd == pytest.approx(expected_rssd, rel=1e-14, abs=0)
 

@@ -163,6 +163,24 @@ def test_apply_matches_scipy_in_every_pairing(inverse: bool, nq: int, np_: int) 
     np.testing.assert_allclose(got, np.atleast_2d(expected), rtol=0, atol=TOLERANCE)
 
 
+@pytest.mark.parametrize("inverse", [False, True])
+@pytest.mark.parametrize(
+    ("nq", "nt", "np_"), [(1, N, 1), (1, N, N), (N, 1, 1), (1, 1, N), (N, 1, N), (N, N, 1)]
+)
+def test_apply_broadcasts_rotations_translations_and_points_each_on_its_own(
+    inverse: bool, nq: int, nt: int, np_: int
+) -> None:
+    # The HTTP fields broadcast one against another: one rotation, N translations, one point.
+    q, t, p = HARD[:nq], T_HARD[:nt], POINTS[:np_]
+    n = max(nq, nt, np_)
+    got = transforms.apply(q, t, p, inverse=inverse)
+    expected = scipy_of(np.broadcast_to(q, (n, 4)), np.broadcast_to(t, (n, 3))).apply(
+        np.broadcast_to(p, (n, 3)), inverse=inverse
+    )
+    assert got.shape == (n, 3)
+    np.testing.assert_allclose(got, expected, rtol=0, atol=TOLERANCE)
+
+
 def test_apply_of_a_rotation_alone_is_rotate_and_of_a_translation_alone_is_a_sum() -> None:
     zero = np.zeros((1, 3))
     assert np.array_equal(transforms.apply(HARD, zero, POINTS), rotation.rotate(HARD, POINTS))

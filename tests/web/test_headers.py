@@ -126,7 +126,7 @@ def test_the_500_of_a_bug_says_nosniff() -> None:
 def get_paths(app: FastAPI) -> list[str]:
     """A path for every route that answers GET: the route's own, or a file of a mount."""
     found = []
-    for route in iter_route_contexts(app.routes):
+    for route in iter_route_contexts(app.state.routes):  # full paths, the mounted API's too
         if isinstance(route.original_route, Mount):
             found.append(f"{route.path}/favicon.svg")
         elif "GET" in (route.methods or ()):

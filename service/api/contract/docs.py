@@ -9,11 +9,13 @@ documented by its layout (wire/npy.py), the whole document built by ``build_open
 Shared sentences live here, so that the spec says one thing one way.
 """
 
+from collections.abc import Sequence
 from typing import Any
 
 from fastapi import FastAPI
 from fastapi.openapi.utils import get_openapi
 from pydantic.json_schema import models_json_schema
+from starlette.routing import BaseRoute
 
 from service.api.contract.problems import (
     INTERNAL,
@@ -120,15 +122,15 @@ def operation(
     }
 
 
-def build_openapi(app: FastAPI) -> dict[str, Any]:
-    """The app's OpenAPI document: FastAPI's, with the problem document as a component (the
-    problem responses refer to it by name)."""
+def build_openapi(app: FastAPI, routes: Sequence[BaseRoute]) -> dict[str, Any]:
+    """The app's OpenAPI document of ``routes`` (full paths): FastAPI's, with the problem
+    document as a component (the problem responses refer to it by name)."""
     spec = get_openapi(
         title=app.title,
         version=app.version,
         summary=app.summary,
         description=app.description,
-        routes=app.routes,
+        routes=routes,
         tags=app.openapi_tags,
         license_info=app.license_info,
     )

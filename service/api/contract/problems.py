@@ -206,12 +206,15 @@ def _nearest_path(request: Request, path: str) -> str | None:
 def _allowed_methods(request: Request) -> str:
     # Starlette's Allow names the methods of the first route on the path only; a path served
     # by several routes (GET and HEAD of the probes) takes the methods of all of them.
-    routes = request.app.router.routes
+    routes = request.app.state.routes  # full paths (service.app.include_api)
+    # Matched from the app's root, not from inside the mount that refused the method.
+    root = request.scope.get("app_root_path", request.scope.get("root_path", ""))
     return ", ".join(
         method
         for method in _METHODS
         if any(
-            route.matches({**request.scope, "method": method})[0] is Match.FULL for route in routes
+            route.matches({**request.scope, "method": method, "root_path": root})[0] is Match.FULL
+            for route in routes
         )
     )
 

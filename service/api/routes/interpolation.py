@@ -21,7 +21,8 @@ from service.api.wire.replies import Answer
 from service.core import geodesic, interpolation
 from service.core.quaternion import FloatArray
 
-router = APIRouter(prefix="/v1/rotations", tags=["rotations"], route_class=EndpointRoute)
+PREFIX = "/v1/rotations"
+router = APIRouter(tags=["rotations"], route_class=EndpointRoute)
 
 
 @router.post(

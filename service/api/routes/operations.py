@@ -12,6 +12,7 @@ from service.api.serving.dependencies import SettingsDep
 from service.api.wire.media import JSON
 from service.metrics import CONTENT_TYPE
 
+PREFIX = ""
 router = APIRouter(tags=["operations"])
 PROBE_PATHS = frozenset(("/health", "/ready", "/metrics"))
 HEALTH_EXAMPLE = {

@@ -21,7 +21,8 @@ from service.api.wire.npy import Npy, Rows
 from service.api.wire.replies import Answer
 from service.core import quaternion
 
-router = APIRouter(prefix="/v1/quaternions", tags=["quaternions"], route_class=EndpointRoute)
+PREFIX = "/v1/quaternions"
+router = APIRouter(tags=["quaternions"], route_class=EndpointRoute)
 
 PAIR_NPY = Npy((Rows(("a", "b")), Rows(("b",), query=("a",)), Rows(("a",), query=("b",))))
 

@@ -34,7 +34,8 @@ from service.api.wire.replies import Answer
 from service.core import euler, representations
 from service.core.quaternion import FloatArray
 
-router = APIRouter(prefix="/v1/rotations", tags=["representations"], route_class=EndpointRoute)
+PREFIX = "/v1/rotations"
+router = APIRouter(tags=["representations"], route_class=EndpointRoute)
 
 
 def _radians(angles: FloatArray, degrees: bool) -> FloatArray:

@@ -32,7 +32,8 @@ from service.api.wire.npy import Npy, Rows
 from service.api.wire.replies import Answer
 from service.core import quaternion, rotation
 
-router = APIRouter(prefix="/v1/rotations", tags=["rotations"], route_class=EndpointRoute)
+PREFIX = "/v1/rotations"
+router = APIRouter(tags=["rotations"], route_class=EndpointRoute)
 
 
 @router.post(

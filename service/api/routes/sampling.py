@@ -22,7 +22,8 @@ from service.core import groups, sampling
 from service.core.quaternion import FloatArray
 from service.core.rotation import canonical as canonical_sign
 
-router = APIRouter(prefix="/v1/rotations", tags=["rotations"], route_class=EndpointRoute)
+PREFIX = "/v1/rotations"
+router = APIRouter(tags=["rotations"], route_class=EndpointRoute)
 
 
 @router.post(

@@ -52,7 +52,8 @@ from service.core.quaternion import FloatArray, Order, from_order, to_order
 from service.core.representations import SERIES_BELOW
 from service.core.transforms import Transform
 
-router = APIRouter(prefix="/v1/transforms", tags=["transforms"], route_class=EndpointRoute)
+PREFIX = "/v1/transforms"
+router = APIRouter(tags=["transforms"], route_class=EndpointRoute)
 
 # The .npy forms: a row of a transform is its quaternion then its translation.
 TRANSFORM_ROWS = Rows(("rotation", "translation"))

@@ -69,9 +69,15 @@ def request_id_of(scope: Scope) -> str:
 
 
 def route_template(scope: Scope) -> str:
-    # The template, not the raw path: bounded label values, however clients spell URLs.
+    # The template, not the raw path: bounded label values, however clients spell URLs. A
+    # route under a Starlette Mount has its path below the mount's, whose prefix Starlette
+    # adds to root_path (app_root_path keeps the server's own root path).
     route = scope.get("route")
-    return getattr(route, "path", None) or "unmatched"
+    path = getattr(route, "path", None)
+    if not path:
+        return "unmatched"
+    root = scope.get("root_path", "")
+    return f"{root[len(scope.get('app_root_path', root)) :]}{path}"
 
 
 class Recorder:
