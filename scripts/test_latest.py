@@ -1,6 +1,6 @@
 """``make test-latest``: the test suite against the newest releases of the stack versor pins.
 
-    python3 scripts/test_latest.py [PYTEST ARGUMENTS]   (default: -n auto -m "not browser")
+    python3 scripts/test_latest.py [PYTEST ARGUMENTS]   (default: make unit's: -n auto -m "not slow and not browser")
 
 Builds ``.venv-latest/`` afresh: the project and its dev tools from the lock files, as
 ``make install`` does, then ``pip install --upgrade`` of FastAPI, Starlette, pydantic,
@@ -69,7 +69,7 @@ def main(argv: list[str]) -> int:
     run(PYTHON, *PIP, "--no-deps", "--no-build-isolation", "-e", ".", "-e", "./clients/python")
     print(f"test-latest: pip install --upgrade {' '.join(PACKAGES)} ...", flush=True)
     run(PYTHON, *PIP, "--upgrade", *PACKAGES)
-    arguments = argv or ["-n", "auto", "--dist", "worksteal", "-m", "not browser"]
+    arguments = argv or ["-n", "auto", "--dist", "worksteal", "-m", "not slow and not browser"]
     pytest = [str(PYTHON), "-m", "pytest", "-p", "no:cacheprovider", *arguments]
     status = subprocess.run(pytest, cwd=PROJECT, check=False).returncode
     width = max(map(len, PACKAGES))
