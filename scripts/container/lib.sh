@@ -15,6 +15,16 @@ podman() {
     command podman "$@" 2> >(grep -v 'unable to get systemd connection' >&2)
 }
 
+# finish NAME RC: say how the run ended and after how long; exit with RC.
+finish() {
+    if [ "$2" -eq 0 ]; then
+        printf '\n%s passed in %ss\n' "$1" "$((SECONDS - t0))"
+    else
+        printf '\n%s FAILED (exit %s) after %ss\n' "$1" "$2" "$((SECONDS - t0))" >&2
+    fi
+    exit "$2"
+}
+
 # setup_podman: rootful podman and a local debian:bookworm-slim; exports CONTAINERS_CONF.
 setup_podman() {
     CONTAINERS_CONF=$(scripts/container/setup-podman.sh)

@@ -57,12 +57,7 @@ cleanup() {
         [ -z "$left" ] || echo "warning: containers left: $left" >&2
     fi
     rm -rf "$work"
-    if [ "$rc" -eq 0 ]; then
-        printf '\nscale test passed in %ss\n' "$((SECONDS - t0))"
-    else
-        printf '\nscale test FAILED (exit %s) after %ss\n' "$rc" "$((SECONDS - t0))" >&2
-    fi
-    exit "$rc"
+    finish "scale test" "$rc"
 }
 work=$(mktemp -d)
 trap cleanup EXIT

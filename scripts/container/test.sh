@@ -56,12 +56,7 @@ cleanup() {
             2>/dev/null)" ] || break
     done
     rm -rf "$work"
-    if [ "$rc" -eq 0 ]; then
-        printf '\ncontainer test passed in %ss\n' "$((SECONDS - t0))"
-    else
-        printf '\ncontainer test FAILED (exit %s) after %ss\n' "$rc" "$((SECONDS - t0))" >&2
-    fi
-    exit "$rc"
+    finish "container test" "$rc"
 }
 work=$(mktemp -d)
 trap cleanup EXIT
