@@ -97,6 +97,21 @@ export interface Alignment {
   sensitivity?: number[][];
 }
 
+/**
+ * Rigid transforms x ↦ R_q x + t: the rotation (a unit quaternion in the call's order) applied
+ * first, then the translation, both in the fixed frame.
+ */
+export interface Transform<K> {
+  rotation: Out<K, 1>;
+  translation: Out<K, 1>;
+}
+
+/** One element of a composition: a transform, or a batch of them, as two fields. */
+export interface TransformElement {
+  readonly rotation: Batch<1>;
+  readonly translation: Batch<1>;
+}
+
 /** A point group's name: "I", "O", "T", "Cn" or "Dn". */
 export type GroupName = "I" | "O" | "T" | `C${number}` | `D${number}`;
 
@@ -566,6 +581,138 @@ export class VersorClient implements Methods {
     options: Options<"/v1/rotations/canonical", "quaternion"> = {},
   ): Promise<Out<Kind<Q, 1>, 1>> {
     return (await this.#call("canonical", { quaternion }, options))["quaternion"] as never;
+  }
+
+  // --- rigid transforms --------------------------------------------------------------------
+
+  /** The 4×4 homogeneous matrices [[R, t], [0, 0, 0, 1]] of transforms, each four rows. */
+  async transformToMatrix<Q extends Batch<1>, T extends Batch<1>>(
+    rotation: Q,
+    translation: T,
+    options: Options<"/v1/transforms/to-matrix", "rotation" | "translation"> = {},
+  ): Promise<Out<Kind<Q, 1> | Kind<T, 1>, 2>> {
+    const results = await this.#call("transformToMatrix", { rotation, translation }, options);
+    return results["matrix"] as never;
+  }
+
+  /**
+   * The transforms of 4×4 homogeneous matrices (last row exactly [0, 0, 0, 1]); the 3×3 block
+   * is read as fromMatrix reads a rotation matrix (`orthonormalize: true` takes any).
+   */
+  async transformFromMatrix<M extends Batch<2>>(
+    matrix: M,
+    options: Options<"/v1/transforms/from-matrix", "matrix"> = {},
+  ): Promise<Transform<Kind<M, 2>>> {
+    return (await this.#call("transformFromMatrix", { matrix }, options)) as never;
+  }
+
+  /** The transforms of exponential coordinates [ω, ρ] (SciPy's `from_exp_coords`). */
+  async transformFromExpCoords<E extends Batch<1>>(
+    exp_coords: E,
+    options: Options<"/v1/transforms/from-exp-coords", "exp_coords"> = {},
+  ): Promise<Transform<Kind<E, 1>>> {
+    return (await this.#call("transformFromExpCoords", { exp_coords }, options)) as never;
+  }
+
+  /** The exponential coordinates [ω, ρ] of transforms, the angle ‖ω‖ in [0, π]. */
+  async transformToExpCoords<Q extends Batch<1>, T extends Batch<1>>(
+    rotation: Q,
+    translation: T,
+    options: Options<"/v1/transforms/to-exp-coords", "rotation" | "translation"> = {},
+  ): Promise<Out<Kind<Q, 1> | Kind<T, 1>, 1>> {
+    const results = await this.#call("transformToExpCoords", { rotation, translation }, options);
+    return results["exp_coords"] as never;
+  }
+
+  /** The transforms of unit dual quaternions [real, dual] (8 numbers each). */
+  async transformFromDualQuaternion<D extends Batch<1>>(
+    dual_quaternion: D,
+    options: Options<"/v1/transforms/from-dual-quaternion", "dual_quaternion"> = {},
+  ): Promise<Transform<Kind<D, 1>>> {
+    return (await this.#call("transformFromDualQuaternion", { dual_quaternion }, options)) as never;
+  }
+
+  /** The unit dual quaternions [q, ½ (0, t)·q] of transforms (8 numbers each). */
+  async transformToDualQuaternion<Q extends Batch<1>, T extends Batch<1>>(
+    rotation: Q,
+    translation: T,
+    options: Options<"/v1/transforms/to-dual-quaternion", "rotation" | "translation"> = {},
+  ): Promise<Out<Kind<Q, 1> | Kind<T, 1>, 1>> {
+    const results = await this.#call("transformToDualQuaternion", { rotation, translation }, options);
+    return results["dual_quaternion"] as never;
+  }
+
+  /**
+   * The transforms applied in the order given: [T1, T2, T3] is T3 ∘ T2 ∘ T1. Each element's
+   * fields are one item or a batch, all pairing like NumPy broadcasting.
+   */
+  async transformCompose<E extends readonly TransformElement[]>(
+    transforms: E,
+    options: Options<"/v1/transforms/compose", "transforms"> = {},
+  ): Promise<Transform<Kind<E[number]["rotation"], 1> | Kind<E[number]["translation"], 1>>> {
+    return (await this.#call("transformCompose", { transforms }, options)) as never;
+  }
+
+  /** The inverse transforms (q̄, −R⁻¹ t). */
+  async transformInverse<Q extends Batch<1>, T extends Batch<1>>(
+    rotation: Q,
+    translation: T,
+    options: Options<"/v1/transforms/inverse", "rotation" | "translation"> = {},
+  ): Promise<Transform<Kind<Q, 1> | Kind<T, 1>>> {
+    return (await this.#call("transformInverse", { rotation, translation }, options)) as never;
+  }
+
+  /** Points moved by transforms, R p + t (with `inverse: true`, R⁻¹ (p − t)). */
+  async transformApply<Q extends Batch<1>, T extends Batch<1>, P extends Batch<1>>(
+    rotation: Q,
+    translation: T,
+    points: P,
+    options: Options<"/v1/transforms/apply", "rotation" | "translation" | "points"> = {},
+  ): Promise<Out<Kind<Q, 1> | Kind<T, 1> | Kind<P, 1>, 1>> {
+    const results = await this.#call("transformApply", { rotation, translation, points }, options);
+    return results["points"] as never;
+  }
+
+  /** Transforms to the power p: their twists scaled by p (SciPy's `**`). */
+  async transformPower<Q extends Batch<1>, T extends Batch<1>, P extends Batch<0>>(
+    rotation: Q,
+    translation: T,
+    exponent: P,
+    options: Options<"/v1/transforms/power", "rotation" | "translation" | "exponent"> = {},
+  ): Promise<Transform<Kind<Q, 1> | Kind<T, 1> | Kind<P, 0>>> {
+    return (await this.#call("transformPower", { rotation, translation, exponent }, options)) as never;
+  }
+
+  /**
+   * The mean of transforms: the rotations' chordal mean (as `mean`), the translations'
+   * weighted mean. One request whatever its size.
+   */
+  async transformMean(
+    rotation: Many<1>,
+    translation: Many<1>,
+    options: Omit<Options<"/v1/transforms/mean", "rotation" | "translation">, "weights"> & {
+      weights?: Many<0>;
+    } = {},
+  ): Promise<Transform<"one">> {
+    const { weights, ...rest } = options;
+    return (await this.#call("transformMean", { rotation, translation, weights }, rest)) as never;
+  }
+
+  /**
+   * The transforms at the times `at` of a path through keyframes (`rotation` and
+   * `translation`, one per time, at strictly increasing `times`): `method` "screw" (ScLERP,
+   * along the constant screw between consecutive keyframes) or "decoupled" (slerp and a
+   * straight line). One request whatever its size.
+   */
+  async transformInterpolate<T extends Batch<0>>(
+    times: Many<0>,
+    rotation: Many<1>,
+    translation: Many<1>,
+    at: T,
+    options: Options<"/v1/transforms/interpolate", "times" | "rotation" | "translation" | "at">,
+  ): Promise<Transform<Kind<T, 0>>> {
+    const results = await this.#call("transformInterpolate", { times, rotation, translation, at }, options);
+    return results as never;
   }
 }
 

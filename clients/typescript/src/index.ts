@@ -14,6 +14,8 @@ export {
   type EulerAngles,
   type GroupName,
   type Interpolation,
+  type Transform,
+  type TransformElement,
 } from "./client.js";
 export {
   VersorError,

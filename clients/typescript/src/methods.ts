@@ -21,6 +21,7 @@ export interface MethodEntry {
 
 const q = "/v1/quaternions";
 const r = "/v1/rotations";
+const t = "/v1/transforms";
 
 export const METHODS = {
   multiply: { path: `${q}/multiply`, split: "items" },
@@ -52,6 +53,18 @@ export const METHODS = {
   random: { path: `${r}/random`, split: "none" },
   group: { path: `${r}/group`, split: "none" },
   canonical: { path: `${r}/canonical`, split: "items" },
+  transformToMatrix: { path: `${t}/to-matrix`, split: "items" },
+  transformFromMatrix: { path: `${t}/from-matrix`, split: "items" },
+  transformFromExpCoords: { path: `${t}/from-exp-coords`, split: "items" },
+  transformToExpCoords: { path: `${t}/to-exp-coords`, split: "items" },
+  transformFromDualQuaternion: { path: `${t}/from-dual-quaternion`, split: "items" },
+  transformToDualQuaternion: { path: `${t}/to-dual-quaternion`, split: "items" },
+  transformCompose: { path: `${t}/compose`, split: "items" },
+  transformInverse: { path: `${t}/inverse`, split: "items" },
+  transformApply: { path: `${t}/apply`, split: "items" },
+  transformPower: { path: `${t}/power`, split: "items" },
+  transformMean: { path: `${t}/mean`, split: "none", sets: ["rotation", "translation", "weights"] },
+  transformInterpolate: { path: `${t}/interpolate`, split: "none", sets: ["times", "rotation", "translation"] },
 } as const satisfies Record<string, MethodEntry>;
 
 export type MethodName = keyof typeof METHODS;

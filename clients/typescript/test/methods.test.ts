@@ -115,6 +115,60 @@ const cases: Case[] = [
   { method: "power", call: (c, v) => field(c.power(as(v, [0, 0, 0, 1]), 0.5)), expected: [Z90], npy: false },
   { method: "angleBetween", call: (c, v) => field(c.angleBetween(as(v, [1, 0, 0, 0]), Z90)), expected: [Math.PI / 2], npy: true },
   { method: "canonical", call: (c, v) => field(c.canonical(as(v, [-S, 0, 0, -S]))), expected: [Z90], npy: true },
+  {
+    method: "transformToMatrix",
+    call: (c, v) => field(c.transformToMatrix(as(v, Z90), [1, 2, 3])),
+    expected: [[[0, -1, 0, 1], [1, 0, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]]],
+    npy: true,
+  },
+  {
+    method: "transformFromMatrix",
+    call: async (c, v) => Object.values(await c.transformFromMatrix(as(v, [[0, -1, 0, 1], [1, 0, 0, 2], [0, 0, 1, 3], [0, 0, 0, 1]]))),
+    expected: [Z90, [1, 2, 3]],
+    npy: true,
+  },
+  {
+    method: "transformFromExpCoords",
+    call: async (c, v) => Object.values(await c.transformFromExpCoords(as(v, [0, 0, Math.PI / 2, 1, 0, 0]))),
+    expected: [Z90, [2 / Math.PI, 2 / Math.PI, 0]],
+    npy: true,
+  },
+  {
+    method: "transformToExpCoords",
+    call: (c, v) => field(c.transformToExpCoords(as(v, [0, 0, 0, 1]), [1, 2, 3])),
+    expected: [[0, 0, Math.PI, Math.PI, -Math.PI / 2, 3]],
+    npy: true,
+  },
+  {
+    method: "transformFromDualQuaternion",
+    call: async (c, v) => Object.values(await c.transformFromDualQuaternion(as(v, [0.5, 0.5, 0.5, 0.5, -1.5, 0, 1, 0.5]))),
+    expected: [[0.5, 0.5, 0.5, 0.5], [1, 2, 3]],
+    npy: true,
+  },
+  {
+    method: "transformToDualQuaternion",
+    call: (c, v) => field(c.transformToDualQuaternion(as(v, [0.5, 0.5, 0.5, 0.5]), [1, 2, 3])),
+    expected: [[0.5, 0.5, 0.5, 0.5, -1.5, 0, 1, 0.5]],
+    npy: true,
+  },
+  {
+    method: "transformInverse",
+    call: async (c, v) => Object.values(await c.transformInverse(as(v, Z90), [1, 2, 3])),
+    expected: [[S, 0, 0, -S], [-2, 1, -3]],
+    npy: true,
+  },
+  {
+    method: "transformApply",
+    call: (c, v) => field(c.transformApply(Z90, [1, 2, 3], as(v, [1, 0, 0]))),
+    expected: [[1, 3, 3]],
+    npy: true,
+  },
+  {
+    method: "transformPower",
+    call: async (c, v) => Object.values(await c.transformPower(as(v, [0, 0, 0, 1]), [0, 0, 0], 0.5)),
+    expected: [Z90, [0, 0, 0]],
+    npy: false,
+  },
 ];
 
 describe("every method with items: one and many, nested and typed, JSON and .npy", () => {
@@ -155,7 +209,10 @@ describe("every method with items: one and many, nested and typed, JSON and .npy
   }
 
   test("every method entry of an endpoint with items has a case here", () => {
-    const itemless = new Set(["compose", "interpolate", "mean", "alignVectors", "random", "group"]);
+    const itemless = new Set([
+      ...["compose", "interpolate", "mean", "alignVectors", "random", "group"],
+      ...["transformCompose", "transformMean", "transformInterpolate"],
+    ]);
     const covered = new Set(cases.map((c) => c.method));
     for (const name of Object.keys(METHODS) as MethodName[]) {
       assert.ok(covered.has(name) || itemless.has(name), `${name} has no case`);
@@ -228,6 +285,34 @@ describe("methods of whole sets", () => {
     assert.ok(typed.quaternion instanceof Float64Array);
     close(typed.quaternion, [[1, 0, 0, 0], Z90, [0, 0, 0, 1]]);
     close(typed.angular_velocity!, [0, 0, Math.PI, 0, 0, Math.PI, 0, 0, Math.PI]);
+  });
+
+  test("transformCompose: [T1, T2] is T2 ∘ T1, element fields one item or a batch", async () => {
+    const c = client("auto");
+    const one = await c.transformCompose([
+      { rotation: Z90, translation: [1, 0, 0] },
+      { rotation: [1, 0, 0, 0], translation: [0, 0, 1] },
+    ]);
+    close(one.rotation, Z90);
+    close(one.translation, [1, 0, 1]);
+    const many = await c.transformCompose([
+      { rotation: Z90, translation: [1, 0, 0] },
+      { rotation: [1, 0, 0, 0], translation: [[0, 0, 1], [0, 0, 2]] },
+    ]);
+    close(many.rotation, [Z90, Z90]);
+    close(many.translation, [[1, 0, 1], [1, 0, 2]]);
+  });
+
+  test("transformMean and transformInterpolate: whole sets, one request", async () => {
+    const c = client("auto");
+    const mean = await c.transformMean([[1, 0, 0, 0], [1, 0, 0, 0]], [[0, 0, 0], [2, 4, 6]], { weights: [1, 1] });
+    close(mean.rotation, [1, 0, 0, 0]);
+    close(mean.translation, [1, 2, 3]);
+    const screw = await c.transformInterpolate([0, 1], [[1, 0, 0, 0], [0, 0, 0, 1]], [[0, 0, 0], [2, 0, 0]], [0, 0.5, 1], {
+      method: "screw",
+    });
+    close(screw.rotation, [[1, 0, 0, 0], Z90, [0, 0, 0, 1]]);
+    close(screw.translation, [[0, 0, 0], [1, -1, 0], [2, 0, 0]]);
   });
 
   test("random: count rotations of unit norm, the same for a seed", async () => {

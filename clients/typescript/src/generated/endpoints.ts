@@ -468,6 +468,238 @@ export const ENDPOINTS = {
       answer: ["rotation_vector"],
     },
   },
+  "/v1/transforms/apply": {
+    operationId: "apply_v1_transforms_apply_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+      { name: "points", item: [3], count: "either", flag: false },
+    ],
+    options: ["inverse", "normalize", "order"],
+    required: ["rotation", "translation", "points"],
+    results: [
+      { name: "points", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["points"], query: ["rotation", "translation"] },
+        { rows: ["rotation", "translation", "points"], query: [] },
+      ],
+      answers: true,
+      answer: ["points"],
+    },
+  },
+  "/v1/transforms/compose": {
+    operationId: "compose_v1_transforms_compose_post",
+    arrays: [
+      {
+        name: "transforms",
+        item: [],
+        count: "elements",
+        flag: false,
+        elements: [
+          { name: "rotation", item: [4], count: "either", flag: false },
+          { name: "translation", item: [3], count: "either", flag: false },
+        ],
+      },
+    ],
+    options: ["normalize", "order"],
+    required: ["transforms"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        {
+          rows: ["transforms/0/rotation", "transforms/0/translation", "transforms/1/rotation", "transforms/1/translation"],
+          query: [],
+        },
+      ],
+      answers: true,
+      answer: ["rotation", "translation"],
+    },
+  },
+  "/v1/transforms/from-dual-quaternion": {
+    operationId: "from_dual_quaternion_v1_transforms_from_dual_quaternion_post",
+    arrays: [
+      { name: "dual_quaternion", item: [8], count: "either", flag: false },
+    ],
+    options: ["normalize", "order"],
+    required: ["dual_quaternion"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["dual_quaternion"], query: [] },
+      ],
+      answers: true,
+      answer: ["rotation", "translation"],
+    },
+  },
+  "/v1/transforms/from-exp-coords": {
+    operationId: "from_exp_coords_v1_transforms_from_exp_coords_post",
+    arrays: [
+      { name: "exp_coords", item: [6], count: "either", flag: false },
+    ],
+    options: ["order"],
+    required: ["exp_coords"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["exp_coords"], query: [] },
+      ],
+      answers: true,
+      answer: ["rotation", "translation"],
+    },
+  },
+  "/v1/transforms/from-matrix": {
+    operationId: "from_matrix_v1_transforms_from_matrix_post",
+    arrays: [
+      { name: "matrix", item: [4, 4], count: "either", flag: false },
+    ],
+    options: ["order", "orthonormalize"],
+    required: ["matrix"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["matrix"], query: [] },
+      ],
+      answers: true,
+      answer: ["rotation", "translation"],
+    },
+  },
+  "/v1/transforms/interpolate": {
+    operationId: "interpolate_v1_transforms_interpolate_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+      { name: "times", item: [], count: "either", flag: false },
+      { name: "at", item: [], count: "either", flag: false },
+    ],
+    options: ["method", "normalize", "order"],
+    required: ["rotation", "translation", "times", "at", "method"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: null,
+  },
+  "/v1/transforms/inverse": {
+    operationId: "inverse_v1_transforms_inverse_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+    ],
+    options: ["normalize", "order"],
+    required: ["rotation", "translation"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["rotation", "translation"], query: [] },
+      ],
+      answers: true,
+      answer: ["rotation", "translation"],
+    },
+  },
+  "/v1/transforms/mean": {
+    operationId: "mean_v1_transforms_mean_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+      { name: "weights", item: [], count: "either", flag: false },
+    ],
+    options: ["normalize", "order"],
+    required: ["rotation", "translation"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: null,
+  },
+  "/v1/transforms/power": {
+    operationId: "power_v1_transforms_power_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+      { name: "exponent", item: [], count: "either", flag: false },
+    ],
+    options: ["normalize", "order"],
+    required: ["rotation", "translation", "exponent"],
+    results: [
+      { name: "rotation", item: [4], count: "either", flag: false, optional: false },
+      { name: "translation", item: [3], count: "either", flag: false, optional: false },
+    ],
+    npy: null,
+  },
+  "/v1/transforms/to-dual-quaternion": {
+    operationId: "to_dual_quaternion_v1_transforms_to_dual_quaternion_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+    ],
+    options: ["normalize", "order"],
+    required: ["rotation", "translation"],
+    results: [
+      { name: "dual_quaternion", item: [8], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["rotation", "translation"], query: [] },
+      ],
+      answers: true,
+      answer: ["dual_quaternion"],
+    },
+  },
+  "/v1/transforms/to-exp-coords": {
+    operationId: "to_exp_coords_v1_transforms_to_exp_coords_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+    ],
+    options: ["normalize", "order"],
+    required: ["rotation", "translation"],
+    results: [
+      { name: "exp_coords", item: [6], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["rotation", "translation"], query: [] },
+      ],
+      answers: true,
+      answer: ["exp_coords"],
+    },
+  },
+  "/v1/transforms/to-matrix": {
+    operationId: "to_matrix_v1_transforms_to_matrix_post",
+    arrays: [
+      { name: "rotation", item: [4], count: "either", flag: false },
+      { name: "translation", item: [3], count: "either", flag: false },
+    ],
+    options: ["normalize", "order"],
+    required: ["rotation", "translation"],
+    results: [
+      { name: "matrix", item: [4, 4], count: "either", flag: false, optional: false },
+    ],
+    npy: {
+      forms: [
+        { rows: ["rotation", "translation"], query: [] },
+      ],
+      answers: true,
+      answer: ["matrix"],
+    },
+  },
 } as const satisfies Record<string, EndpointSpec>;
 
 /** The path of every POST operation. */

@@ -35,14 +35,18 @@ export interface paths {
         };
         /**
          * Prometheus metrics
-         * @description Request counts by route and status, a latency histogram, items processed and validation failures by kind, in Prometheus' text format, summed over all workers.
+         * @description Request counts by route and status, a latency histogram, items processed and validation failures by kind, in Prometheus' text format, summed over all workers. HEAD answers the same status and headers without the body.
          */
         get: operations["metrics_metrics_get"];
         put?: never;
         post?: never;
         delete?: never;
         options?: never;
-        head?: never;
+        /**
+         * Prometheus metrics
+         * @description Request counts by route and status, a latency histogram, items processed and validation failures by kind, in Prometheus' text format, summed over all workers. HEAD answers the same status and headers without the body.
+         */
+        head: operations["metrics_metrics_head"];
         patch?: never;
         trace?: never;
     };
@@ -650,6 +654,246 @@ export interface paths {
         patch?: never;
         trace?: never;
     };
+    "/v1/transforms/apply": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Apply rigid transforms to points
+         * @description R p + t for each pair of transform and point (SciPy's RigidTransform.apply): one transform with many points, many with one, or lists of equal length pairing up; with "inverse": true, R⁻¹ (p − t). A .npy body is (N, 3) points with ?rotation=w,x,y,z&translation=x,y,z (one transform for every point), or (N, 10) rows of a transform then a point. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["apply_v1_transforms_apply_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/compose": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * One rigid transform equal to a sequence of transforms
+         * @description The transform equal to applying the listed transforms in order: [T1, T2, T3] gives T3 ∘ T2 ∘ T1 (SciPy's T3 * T2 * T1), T2 ∘ T1 = (q2·q1, R2 t1 + t2). Each element is {rotation, translation}, its fields one item or a list; the elements pair up like NumPy broadcasting (equal lengths, or one item), and the answer is one transform where every field of every element was one. At least one element. A .npy body is (N, 14), each row T1 then T2. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["compose_v1_transforms_compose_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/from-dual-quaternion": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Rigid transform of a unit dual quaternion
+         * @description The transforms of dual quaternions real + ε dual, 8 numbers: the real part, then the dual part, each a quaternion in order (SciPy's RigidTransform.from_dual_quat). The rotation is the real part (its sign kept), the translation 2 (dual·real̄)'s vector part. Without "normalize", each must be unit: the real part's norm within the unit tolerance of 1, and the dual part orthogonal to it, |real·dual| / (‖real‖ ‖dual‖) (the cosine of the angle between the parts) within the unit tolerance of 0: a rule relative to the dual part, so that it holds alike at every scale of translation. With "normalize": true, any dual quaternion is normalized first as SciPy's normalize_dual_quaternion does: a zero real part is the identity rotation; else the real part is divided by its norm, the dual part by the same norm and made orthogonal to the real one. The unit tolerance is VERSOR_UNIT_TOLERANCE (default 1e-6).
+         */
+        post: operations["from_dual_quaternion_v1_transforms_from_dual_quaternion_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/from-exp-coords": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Rigid transform of exponential coordinates
+         * @description exp(ω, ρ) for six numbers: the rotation vector ω (radians), then the translational part ρ of the twist (SciPy's RigidTransform.from_exp_coords): the rotation exp ω and the translation V(ω) ρ, V(ω) x = x + (1 − cos θ)/θ a × x + (1 − sin θ/θ) a × (a × x), θ = ‖ω‖, a = ω/θ. Exact for tiny and zero rotations (a Taylor series below θ = 0.001). Coordinates whose rotation or translation is beyond the float64 range are a 422.
+         */
+        post: operations["from_exp_coords_v1_transforms_from_exp_coords_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/from-matrix": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Rigid transform of a homogeneous matrix
+         * @description The rotation and translation of 4×4 matrices [[R, t], [0, 0, 0, 1]]. The last row must be exactly [0, 0, 0, 1]; the 3×3 block R is read as /v1/rotations/from-matrix reads a matrix: orthonormal (max |RᵀR − I| within the matrix tolerance, default 1e-6) with det > 0, or with "orthonormalize": true its nearest rotation; the quaternion has the canonical sign. t is the last column.
+         */
+        post: operations["from_matrix_v1_transforms_from_matrix_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/interpolate": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Interpolate rigid transforms between keyframes
+         * @description The transforms at the times `at` of a path through keyframe transforms at strictly increasing `times` (at least 2), which pair with rotation and translation like NumPy broadcasting (one item is the same for every time). "screw": along the constant screw motion between consecutive keyframes, T_i ∘ (T_i⁻¹ T_{i+1})^s with s the fraction of the segment (ScLERP); "decoupled": the rotation slerped and the translation interpolated linearly. Both rotations are /v1/rotations/interpolate's slerp (the short way, antipodal keyframe quaternions included; a time equal to an inner keyframe's ends the segment before it); a pure rotation moves along the slerp, a pure translation along the straight line, and a keyframe's time gives the keyframe exactly. Every `at` must be within [times[0], times[-1]]. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["interpolate_v1_transforms_interpolate_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/inverse": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Inverse of a rigid transform
+         * @description T⁻¹ = (q̄, −R⁻¹ t), which maps p to R⁻¹ (p − t) (SciPy's RigidTransform.inv). A transform is two fields, rotation (unit quaternions) and translation ([x, y, z]), mapping p to R_q p + t (the rotation first); each takes one item or a list, and they pair up like NumPy broadcasting. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["inverse_v1_transforms_inverse_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/mean": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Mean of rigid transforms
+         * @description One transform (SciPy's RigidTransform.mean): the rotations' weighted chordal L2 mean, as /v1/rotations/mean (canonical sign), and the translations' weighted mean Σ wᵢ tᵢ / Σ wᵢ. Weights (default all 1) are one per transform, ≥ 0 and not all 0; rotation and translation pair up like NumPy broadcasting, at least one transform. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["mean_v1_transforms_mean_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/power": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * A rigid transform to a power
+         * @description T^p, the twist of T scaled by p (SciPy's RigidTransform.__pow__): exp(p·log T). p = 2 is T ∘ T, p = 0.5 the transform whose square is T, p = 0 the identity, p = −1 the inverse (0, 1 and −1 exactly). The rotation part is /v1/rotations/power's of the same rotation and exponent (its angle taken in [0, π], the same branch at π). The transforms and exponents pair up like NumPy broadcasting. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["power_v1_transforms_power_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/to-dual-quaternion": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Unit dual quaternion of a rigid transform
+         * @description real + ε dual with real = q (its sign kept) and dual = ½ (0, t)·q, as 8 numbers: the real part, then the dual part, each a quaternion in order (SciPy's RigidTransform.as_dual_quat, up to the sign of both). A transform is two fields, rotation (unit quaternions) and translation ([x, y, z]), mapping p to R_q p + t (the rotation first); each takes one item or a list, and they pair up like NumPy broadcasting. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["to_dual_quaternion_v1_transforms_to_dual_quaternion_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/to-exp-coords": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Exponential coordinates of a rigid transform
+         * @description The twist (ω, V(ω)⁻¹ t) of transforms (SciPy's RigidTransform.as_exp_coords), the inverse of from-exp-coords: ω the rotation vector, its angle in [0, π] (q read with the canonical sign), then V(ω)⁻¹ t = t − (θ/2) a × t + (1 − (θ/2) cot(θ/2)) a × (a × t). Exact for tiny angles and stable at π. A transform is two fields, rotation (unit quaternions) and translation ([x, y, z]), mapping p to R_q p + t (the rotation first); each takes one item or a list, and they pair up like NumPy broadcasting. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["to_exp_coords_v1_transforms_to_exp_coords_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
+    "/v1/transforms/to-matrix": {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        get?: never;
+        put?: never;
+        /**
+         * Homogeneous matrix of a rigid transform
+         * @description The 4×4 matrix [[R, t], [0, 0, 0, 1]], row-major, acting on column vectors (SciPy's RigidTransform.as_matrix); R is /v1/rotations/to-matrix's, entry for entry. A transform is two fields, rotation (unit quaternions) and translation ([x, y, z]), mapping p to R_q p + t (the rotation first); each takes one item or a list, and they pair up like NumPy broadcasting. Quaternions must have |‖q‖ − 1| within the unit tolerance (default 1e-6), or send "normalize": true to have any non-zero quaternion normalized.
+         */
+        post: operations["to_matrix_v1_transforms_to_matrix_post"];
+        delete?: never;
+        options?: never;
+        head?: never;
+        patch?: never;
+        trace?: never;
+    };
 }
 export type webhooks = Record<string, never>;
 export interface components {
@@ -808,6 +1052,69 @@ export interface components {
             /** Gimbal Lock */
             gimbal_lock: boolean | boolean[];
         };
+        /** ApplyRequest */
+        ApplyRequest: {
+            /**
+             * Inverse
+             * @description Apply the inverse transforms, R⁻¹ (p − t), instead.
+             * @default false
+             */
+            inverse?: boolean;
+            /**
+             * Normalize
+             * @description Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1.
+             * @default false
+             */
+            normalize?: boolean;
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+            /**
+             * Points
+             * @description The points they move.
+             */
+            points: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Rotation
+             * @description The rotations R_q of the transforms (unit quaternions), applied first.
+             */
+            rotation: [
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Translation
+             * @description The translations t, applied after the rotation: p ↦ R_q p + t.
+             */
+            translation: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+        };
         /** AxisAngleInput */
         AxisAngleInput: {
             /**
@@ -896,6 +1203,27 @@ export interface components {
                 number
             ];
         };
+        /** ComposeTransformsRequest */
+        ComposeTransformsRequest: {
+            /**
+             * Normalize
+             * @description Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1.
+             * @default false
+             */
+            normalize?: boolean;
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+            /**
+             * Transforms
+             * @description Transforms in the order they are applied, at least one; each element's fields take one item or a list, and the elements pair up like NumPy broadcasting.
+             */
+            transforms: components["schemas"]["TransformParts"][];
+        };
         /** ConjugateResponse */
         ConjugateResponse: {
             /** Conjugate */
@@ -905,6 +1233,29 @@ export interface components {
                 number,
                 number
             ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+        };
+        /** DualQuaternionResponse */
+        DualQuaternionResponse: {
+            /** Dual Quaternion */
+            dual_quaternion: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number,
                 number,
                 number,
                 number,
@@ -935,6 +1286,25 @@ export interface components {
              * @example /quaternion/7
              */
             pointer?: string | null;
+        };
+        /** ExpCoordsResponse */
+        ExpCoordsResponse: {
+            /** Exp Coords */
+            exp_coords: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ][];
         };
         /** FromAxisAngleRequest */
         FromAxisAngleRequest: {
@@ -1027,6 +1397,42 @@ export interface components {
              */
             order?: "wxyz" | "xyzw";
         };
+        /** FromDualQuaternionRequest */
+        FromDualQuaternionRequest: {
+            /** Dual Quaternion */
+            dual_quaternion: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Normalize
+             * @description Normalize each dual quaternion first (SciPy's normalize_dual_quaternion) instead of rejecting one that is not unit to the tolerance: a zero real part is the identity rotation.
+             * @default false
+             */
+            normalize?: boolean;
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+        };
         /** FromEulerRequest */
         FromEulerRequest: {
             /** Angles */
@@ -1062,6 +1468,32 @@ export interface components {
              * @example xyz
              */
             sequence: string;
+        };
+        /** FromExpCoordsRequest */
+        FromExpCoordsRequest: {
+            /** Exp Coords */
+            exp_coords: [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
         };
         /** FromMatrixRequest */
         FromMatrixRequest: {
@@ -1190,6 +1622,61 @@ export interface components {
             status: "ok";
             /** Version */
             version: string;
+        };
+        /** HomogeneousMatrixResponse */
+        HomogeneousMatrixResponse: {
+            /** Matrix */
+            matrix: [
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][]
+            ] | [
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][]
+            ][];
         };
         /** InterpolateRequest */
         InterpolateRequest: {
@@ -1904,6 +2391,332 @@ export interface components {
                 number
             ][];
         };
+        /** TransformFromMatrixRequest */
+        TransformFromMatrixRequest: {
+            /** Matrix */
+            matrix: [
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][]
+            ] | [
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][],
+                [
+                    number,
+                    number,
+                    number,
+                    number
+                ][]
+            ][];
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+            /**
+             * Orthonormalize
+             * @description Replace each matrix by its nearest rotation (the orthogonal polar factor) first, instead of rejecting one that is not orthonormal to the tolerance.
+             * @default false
+             */
+            orthonormalize?: boolean;
+        };
+        /** TransformInterpolateRequest */
+        TransformInterpolateRequest: {
+            /**
+             * At
+             * @description Times within [times[0], times[-1]] to evaluate at.
+             */
+            at: number | number[];
+            /**
+             * Method
+             * @description screw: along the constant screw motion between keyframes (ScLERP); decoupled: slerp of the rotation, linear interpolation of the translation.
+             * @enum {string}
+             */
+            method: "screw" | "decoupled";
+            /**
+             * Normalize
+             * @description Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1.
+             * @default false
+             */
+            normalize?: boolean;
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+            /**
+             * Rotation
+             * @description The rotations R_q of the transforms (unit quaternions), applied first.
+             */
+            rotation: [
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Times
+             * @description Keyframe times, strictly increasing, at least 2.
+             */
+            times: number | number[];
+            /**
+             * Translation
+             * @description The translations t, applied after the rotation: p ↦ R_q p + t.
+             */
+            translation: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+        };
+        /** TransformMeanRequest */
+        TransformMeanRequest: {
+            /**
+             * Normalize
+             * @description Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1.
+             * @default false
+             */
+            normalize?: boolean;
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+            /**
+             * Rotation
+             * @description The rotations R_q of the transforms (unit quaternions), applied first.
+             */
+            rotation: [
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Translation
+             * @description The translations t, applied after the rotation: p ↦ R_q p + t.
+             */
+            translation: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Weights
+             * @description Non-negative weights, one per item, not all zero (default: all 1).
+             */
+            weights?: (number | number[]) | null;
+        };
+        /**
+         * TransformParts
+         * @description A transform: its rotation and translation, one-or-many each, pairing like NumPy.
+         */
+        TransformParts: {
+            /**
+             * Rotation
+             * @description The rotations R_q of the transforms (unit quaternions), applied first.
+             */
+            rotation: [
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Translation
+             * @description The translations t, applied after the rotation: p ↦ R_q p + t.
+             */
+            translation: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+        };
+        /** TransformPowerRequest */
+        TransformPowerRequest: {
+            /** Exponent */
+            exponent: number | number[];
+            /**
+             * Normalize
+             * @description Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1.
+             * @default false
+             */
+            normalize?: boolean;
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+            /**
+             * Rotation
+             * @description The rotations R_q of the transforms (unit quaternions), applied first.
+             */
+            rotation: [
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Translation
+             * @description The translations t, applied after the rotation: p ↦ R_q p + t.
+             */
+            translation: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+        };
+        /** TransformRequest */
+        TransformRequest: {
+            /**
+             * Normalize
+             * @description Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1.
+             * @default false
+             */
+            normalize?: boolean;
+            /**
+             * Order
+             * @description Component order of every quaternion in the request and the response.
+             * @default wxyz
+             * @enum {string}
+             */
+            order?: "wxyz" | "xyzw";
+            /**
+             * Rotation
+             * @description The rotations R_q of the transforms (unit quaternions), applied first.
+             */
+            rotation: [
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+            /**
+             * Translation
+             * @description The translations t, applied after the rotation: p ↦ R_q p + t.
+             */
+            translation: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+        };
+        /** TransformResponse */
+        TransformResponse: {
+            /** Rotation */
+            rotation: [
+                number,
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number,
+                number
+            ][];
+            /** Translation */
+            translation: [
+                number,
+                number,
+                number
+            ] | [
+                number,
+                number,
+                number
+            ][];
+        };
         /** UnitQuaternionInput */
         UnitQuaternionInput: {
             /**
@@ -2002,6 +2815,26 @@ export interface operations {
         };
     };
     metrics_metrics_get: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody?: never;
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "text/plain; version=1.0.0; charset=utf-8": string;
+                };
+            };
+        };
+    };
+    metrics_metrics_head: {
         parameters: {
             query?: never;
             header?: never;
@@ -5298,6 +6131,1532 @@ export interface operations {
                      *     }
                      */
                     "application/json": components["schemas"]["RotationVectorResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    apply_v1_transforms_apply_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. With an (N, 3) body, 4 comma-separated numbers: The rotations R_q of the transforms (unit quaternions), applied first. for every row. */
+                rotation?: string;
+                /** @description Only with an application/x-npy body. With an (N, 3) body, 3 comma-separated numbers: The translations t, applied after the rotation: p ↦ R_q p + t. for every row. */
+                translation?: string;
+                /** @description Only with an application/x-npy body. Apply the inverse transforms, R⁻¹ (p − t), instead. */
+                inverse?: string;
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+                /** @description Only with an application/x-npy body. Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1. */
+                normalize?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "points": [
+                 *         [
+                 *           1,
+                 *           0,
+                 *           0
+                 *         ],
+                 *         [
+                 *           0,
+                 *           1,
+                 *           0
+                 *         ]
+                 *       ],
+                 *       "rotation": [
+                 *         0.7071067811865476,
+                 *         0,
+                 *         0,
+                 *         0.7071067811865476
+                 *       ],
+                 *       "translation": [
+                 *         1,
+                 *         2,
+                 *         3
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["ApplyRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "points": [
+                     *         [
+                     *           1,
+                     *           3,
+                     *           3
+                     *         ],
+                     *         [
+                     *           0,
+                     *           2,
+                     *           3
+                     *         ]
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["PointsResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    compose_v1_transforms_compose_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+                /** @description Only with an application/x-npy body. Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1. */
+                normalize?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "transforms": [
+                 *         {
+                 *           "rotation": [
+                 *             0.7071067811865476,
+                 *             0,
+                 *             0,
+                 *             0.7071067811865476
+                 *           ],
+                 *           "translation": [
+                 *             1,
+                 *             0,
+                 *             0
+                 *           ]
+                 *         },
+                 *         {
+                 *           "rotation": [
+                 *             1,
+                 *             0,
+                 *             0,
+                 *             0
+                 *           ],
+                 *           "translation": [
+                 *             [
+                 *               0,
+                 *               0,
+                 *               1
+                 *             ],
+                 *             [
+                 *               0,
+                 *               0,
+                 *               2
+                 *             ]
+                 *           ]
+                 *         }
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["ComposeTransformsRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         [
+                     *           0.7071067811865476,
+                     *           0,
+                     *           0,
+                     *           0.7071067811865476
+                     *         ],
+                     *         [
+                     *           0.7071067811865476,
+                     *           0,
+                     *           0,
+                     *           0.7071067811865476
+                     *         ]
+                     *       ],
+                     *       "translation": [
+                     *         [
+                     *           1,
+                     *           0,
+                     *           1
+                     *         ],
+                     *         [
+                     *           1,
+                     *           0,
+                     *           2
+                     *         ]
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    from_dual_quaternion_v1_transforms_from_dual_quaternion_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Normalize each dual quaternion first (SciPy's normalize_dual_quaternion) instead of rejecting one that is not unit to the tolerance: a zero real part is the identity rotation. */
+                normalize?: string;
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "dual_quaternion": [
+                 *         0.5,
+                 *         0.5,
+                 *         0.5,
+                 *         0.5,
+                 *         -1.5,
+                 *         0,
+                 *         1,
+                 *         0.5
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["FromDualQuaternionRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         0.5,
+                     *         0.5,
+                     *         0.5,
+                     *         0.5
+                     *       ],
+                     *       "translation": [
+                     *         1,
+                     *         2,
+                     *         3
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    from_exp_coords_v1_transforms_from_exp_coords_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "exp_coords": [
+                 *         0,
+                 *         0,
+                 *         1.5707963267948966,
+                 *         1,
+                 *         0,
+                 *         0
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["FromExpCoordsRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         0.7071067811865476,
+                     *         0,
+                     *         0,
+                     *         0.7071067811865475
+                     *       ],
+                     *       "translation": [
+                     *         0.6366197723675814,
+                     *         0.6366197723675813,
+                     *         0
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    from_matrix_v1_transforms_from_matrix_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Replace each matrix by its nearest rotation (the orthogonal polar factor) first, instead of rejecting one that is not orthonormal to the tolerance. */
+                orthonormalize?: string;
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "matrix": [
+                 *         [
+                 *           0,
+                 *           -1,
+                 *           0,
+                 *           1
+                 *         ],
+                 *         [
+                 *           1,
+                 *           0,
+                 *           0,
+                 *           2
+                 *         ],
+                 *         [
+                 *           0,
+                 *           0,
+                 *           1,
+                 *           3
+                 *         ],
+                 *         [
+                 *           0,
+                 *           0,
+                 *           0,
+                 *           1
+                 *         ]
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformFromMatrixRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         0.7071067811865475,
+                     *         0,
+                     *         0,
+                     *         0.7071067811865475
+                     *       ],
+                     *       "translation": [
+                     *         1,
+                     *         2,
+                     *         3
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    interpolate_v1_transforms_interpolate_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "at": [
+                 *         0,
+                 *         0.5,
+                 *         1
+                 *       ],
+                 *       "method": "screw",
+                 *       "rotation": [
+                 *         [
+                 *           1,
+                 *           0,
+                 *           0,
+                 *           0
+                 *         ],
+                 *         [
+                 *           0,
+                 *           0,
+                 *           0,
+                 *           1
+                 *         ]
+                 *       ],
+                 *       "times": [
+                 *         0,
+                 *         1
+                 *       ],
+                 *       "translation": [
+                 *         [
+                 *           0,
+                 *           0,
+                 *           0
+                 *         ],
+                 *         [
+                 *           2,
+                 *           0,
+                 *           0
+                 *         ]
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformInterpolateRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         [
+                     *           1,
+                     *           0,
+                     *           0,
+                     *           0
+                     *         ],
+                     *         [
+                     *           0.7071067811865476,
+                     *           0,
+                     *           0,
+                     *           0.7071067811865475
+                     *         ],
+                     *         [
+                     *           0,
+                     *           0,
+                     *           0,
+                     *           1
+                     *         ]
+                     *       ],
+                     *       "translation": [
+                     *         [
+                     *           0,
+                     *           0,
+                     *           0
+                     *         ],
+                     *         [
+                     *           1,
+                     *           -1,
+                     *           0
+                     *         ],
+                     *         [
+                     *           2,
+                     *           0,
+                     *           0
+                     *         ]
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                };
+            };
+            /** @description Request body is not JSON */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    inverse_v1_transforms_inverse_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+                /** @description Only with an application/x-npy body. Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1. */
+                normalize?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "rotation": [
+                 *         0.7071067811865476,
+                 *         0,
+                 *         0,
+                 *         0.7071067811865476
+                 *       ],
+                 *       "translation": [
+                 *         1,
+                 *         2,
+                 *         3
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         0.7071067811865476,
+                     *         0,
+                     *         0,
+                     *         -0.7071067811865476
+                     *       ],
+                     *       "translation": [
+                     *         -2,
+                     *         1,
+                     *         -3
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    mean_v1_transforms_mean_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "rotation": [
+                 *         [
+                 *           1,
+                 *           0,
+                 *           0,
+                 *           0
+                 *         ],
+                 *         [
+                 *           0.7071067811865476,
+                 *           0,
+                 *           0,
+                 *           0.7071067811865476
+                 *         ]
+                 *       ],
+                 *       "translation": [
+                 *         [
+                 *           0,
+                 *           0,
+                 *           0
+                 *         ],
+                 *         [
+                 *           2,
+                 *           4,
+                 *           6
+                 *         ]
+                 *       ],
+                 *       "weights": [
+                 *         3,
+                 *         1
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformMeanRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         0.9870874576374967,
+                     *         0,
+                     *         0,
+                     *         0.16018224300696723
+                     *       ],
+                     *       "translation": [
+                     *         0.5,
+                     *         1,
+                     *         1.5
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                };
+            };
+            /** @description Request body is not JSON */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    power_v1_transforms_power_post: {
+        parameters: {
+            query?: never;
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "exponent": [
+                 *         2,
+                 *         -1
+                 *       ],
+                 *       "rotation": [
+                 *         0.7071067811865476,
+                 *         0,
+                 *         0,
+                 *         0.7071067811865476
+                 *       ],
+                 *       "translation": [
+                 *         1,
+                 *         0,
+                 *         0
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformPowerRequest"];
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "rotation": [
+                     *         [
+                     *           6.123233995736766e-17,
+                     *           0,
+                     *           0,
+                     *           1
+                     *         ],
+                     *         [
+                     *           0.7071067811865476,
+                     *           0,
+                     *           0,
+                     *           -0.7071067811865476
+                     *         ]
+                     *       ],
+                     *       "translation": [
+                     *         [
+                     *           0.9999999999999998,
+                     *           1.0000000000000002,
+                     *           0
+                     *         ],
+                     *         [
+                     *           0,
+                     *           1,
+                     *           0
+                     *         ]
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["TransformResponse"];
+                };
+            };
+            /** @description Request body is not JSON */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    to_dual_quaternion_v1_transforms_to_dual_quaternion_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+                /** @description Only with an application/x-npy body. Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1. */
+                normalize?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "rotation": [
+                 *         0.5,
+                 *         0.5,
+                 *         0.5,
+                 *         0.5
+                 *       ],
+                 *       "translation": [
+                 *         1,
+                 *         2,
+                 *         3
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "dual_quaternion": [
+                     *         0.5,
+                     *         0.5,
+                     *         0.5,
+                     *         0.5,
+                     *         -1.5,
+                     *         0,
+                     *         1,
+                     *         0.5
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["DualQuaternionResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    to_exp_coords_v1_transforms_to_exp_coords_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+                /** @description Only with an application/x-npy body. Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1. */
+                normalize?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "rotation": [
+                 *         0,
+                 *         0,
+                 *         0,
+                 *         1
+                 *       ],
+                 *       "translation": [
+                 *         1,
+                 *         2,
+                 *         3
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "exp_coords": [
+                     *         0,
+                     *         0,
+                     *         3.141592653589793,
+                     *         3.141592653589793,
+                     *         -1.5707963267948963,
+                     *         3
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["ExpCoordsResponse"];
+                    "application/x-npy": string;
+                };
+            };
+            /** @description Request body is not JSON (or not a .npy file) */
+            400: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Not acceptable */
+            406: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request too large */
+            413: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Unsupported media type */
+            415: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Request does not satisfy the contract */
+            422: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+            /** @description Internal server error */
+            500: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    "application/problem+json": components["schemas"]["Problem"];
+                };
+            };
+        };
+    };
+    to_matrix_v1_transforms_to_matrix_post: {
+        parameters: {
+            query?: {
+                /** @description Only with an application/x-npy body. Component order of every quaternion in the request and the response. */
+                order?: string;
+                /** @description Only with an application/x-npy body. Normalize any non-zero quaternion instead of rejecting one whose norm is not within the unit tolerance of 1. */
+                normalize?: string;
+            };
+            header?: never;
+            path?: never;
+            cookie?: never;
+        };
+        requestBody: {
+            content: {
+                /**
+                 * @example {
+                 *       "rotation": [
+                 *         0.7071067811865476,
+                 *         0,
+                 *         0,
+                 *         0.7071067811865476
+                 *       ],
+                 *       "translation": [
+                 *         1,
+                 *         2,
+                 *         3
+                 *       ]
+                 *     }
+                 */
+                "application/json": components["schemas"]["TransformRequest"];
+                "application/x-npy": string;
+            };
+        };
+        responses: {
+            /** @description Successful Response */
+            200: {
+                headers: {
+                    [name: string]: unknown;
+                };
+                content: {
+                    /**
+                     * @example {
+                     *       "matrix": [
+                     *         [
+                     *           0,
+                     *           -1,
+                     *           0,
+                     *           1
+                     *         ],
+                     *         [
+                     *           1,
+                     *           0,
+                     *           0,
+                     *           2
+                     *         ],
+                     *         [
+                     *           0,
+                     *           0,
+                     *           1,
+                     *           3
+                     *         ],
+                     *         [
+                     *           0,
+                     *           0,
+                     *           0,
+                     *           1
+                     *         ]
+                     *       ]
+                     *     }
+                     */
+                    "application/json": components["schemas"]["HomogeneousMatrixResponse"];
                     "application/x-npy": string;
                 };
             };
