@@ -13,7 +13,7 @@ PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 .PHONY: help install run test test-all lint typecheck unit unit-all k8s-validate openapi lock clean \
 	container-test fuzz bench bench-smoke load load-smoke browser-test screenshots vendor-web \
 	scale-test client-check attack attack-smoke image container-health compose-up compose-ps \
-	compose-down deploy-check test-latest
+	compose-down deploy-check test-latest web-client
 
 help:  ## List the targets
 	@grep -E '^[a-z0-9-]+:.*## ' $(MAKEFILE_LIST) | awk -F':.*## ' '{printf "  make %-16s %s\n", $$1, $$2}'
@@ -101,6 +101,20 @@ ts-client-test: $(STAMP)  ## clients/typescript: npm ci, generated types vs the 
 	@command -v npm >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm; }
 	cd clients/typescript && npm ci --no-audit --no-fund && npm run check && npm run build \
 		&& VERSOR_PYTHON=$(CURDIR)/$(BIN)/python npm test
+	$(BIN)/pytest -q tests/web/test_served_client.py
+
+# The playground's copy of the client: the ES modules tsc makes of clients/typescript/src
+# (no types, no source maps), served from the service's static files, so that neither the
+# image nor a page needs Node or another origin. tests/web/test_served_client.py fails where
+# the copy is not what a fresh build gives.
+WEB_CLIENT := service/web/static/client
+web-client: $(STAMP)  ## Rebuild service/web/static/client/, the TypeScript client the playground loads
+	@command -v npm >/dev/null || { apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq nodejs npm; }
+	cd clients/typescript && npm ci --no-audit --no-fund
+	rm -rf $(WEB_CLIENT)
+	clients/typescript/node_modules/.bin/tsc -p clients/typescript/tsconfig.json \
+		--outDir $(CURDIR)/$(WEB_CLIENT) --declaration false --sourceMap false
+	$(BIN)/pytest -q tests/web/test_served_client.py
 
 attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, then every endpoint at its item limit (~4 min)
 	$(BIN)/python -m attack.run
