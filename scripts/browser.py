@@ -156,7 +156,7 @@ def screenshot(target: Path) -> None:
             emulate_width(driver, 1200, 860)
             driver.get(server.base_url + "/")
             wait_for(lambda: driver.execute_script("return document.body.dataset.ready"))
-            time.sleep(0.3)
+            wait_for(lambda: driver.execute_script("return document.body.dataset.pending") == "0")
             target.write_bytes(driver.get_screenshot_as_png())
         finally:
             driver.quit()

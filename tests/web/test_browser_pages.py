@@ -1,16 +1,19 @@
 """The playground and the docs pages in a real browser (``make browser-test``).
 
 Headless Chromium from Debian's packages, driven by Selenium, against ``python -m service`` on
-a loopback port (or the server at ``VERSOR_TEST_BASE_URL``). Every number the playground shows
-is compared with what the API answers for the same request; every test fails on a console
-error, on a Content-Security-Policy violation or on a request to another origin. The one kind
-of console entry allowed is Chromium's note that an API request got a 4xx answer: the page
-sends what is typed, half-typed numbers included, and shows the API's problem; those answers
-are what the page is for (the tests check the messages shown). The forms for endpoints the
-server does not list in /openapi.json must be disabled, and are exercised when it does.
+a loopback port (or the server at ``VERSOR_TEST_BASE_URL``). The playground calls the API
+through the TypeScript client (the copy the service serves in static/client/), so these tests
+run the client in a real browser too. Every number the playground shows is compared with what
+the API answers for the same request; every test fails on a console error, on a
+Content-Security-Policy violation or on a request to another origin. The one kind of console
+entry allowed is Chromium's note that an API request got a 4xx answer, and only where a test
+sends a bad value on purpose (Enter on a non-unit quaternion): typing, key by key, sends only
+complete candidates, and the test that types so allows no console entry at all. The forms for
+endpoints the server does not list in /openapi.json must be disabled, and are exercised when
+it does.
 
 A page served from a second loopback port (another origin, tests/pages/cross-origin.html)
-calls the API with plain ``fetch``: it reads the answers with ``VERSOR_CORS_ORIGINS`` set to
+calls the API with the same client: it reads the answers with ``VERSOR_CORS_ORIGINS`` set to
 its origin, and the browser refuses them without. Screenshots go to build/browser/.
 """
 
@@ -55,6 +58,7 @@ from scripts.browser import (
 from scripts.processes import PROJECT_DIR
 from service.app import create_app
 from service.settings import Settings
+from service.web.pages import STATIC_DIR
 from tests.support import ok
 from tests.support.formats import npy_bytes, read_npy
 from tests.support.servers import BASE_URL_VARIABLE, serve
@@ -65,7 +69,7 @@ API_REFUSAL = re.compile(
     r"\S+/v1/\S+ - Failed to load resource: the server responded with a status of 4\d\d .*"
 )
 SHOTS = PROJECT_DIR / "build" / "browser"
-OTHER_ORIGIN_PAGES = Path(__file__).resolve().parent / "pages"
+OTHER_ORIGIN_PAGES = Path(__file__).resolve().parents[1] / "pages"
 # Installed in every document before its own scripts: the policy violations it reports.
 RECORD_VIOLATIONS = """
 window.cspViolations = [];
@@ -83,6 +87,20 @@ OPTIONAL_PATHS = {
     "euler": ("/v1/rotations/from-euler", "/v1/rotations/to-euler"),
     "rotation-vector": ("/v1/rotations/from-rotation-vector", "/v1/rotations/to-rotation-vector"),
     "slerp": ("/v1/rotations/slerp",),
+    "transform": (
+        "/v1/transforms/to-matrix",
+        "/v1/transforms/to-dual-quaternion",
+        "/v1/transforms/to-exp-coords",
+    ),
+    "screw": ("/v1/transforms/interpolate",),
+}
+# The element each of them disables.
+OPTIONAL_FORMS = {
+    "euler": "form-euler",
+    "rotation-vector": "form-rotation-vector",
+    "slerp": "slerp",
+    "transform": "transform-inputs",
+    "screw": "screw",
 }
 
 
@@ -121,7 +139,7 @@ class Page:
         return found
 
     def type(self, form: str, key: str, values: list[Any]) -> None:
-        """Type ``values`` into the inputs of ``key``, as a person would, then wait."""
+        """Type ``values`` into the inputs of ``key``, then wait for what they sent."""
         fields = self.inputs(form, key)
         assert len(fields) == len(values)
         for field, value in zip(fields, values, strict=True):
@@ -129,6 +147,37 @@ class Page:
             field.send_keys(Keys.DELETE)
             field.send_keys(str(value))
         self.settle()
+
+    def type_slowly(self, form: str, key: str, values: list[Any]) -> None:
+        """Clear the inputs of ``key``, then type ``values`` one key at a time, waiting after
+        each key until the page has settled (a person slower than its debounce)."""
+        fields = self.inputs(form, key)
+        assert len(fields) == len(values)
+        for field in fields:
+            field.send_keys(Keys.CONTROL, "a")
+            field.send_keys(Keys.DELETE)
+            self.settle()
+        for field, value in zip(fields, values, strict=True):
+            for key_ in str(value):
+                field.send_keys(key_)
+                self.settle()
+
+    def enter(self, form: str, key: str) -> None:
+        """Press Enter in the last input of ``key``: the form is sent as it is."""
+        self.inputs(form, key)[-1].send_keys(Keys.ENTER)
+        self.settle()
+
+    def hint(self, form: str, key: str) -> str:
+        node = self.driver.find_element(By.CSS_SELECTOR, f"#{form} [data-key='{key}'] .hint-line")
+        return str(node.text) if node.is_displayed() else ""
+
+    def shown(self, selector: str) -> Any:
+        """The value an output holds (its data-value, JSON)."""
+        node = self.driver.find_element(By.CSS_SELECTOR, selector)
+        return json.loads(node.get_attribute("data-value") or "null")
+
+    def logged(self) -> int:
+        return len(self.driver.find_elements(By.CSS_SELECTOR, "#log .entry"))
 
     def numbers(self, form: str, key: str) -> list[float]:
         return [float(field.get_attribute("value") or "nan") for field in self.inputs(form, key)]
@@ -139,6 +188,17 @@ class Page:
 
     def curls(self) -> list[str]:
         return [pre.text for pre in self.driver.find_elements(By.CSS_SELECTOR, "#log .curl")]
+
+    def entries(self) -> list[tuple[str, str, str, str]]:
+        """The requests panel, newest first: (method and path, status, curl, answer)."""
+
+        def text(entry: WebElement, part: str) -> str:
+            return str(entry.find_element(By.CSS_SELECTOR, part).get_attribute("textContent"))
+
+        return [
+            (text(e, ".path"), text(e, ".code"), text(e, ".curl"), text(e, ".answer"))
+            for e in self.driver.find_elements(By.CSS_SELECTOR, "#log .entry")
+        ]
 
     def canvas_pixels(self) -> tuple[int, str]:
         """How many pixels differ from the background, and the picture as a data URL."""
@@ -217,21 +277,52 @@ def test_typed_quaternion_shows_the_matrix_and_axis_angle_the_api_answers(page: 
     assert page.numbers("form-axis-angle", "angle") == [axis_angle["angle"]]
 
 
-def test_each_request_is_shown_as_a_curl_command_that_gives_the_same_answer(page: Page) -> None:
+def test_each_request_is_shown_as_a_curl_command_that_gives_the_answer_shown(page: Page) -> None:
     page.open()
     page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
-    commands = page.curls()
-    matrix_command = next(c for c in commands if "/v1/rotations/to-matrix" in c)
-    assert '{"quaternion": [0.5, 0.5, 0.5, 0.5]}' in matrix_command
+    _, code, command, answer = next(
+        entry for entry in page.entries() if entry[0] == "POST /v1/rotations/to-matrix"
+    )
+    assert code == "200"
+    assert '"quaternion":[0.5,0.5,0.5,0.5]' in command
+    # The answer as the server wrote it: 0.0, not the 0 of a number parsed and printed again.
+    assert answer == '{"matrix":[[0.0,0.0,1.0],[1.0,0.0,0.0],[0.0,1.0,0.0]]}'
     if shutil.which("curl") is None:
         pytest.skip("curl is not installed: the command's answer was not checked")
-    run = subprocess.run(["bash", "-c", matrix_command], capture_output=True, text=True, timeout=30)
-    assert json.loads(run.stdout) == {"matrix": [[0.0, 0.0, 1.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]}
+    run = subprocess.run(["bash", "-c", command], capture_output=True, text=True, timeout=30)
+    assert run.stdout == answer
 
 
-def test_non_unit_quaternion_shows_the_api_message_and_normalize_fixes_it(page: Page) -> None:
+def test_typing_quaternions_key_by_key_shows_the_norm_and_logs_no_error(page: Page) -> None:
     page.open()
+    page.type_slowly("form-quaternion", "quaternion", ["0.5", "0.5", "", ""])
+    so_far = page.hint("form-quaternion", "quaternion")
+    assert so_far == "‖q‖ so far: 0.7071067811865476 (2 of 4 components)"
+    page.type_slowly("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])
+    assert page.hint("form-quaternion", "quaternion") == "‖q‖ = 1: a unit quaternion"
+    matrix = ok(page.api, "/v1/rotations/to-matrix", {"quaternion": [0.5] * 4})["matrix"]
+    assert page.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+    page.type_slowly("pair-inputs", "q1", [C, C, 0, 0])
+    page.type_slowly("pair-inputs", "q2", [0.5, 0.5, 0.5, 0.5])
+    assert page.hint("pair-inputs", "q2") == "‖q2‖ = 1: a unit quaternion"
+    composed = ok(page.api, "/v1/rotations/compose", {"rotations": [[C, C, 0, 0], [0.5] * 4]})
+    assert page.shown("#compose-0") == composed["quaternion"]
+    # Not one request refused, not one red line in the console.
+    assert [code for _, code, _, _ in page.entries() if code != "200"] == []
+    assert page.driver.get_log("browser") == []  # type: ignore[no-untyped-call]
+
+
+def test_non_unit_quaternion_waits_for_enter_then_shows_the_api_message_and_normalize_fixes_it(
+    page: Page,
+) -> None:
+    page.open()
+    before = page.logged()
     page.type("form-quaternion", "quaternion", [1.5, 0, 0, 0])
+    hint = page.hint("form-quaternion", "quaternion")
+    assert hint.startswith("‖q‖ = 1.5: not a unit quaternion yet; Enter sends it as it is.")
+    assert page.error("form-quaternion", "quaternion") == ""
+    assert page.logged() == before  # nothing sent while it is not a unit quaternion
+    page.enter("form-quaternion", "quaternion")
     assert "norm 1.5 is not within 1e-06 of 1" in page.error("form-quaternion", "quaternion")
     field = page.inputs("form-quaternion", "quaternion")[0]
     assert field.get_attribute("aria-invalid") == "true"
@@ -243,11 +334,58 @@ def test_non_unit_quaternion_shows_the_api_message_and_normalize_fixes_it(page: 
     assert page.numbers("form-matrix", "matrix") == [1, 0, 0, 0, 1, 0, 0, 0, 1]
 
 
-def test_a_value_that_is_not_a_number_gets_the_api_message(page: Page) -> None:
+def test_a_value_that_is_not_a_number_is_named_at_once_and_half_typed_ones_on_enter(
+    page: Page,
+) -> None:
     page.open()
+    before = page.logged()
     page.type("form-axis-angle", "axis", ["0", "x", "1"])
-    assert "expected a number, got a string" in page.error("form-axis-angle", "axis")
+    assert page.error("form-axis-angle", "axis") == '/axis/1: "x" is not a number'
     assert page.inputs("form-axis-angle", "axis")[1].get_attribute("aria-invalid") == "true"
+    page.type("form-axis-angle", "axis", ["0", "1e", "-"])
+    assert page.error("form-axis-angle", "axis") == ""  # on their way to numbers: no error yet
+    page.enter("form-axis-angle", "axis")
+    assert page.error("form-axis-angle", "axis") == (
+        "/axis/1: 1e is not a whole number yet\n/axis/2: - is not a whole number yet"
+    )
+    assert page.logged() == before  # the client was never asked to send them
+    page.type("form-axis-angle", "axis", ["0", "1e0", "-0"])
+    assert page.error("form-axis-angle", "axis") == ""
+    answer = ok(page.api, "/v1/rotations/from-axis-angle", {"axis": [0, 1, 0], "angle": 1.2})
+    assert page.numbers("form-quaternion", "quaternion") == answer["quaternion"]
+
+
+def test_a_matrix_that_is_not_a_rotation_gets_orthonormalize(page: Page) -> None:
+    page.open()
+    before = page.logged()
+    skewed: list[list[float]] = [[1, 0.1, 0], [0, 1, 0], [0, 0.2, 1]]
+    page.type("form-matrix", "matrix", [v for row in skewed for v in row])
+    assert page.hint("form-matrix", "matrix").startswith("Not a rotation matrix: max |RᵀR − I| = ")
+    assert page.logged() == before
+    page.driver.find_element(By.CSS_SELECTOR, "#form-matrix button.orthonormalize").click()
+    page.settle()
+    q = ok(page.api, "/v1/rotations/from-matrix", {"matrix": skewed, "orthonormalize": True})
+    matrix = ok(page.api, "/v1/rotations/to-matrix", {"quaternion": q["quaternion"]})["matrix"]
+    assert page.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
+    assert page.hint("form-matrix", "matrix") == ""
+    # The other forms follow from that matrix, as the API reads it.
+    again = ok(page.api, "/v1/rotations/from-matrix", {"matrix": matrix})["quaternion"]
+    assert page.numbers("form-quaternion", "quaternion") == again
+
+
+def test_no_number_is_cut_off_at_1280_pixels(page: Page) -> None:
+    page.open()
+    page.type("form-quaternion", "quaternion", [-C, 0, C, 0])  # matrix entries like 2.2e-16
+    page.type("pair-inputs", "q1", [-C, 0, 0, -C])
+    fields = page.driver.find_elements(By.CSS_SELECTOR, ".numbers input")
+    assert len(fields) > 30
+    assert any(len(f.get_attribute("value") or "") >= 19 for f in fields)
+    cut = page.script(
+        """return arguments[0].filter((f) => f.scrollWidth > f.clientWidth)
+          .map((f) => `${f.id}: ${f.value}`);""",
+        fields,
+    )
+    assert cut == []
 
 
 def test_axis_angle_and_matrix_forms_give_the_api_quaternion(page: Page) -> None:
@@ -276,7 +414,7 @@ def test_scalar_last_order_is_sent_to_the_api_and_labels_follow(page: Page) -> N
     page.type("form-quaternion", "quaternion", q)
     matrix = ok(page.api, "/v1/rotations/to-matrix", {"quaternion": q, "order": "xyzw"})["matrix"]
     assert page.numbers("form-matrix", "matrix") == [v for row in matrix for v in row]
-    assert any('"order": "xyzw"' in command for command in page.curls())
+    assert any('"order":"xyzw"' in command for command in page.curls())
     page.type("form-axis-angle", "angle", [1.0])
     axis = page.numbers("form-axis-angle", "axis")
     answer = ok(
@@ -326,7 +464,7 @@ def test_forms_are_enabled_for_the_paths_the_server_lists(page: Page) -> None:
     page.open()
     for name in OPTIONAL_PATHS:
         page.require(name)
-        form = page.driver.find_element(By.ID, name if name == "slerp" else f"form-{name}")
+        form = page.driver.find_element(By.ID, OPTIONAL_FORMS[name])
         assert form.get_attribute("disabled") is None, name
         assert "does not offer" not in form.text, name
 
@@ -349,7 +487,10 @@ def test_forms_are_disabled_where_the_server_does_not_list_their_paths(
         older = Page(driver, url, api)
         older.open()
         for name, paths in OPTIONAL_PATHS.items():
-            form = driver.find_element(By.ID, name if name == "slerp" else f"form-{name}")
+            # Without the transforms, the screw motion is off for the same reason.
+            if name == "screw":
+                paths = OPTIONAL_PATHS["transform"]
+            form = driver.find_element(By.ID, OPTIONAL_FORMS[name])
             assert form.get_attribute("disabled") is not None, name
             assert (form.get_attribute("data-missing") or "").split() == list(paths)
             assert f"does not offer POST {paths[0]}" in form.text
@@ -364,7 +505,8 @@ def test_controls_have_names_for_screen_readers(page: Page) -> None:
     page.open()
     controls = page.driver.find_elements(By.CSS_SELECTOR, "input, select, button, canvas")
     assert len(controls) > 30
-    unnamed = [c.get_attribute("id") or c.tag_name for c in controls if not c.accessible_name]
+    shown = [c for c in controls if c.is_displayed()]
+    unnamed = [c.get_attribute("id") or c.tag_name for c in shown if not c.accessible_name]
     assert unnamed == []
 
 
@@ -589,6 +731,116 @@ def test_slerp_play_animates_from_q1_to_q2(page: Page) -> None:
     assert shown == q2
 
 
+def test_after_play_the_view_says_it_draws_slerp_and_goes_back_to_the_forms(page: Page) -> None:
+    page.open()
+    page.require("slerp")
+    page.type("form-quaternion", "quaternion", [0.5, 0.5, 0.5, 0.5])  # 120 degrees
+    page.type("pair-inputs", "q1", [1, 0, 0, 0])
+    page.type("pair-inputs", "q2", [C, 0, 0, C])
+    canvas = page.driver.find_element(By.ID, "view")
+    caption = page.driver.find_element(By.ID, "view-caption")
+    back = page.driver.find_element(By.ID, "view-current")
+    assert caption.text == "The rotation of the forms."
+    assert not back.is_displayed()
+    assert "120.0 degrees" in (canvas.get_attribute("aria-label") or "")
+    page.driver.find_element(By.ID, "slerp-play").click()
+    wait_for(lambda: page.driver.find_element(By.ID, "slerp-play").text == "Play", 30, "Play")
+    page.settle()
+    assert caption.text == (
+        "Drawing slerp(q1, q2, 1.00) from the API, not the rotation of the forms."
+    )
+    assert "90.0 degrees" in (canvas.get_attribute("aria-label") or "")
+    assert page.numbers("form-quaternion", "quaternion") == [0.5, 0.5, 0.5, 0.5]
+    back.click()
+    assert caption.text == "The rotation of the forms."
+    assert "120.0 degrees" in (canvas.get_attribute("aria-label") or "")
+    assert not back.is_displayed()
+
+
+def transform_outputs(page: Page) -> dict[str, Any]:
+    return {
+        "matrix": page.shown("#transform-matrix"),
+        "dual_quaternion": page.shown("#transform-dual-quaternion"),
+        "exp_coords": page.shown("#transform-exp-coords"),
+    }
+
+
+def test_transform_panel_shows_the_api_matrix_dual_quaternion_and_exp_coords(page: Page) -> None:
+    page.open()
+    page.require("transform")
+    rotation, translation = [0.5, 0.5, 0.5, 0.5], [1, 2, 3]
+    page.type("transform-inputs", "rotation", rotation)
+    page.type("transform-inputs", "translation", translation)
+    body = {"rotation": rotation, "translation": translation}
+    assert transform_outputs(page) == {
+        "matrix": ok(page.api, "/v1/transforms/to-matrix", body)["matrix"],
+        "dual_quaternion": ok(page.api, "/v1/transforms/to-dual-quaternion", body)[
+            "dual_quaternion"
+        ],
+        "exp_coords": ok(page.api, "/v1/transforms/to-exp-coords", body)["exp_coords"],
+    }
+    cells = page.driver.find_elements(By.CSS_SELECTOR, "#transform-matrix output")
+    assert [c.text for c in cells[12:]] == ["0", "0", "0", "1"]
+    # A rotation on its way to unit norm sends nothing; Normalize makes it one.
+    before = transform_outputs(page)
+    page.type("transform-inputs", "rotation", [1, 1, 1, 1])
+    assert page.hint("transform-inputs", "rotation").startswith("‖q of T1‖ = 2: not a unit")
+    assert transform_outputs(page) == before
+    page.driver.find_element(By.CSS_SELECTOR, "#transform-inputs button.normalize").click()
+    page.settle()
+    assert page.numbers("transform-inputs", "rotation") == [0.5, 0.5, 0.5, 0.5]
+    assert transform_outputs(page) == before
+
+
+def test_screw_slider_moves_the_body_frame_along_the_api_screw_motion(page: Page) -> None:
+    page.open()
+    page.require("screw")
+    t1 = {"rotation": [1, 0, 0, 0], "translation": [0, 0, 0]}
+    t2 = {"rotation": [0, 0, 0, 1], "translation": [2, 0, 0]}
+    page.type("transform-inputs", "rotation", t1["rotation"])
+    page.type("transform-inputs", "translation", t1["translation"])
+    page.type("screw", "rotation", t2["rotation"])
+    page.type("screw", "translation", t2["translation"])
+    slider = page.driver.find_element(By.ID, "screw-s")
+    caption = page.driver.find_element(By.ID, "transform-caption")
+
+    def api(s: float) -> Any:
+        body = {
+            "times": [0, 1],
+            "rotation": [t1["rotation"], t2["rotation"]],
+            "translation": [t1["translation"], t2["translation"]],
+            "at": s,
+            "method": "screw",
+        }
+        return ok(page.api, "/v1/transforms/interpolate", body)
+
+    def pixels() -> str:
+        return str(page.script("return document.getElementById('transform-view').toDataURL()"))
+
+    slider.send_keys(Keys.HOME)
+    page.settle()
+    assert page.shown("#screw-rotation") == api(0)["rotation"] == t1["rotation"]
+    assert page.shown("#screw-translation") == api(0)["translation"] == t1["translation"]
+    assert caption.text.startswith("The body frame at s = 0.00 of the screw motion from T1")
+    start = pixels()
+    for _ in range(50):
+        slider.send_keys(Keys.ARROW_RIGHT)
+    page.settle()
+    s = float(slider.get_attribute("value") or "nan")
+    assert s == pytest.approx(0.5)
+    halfway = api(s)
+    assert page.shown("#screw-rotation") == halfway["rotation"]
+    assert page.shown("#screw-translation") == halfway["translation"]
+    assert halfway["translation"] == pytest.approx([1, -1, 0])  # along the screw, not the line
+    assert "s = 0.50" in caption.text
+    assert "(1.000, -1.000, 0.000)" in caption.text
+    assert pixels() != start
+    slider.send_keys(Keys.END)
+    page.settle()
+    assert page.shown("#screw-rotation") == api(1)["rotation"] == t2["rotation"]
+    assert page.shown("#screw-translation") == api(1)["translation"]
+
+
 def found_in(element: WebElement, selector: str) -> Callable[[], list[WebElement]]:
     return lambda: element.find_elements(By.CSS_SELECTOR, selector)
 
@@ -666,9 +918,10 @@ def test_redoc_lists_every_operation(page: Page) -> None:
 
 class OtherOrigin:
     """A static server on a second loopback port (another origin than the service's): the
-    pages of tests/pages, and a record of every path asked for."""
+    pages of tests/pages with the client the playground loads beside them (``client/``), and
+    a record of every path asked for."""
 
-    def __init__(self) -> None:
+    def __init__(self, root: Path) -> None:
         self.paths: list[str] = []
         recorded = self.paths
 
@@ -680,7 +933,9 @@ class OtherOrigin:
             def log_message(self, format: str, *args: Any) -> None:
                 pass  # quiet
 
-        handler = functools.partial(Handler, directory=str(OTHER_ORIGIN_PAGES))
+        shutil.copytree(OTHER_ORIGIN_PAGES, root)
+        shutil.copytree(STATIC_DIR / "client", root / "client")
+        handler = functools.partial(Handler, directory=str(root))
         self.server = ThreadingHTTPServer(("127.0.0.1", 0), handler)
         host, port = self.server.server_address[:2]
         self.origin = f"http://{host!s}:{port}"
@@ -697,8 +952,8 @@ class OtherOrigin:
 
 
 @pytest.fixture(scope="module")
-def other_origin() -> Iterator[OtherOrigin]:
-    with OtherOrigin() as server:
+def other_origin(tmp_path_factory: pytest.TempPathFactory) -> Iterator[OtherOrigin]:
+    with OtherOrigin(tmp_path_factory.mktemp("other-origin") / "pages") as server:
         yield server
 
 
@@ -748,6 +1003,9 @@ def test_the_pages_send_no_referrer(page: Page) -> None:
             sent.append((request["url"], request["referrerPolicy"], referer))
     urls = [url for url, _, _ in sent]
     assert any(url.endswith("/static/playground/playground.js") for url in urls)
+    # The page's requests went through the TypeScript client the service serves.
+    assert any(url.endswith("/static/client/index.js") for url in urls)
+    assert any(url.endswith("/static/client/wire.js") for url in urls)
     assert any(url.endswith("/v1/rotations/to-matrix") for url in urls)
     assert foreign(urls, page.base_url) == []
     assert [url for url, policy, referer in sent if policy != "no-referrer" or referer] == []
@@ -767,7 +1025,7 @@ def console_errors(driver: Chrome) -> list[str]:
 
 
 QUARTER_TURN = [C, 0, 0, C]
-POINTS = [[1, 0, 0], [0, 2, 0]]
+POINT = [1, 0, 0]
 
 
 def test_a_page_on_an_allowed_origin_reads_the_answers(
@@ -781,25 +1039,29 @@ def test_a_page_on_an_allowed_origin_reads_the_answers(
         calls = cross_origin_calls(driver, other_origin.origin, url)
         SHOTS.mkdir(parents=True, exist_ok=True)
         (SHOTS / "cross-origin-allowed.png").write_bytes(driver.get_screenshot_as_png())
-        answer = ok(api, "/v1/rotations/rotate", {"quaternion": QUARTER_TURN, "points": POINTS})
+        answer = ok(api, "/v1/rotations/rotate", {"quaternion": QUARTER_TURN, "points": POINT})
         npy = api.post(
             "/v1/rotations/rotate",
             params={"quaternion": ",".join(map(str, QUARTER_TURN))},
-            content=npy_bytes(POINTS),
+            content=npy_bytes([POINT]),
             headers={"content-type": "application/x-npy", "accept": "application/x-npy"},
         )
         metrics = api.get("/metrics").text
+    # The client's answers: the rotated point, in JSON and in .npy.
     assert calls["json"]["status"] == 200
-    assert calls["json"]["body"] == answer
+    assert calls["json"]["contentType"] == "application/json"
+    assert calls["json"]["body"] == answer["points"]
     assert calls["npy"]["status"] == 200
     assert calls["npy"]["contentType"] == "application/x-npy"
-    assert calls["npy"]["body"] == read_npy(npy.content).tolist()
-    # A failed request: the page reads the problem itself, not an opaque CORS failure.
+    assert calls["npy"]["body"] == read_npy(npy.content).tolist()[0]
+    # A failed request: the client throws the problem itself, not an opaque CORS failure.
     assert calls["problem"]["status"] == 422
-    assert calls["problem"]["body"]["type"] == "urn:versor:problem:invalid"
-    assert [e["pointer"] for e in calls["problem"]["body"]["errors"]] == ["/quaternion"]
-    # X-Request-ID is exposed to the page.
+    assert calls["problem"]["error"] == "InvalidInput"
+    assert calls["problem"]["problem"]["type"] == "urn:versor:problem:invalid"
+    assert [e["pointer"] for e in calls["problem"]["problem"]["errors"]] == ["/quaternion"]
+    # X-Request-ID is exposed to the page (and to the client's error).
     assert all(re.fullmatch(r"[0-9a-f]{32}", call["requestId"]) for call in calls.values())
+    assert calls["problem"]["problem"]["requestId"] == calls["problem"]["requestId"]
     # The browser asked first: JSON and .npy bodies are not simple requests.
     route = 'route="/v1/rotations/rotate"'
     preflights = f'versor_requests_total{{method="OPTIONS",{route},status="200"}}'
@@ -818,7 +1080,9 @@ def test_a_page_on_another_origin_is_refused_by_the_browser_without_the_setting(
         SHOTS.mkdir(parents=True, exist_ok=True)
         (SHOTS / "cross-origin-refused.png").write_bytes(driver.get_screenshot_as_png())
         metrics = api.get("/metrics").text
-    assert calls == {name: {"error": "TypeError: Failed to fetch"} for name in calls}
+    # The client sees what fetch sees: no answer at all.
+    refused = {"error": "ConnectionFailed", "cause": "TypeError: Failed to fetch"}
+    assert calls == dict.fromkeys(calls, refused)
     assert set(calls) == {"json", "npy", "problem"}
     errors = console_errors(driver)
     refusals = [m for m in errors if CORS_REFUSAL.fullmatch(m)]

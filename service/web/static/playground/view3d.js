@@ -5,6 +5,10 @@
 // along body z; red light on the left wing tip, green on the right, as on real aircraft), the
 // rotation axis and an arc marking the angle. Faces and segments are painted far to near.
 // Drag, or use the arrow keys on the focused canvas, to orbit the camera; Home resets it.
+//
+// RotationView draws one rotation about the origin. TransformView draws rigid transforms: the
+// body frame (and the aircraft) moved by one, the frames of other poses thinner and labelled,
+// and a trail of points (the path of the body's origin), scaled to fit them all.
 "use strict";
 
 (function () {
@@ -72,25 +76,15 @@
   }
   const AIRCRAFT = aircraft();
 
-  class RotationView {
+  // A canvas with an orbiting camera; `scene(paint)` adds what to draw through `paint`.
+  class View {
     constructor(canvas) {
       this.canvas = canvas;
       this.context = canvas.getContext("2d");
       this.azimuth = 40 * DEG;
       this.elevation = 22 * DEG;
-      this.q = [1, 0, 0, 0];
-      this.axis = null;
-      this.angle = 0;
       this._orbit();
       new ResizeObserver(() => this.draw()).observe(canvas);
-    }
-
-    // The rotation to show: a quaternion [w, x, y, z], and its axis and angle (radians).
-    set(q, axis, angle) {
-      this.q = q;
-      this.axis = axis;
-      this.angle = angle;
-      this.draw();
     }
 
     _orbit() {
@@ -131,6 +125,11 @@
       this.draw();
     }
 
+    // How far from the origin the scene reaches (the view is scaled to show it all).
+    extent() {
+      return 1.8;
+    }
+
     draw() {
       const canvas = this.canvas;
       const ratio = window.devicePixelRatio || 1;
@@ -150,7 +149,7 @@
       const eye = [ce * Math.cos(this.azimuth), ce * Math.sin(this.azimuth), Math.sin(this.elevation)];
       const right = unit(cross(scale(eye, -1), [0, 0, 1]));
       const up = cross(right, scale(eye, -1));
-      const size = Math.min(width, height) / 3.6;
+      const size = Math.min(width, height) / (2 * this.extent());
       const project = (p) => [width / 2 + size * dot(p, right), height / 2 - size * dot(p, up), dot(p, eye)];
 
       const items = []; // [depth, paint(g)]
@@ -194,33 +193,18 @@
           g.fillText(text, s[0], s[1]);
         }]);
       };
-      const dotAt = (p, color) => {
+      const dotAt = (p, color, radius = 4) => {
         const s = project(p);
         items.push([s[2] + 0.02, () => {
           g.fillStyle = color;
           g.beginPath();
-          g.arc(s[0], s[1], 4 * ratio, 0, 2 * Math.PI);
+          g.arc(s[0], s[1], radius * ratio, 0, 2 * Math.PI);
           g.fill();
         }]);
       };
-
-      // The fixed frame.
-      const E = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
-      ["x", "y", "z"].forEach((name, i) => {
-        segment([0, 0, 0], scale(E[i], 1.5), COLORS.fixed, 1.2, true);
-        label(scale(E[i], 1.66), name, COLORS.fixed, false);
-      });
-
-      // The aircraft, rotated.
-      const m = matrixOf(this.q);
-      const light = unit([0.4, 0.3, 1]);
-      for (const [vertices, color] of AIRCRAFT) {
-        const world = vertices.map((v) => apply(m, v));
-        const normal = unit(cross(sub(world[1], world[0]), sub(world[2], world[0])));
-        const shade = 0.55 + 0.45 * Math.abs(dot(normal, light));
-        const points = world.map(project);
+      const face = (points3, fill) => {
+        const points = points3.map(project);
         const depth = points.reduce((s, p) => s + p[2], 0) / points.length;
-        const fill = `rgb(${color.map((c) => Math.round(c * shade)).join(",")})`;
         items.push([depth, () => {
           g.fillStyle = fill;
           g.strokeStyle = "rgba(29, 43, 79, 0.35)";
@@ -232,24 +216,72 @@
           g.fill();
           g.stroke();
         }]);
-      }
-      dotAt(apply(m, [-0.2, 0.97, 0]), COLORS.port);
-      dotAt(apply(m, [-0.2, -0.97, 0]), COLORS.starboard);
+      };
 
-      // The body frame.
-      [COLORS.x, COLORS.y, COLORS.z].forEach((color, i) => {
-        const tip = apply(m, scale(E[i], 1.3));
-        segment([0, 0, 0], tip, color, 2.6, false);
-        head(apply(m, scale(E[i], 1.1)), tip, color);
-        label(apply(m, scale(E[i], 1.46)), ["x′", "y′", "z′"][i], color, true);
-      });
+      this.scene({ segment, head, label, dotAt, face });
+      items.sort((p, q) => p[0] - q[0]);
+      for (const [, paint] of items) paint(g);
+    }
+  }
 
+  const E = [[1, 0, 0], [0, 1, 0], [0, 0, 1]];
+
+  function fixedFrame(paint) {
+    ["x", "y", "z"].forEach((name, i) => {
+      paint.segment([0, 0, 0], scale(E[i], 1.5), COLORS.fixed, 1.2, true);
+      paint.label(scale(E[i], 1.66), name, COLORS.fixed, false);
+    });
+  }
+
+  // The aircraft and the body frame, rotated by m, scaled by `size` and moved to `origin`.
+  function body(paint, m, origin, size = 1, axisLabels = ["x′", "y′", "z′"], width = 2.6) {
+    const at = (p) => add(origin, apply(m, scale(p, size)));
+    const light = unit([0.4, 0.3, 1]);
+    for (const [vertices, color] of AIRCRAFT) {
+      const world = vertices.map((v) => apply(m, scale(v, size)));
+      const normal = unit(cross(sub(world[1], world[0]), sub(world[2], world[0])));
+      const shade = 0.55 + 0.45 * Math.abs(dot(normal, light));
+      paint.face(world.map((p) => add(origin, p)), `rgb(${color.map((c) => Math.round(c * shade)).join(",")})`);
+    }
+    paint.dotAt(at([-0.2, 0.97, 0]), COLORS.port);
+    paint.dotAt(at([-0.2, -0.97, 0]), COLORS.starboard);
+    frame(paint, m, origin, axisLabels, width, 1.3 * size);
+  }
+
+  function frame(paint, m, origin, axisLabels, width, length = 1.3) {
+    [COLORS.x, COLORS.y, COLORS.z].forEach((color, i) => {
+      const tip = add(origin, apply(m, scale(E[i], length)));
+      paint.segment(origin, tip, color, width, false);
+      paint.head(add(origin, apply(m, scale(E[i], length * 0.85))), tip, color);
+      if (axisLabels) paint.label(add(origin, apply(m, scale(E[i], length + 0.16))), axisLabels[i], color, true);
+    });
+  }
+
+  class RotationView extends View {
+    constructor(canvas) {
+      super(canvas);
+      this.q = [1, 0, 0, 0];
+      this.axis = null;
+      this.angle = 0;
+    }
+
+    // The rotation to show: a quaternion [w, x, y, z], and its axis and angle (radians).
+    set(q, axis, angle) {
+      this.q = q;
+      this.axis = axis;
+      this.angle = angle;
+      this.draw();
+    }
+
+    scene(paint) {
+      fixedFrame(paint);
+      body(paint, matrixOf(this.q || [1, 0, 0, 0]), [0, 0, 0]);
       // The rotation axis and the angle about it.
       if (this.axis && this.angle > 1e-9) {
         const a = unit(this.axis);
-        segment(scale(a, -1.55), scale(a, 1.55), COLORS.axis, 2, true);
-        head(scale(a, 1.35), scale(a, 1.6), COLORS.axis);
-        label(scale(a, 1.78), "axis", COLORS.axis, true);
+        paint.segment(scale(a, -1.55), scale(a, 1.55), COLORS.axis, 2, true);
+        paint.head(scale(a, 1.35), scale(a, 1.6), COLORS.axis);
+        paint.label(scale(a, 1.78), "axis", COLORS.axis, true);
         // An arc from u ⊥ a to u turned by the angle, around the axis at 1.05 along it.
         const helper = Math.abs(a[0]) < 0.9 ? [1, 0, 0] : [0, 1, 0];
         const u = unit(cross(a, helper));
@@ -258,17 +290,52 @@
         const at = (phi) => add(centre, add(scale(u, 0.42 * Math.cos(phi)), scale(v, 0.42 * Math.sin(phi))));
         const steps = Math.max(2, Math.ceil(this.angle / (4 * DEG)));
         for (let i = 0; i < steps; i++) {
-          segment(at((this.angle * i) / steps), at((this.angle * (i + 1)) / steps), COLORS.arc, 2.4, false);
+          paint.segment(at((this.angle * i) / steps), at((this.angle * (i + 1)) / steps), COLORS.arc, 2.4, false);
         }
-        head(at(this.angle * 0.9), at(this.angle), COLORS.arc);
-        label(add(at(this.angle / 2), scale(sub(at(this.angle / 2), centre), 0.45)),
+        paint.head(at(this.angle * 0.9), at(this.angle), COLORS.arc);
+        paint.label(add(at(this.angle / 2), scale(sub(at(this.angle / 2), centre), 0.45)),
           `${(this.angle / DEG).toFixed(1)}°`, COLORS.arc, true);
       }
+    }
+  }
 
-      items.sort((p, q) => p[0] - q[0]);
-      for (const [, paint] of items) paint(g);
+  class TransformView extends View {
+    constructor(canvas) {
+      super(canvas);
+      this.body = null;
+      this.frames = [];
+      this.trail = [];
+    }
+
+    // body: { q: [w, x, y, z], t: [x, y, z] }, drawn with the aircraft; frames: the same with
+    // a label, drawn thin; trail: points [x, y, z] joined by a dotted line.
+    set({ body: pose, frames = [], trail = [] }) {
+      this.body = pose;
+      this.frames = frames;
+      this.trail = trail;
+      this.draw();
+    }
+
+    extent() {
+      const points = [this.body, ...this.frames].filter(Boolean).map((f) => f.t).concat(this.trail);
+      const far = Math.max(0, ...points.map((p) => Math.hypot(p[0], p[1], p[2])));
+      return Math.max(1.8, far + 1.1);
+    }
+
+    scene(paint) {
+      fixedFrame(paint);
+      for (let i = 1; i < this.trail.length; i++) {
+        paint.segment(this.trail[i - 1], this.trail[i], COLORS.arc, 2, true);
+      }
+      for (const p of this.trail) paint.dotAt(p, COLORS.arc, 2.5);
+      for (const f of this.frames) {
+        frame(paint, matrixOf(f.q), f.t, null, 1.3, 0.8);
+        paint.label(add(f.t, [0, 0, -0.25]), f.label, COLORS.axis, true);
+      }
+      if (this.body) body(paint, matrixOf(this.body.q), this.body.t, 0.6);
     }
   }
 
   window.RotationView = RotationView;
+  window.TransformView = TransformView;
 })();
