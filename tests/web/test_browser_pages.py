@@ -338,12 +338,14 @@ def test_a_value_that_is_not_a_number_is_named_at_once_and_half_typed_ones_on_en
     page: Page,
 ) -> None:
     page.open()
-    before = page.logged()
     page.type("form-axis-angle", "axis", ["0", "x", "1"])
     assert page.error("form-axis-angle", "axis") == '/axis/1: "x" is not a number'
     assert page.inputs("form-axis-angle", "axis")[1].get_attribute("aria-invalid") == "true"
     page.type("form-axis-angle", "axis", ["0", "1e", "-"])
     assert page.error("form-axis-angle", "axis") == ""  # on their way to numbers: no error yet
+    # (A slow machine may have sent a whole axis on the way, such as [0, 2, 3]: never these.)
+    assert [code for _, code, _, _ in page.entries() if code != "200"] == []
+    before = page.logged()
     page.enter("form-axis-angle", "axis")
     assert page.error("form-axis-angle", "axis") == (
         "/axis/1: 1e is not a whole number yet\n/axis/2: - is not a whole number yet"
