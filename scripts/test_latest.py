@@ -1,6 +1,8 @@
 """``make test-latest``: the test suite against the newest releases of the stack versor pins.
 
-    python3 scripts/test_latest.py [PYTEST ARGUMENTS]   (default: make unit's: -n auto -m "not slow and not browser")
+    python3 scripts/test_latest.py [PYTEST ARGUMENTS]
+
+(default: make unit's, -n auto -m "not slow and not browser").
 
 Builds ``.venv-latest/`` afresh: the project and its dev tools from the lock files, as
 ``make install`` does, then ``pip install --upgrade`` of FastAPI, Starlette, pydantic,
