@@ -1,5 +1,10 @@
 """The peak memory of every endpoint at its item limit, JSON and .npy, read from the spec.
 
+    python -m attack.memory [--only PATH ...] [--form JSON|.npy] [--items N]
+
+measures them (or the endpoints named, in one form) and prints the table ``make attack``
+prints; it exits 1 when one peaks above ``BOUND_MB`` or is not answered 200.
+
 Every POST operation of openapi/openapi.json with a documented JSON example is sent with each
 of its batch fields (one item or a list of them) holding ``max_items`` items, the example's
 own items repeated (a field documented as increasing counts on from its example instead), and
@@ -14,9 +19,11 @@ just before the request (Linux's clear_refs), minus the server's idle level; bet
 the server hands its memory back, or is started afresh when it does not.
 """
 
+import argparse
 import functools
 import json
 import re
+import sys
 import time
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -28,6 +35,7 @@ from urllib.parse import urlencode
 import numpy as np
 import yaml  # type: ignore[import-untyped]
 
+from scripts.harness.report import say, table
 from scripts.harness.servers import Server, ToolError, reset_peak, server_env, status_kib
 from scripts.harness.wire import JSON, NPY, Client, npy_bytes
 from scripts.processes import PROJECT_DIR
@@ -43,6 +51,8 @@ BOUND_MB = 400.0
 # over-stated by at most this, never under-stated.
 SETTLED_MB = 16.0
 SETTLE_SECONDS = 5.0
+# The limits the manifest keeps at their defaults.
+MAX_ITEMS, MAX_BODY = 1_000_000, 64 * 1024 * 1024
 
 
 @dataclass(frozen=True)
@@ -299,3 +309,78 @@ def measure(requests: list[Request], env: dict[str, str], within: float = SETTLE
                 growth = _rss_mb(server, "VmHWM") - idle
                 peaks.append(Peak(request, reply.status, len(reply.body), growth, reply.seconds))
     return peaks
+
+
+def deployed_settings() -> tuple[dict[str, str], int]:
+    """The environment of a server configured like the manifest (its workers, every other
+    setting at its default), and the manifest's memory limit in bytes."""
+    env, limit = manifest_settings()
+    env.pop("VERSOR_LOG_LEVEL", None)
+    return server_env(int(env.get("VERSOR_WORKERS", "1")), env), limit
+
+
+def peak_table(peaks: list[Peak]) -> str:
+    """The peaks, the worst first, as ``make attack`` prints them."""
+    rows = [
+        [
+            p.request.endpoint,
+            p.request.form,
+            str(p.request.items),
+            f"{len(p.request.body) / MB:.1f}",
+            f"{p.answer_bytes / MB:.1f}",
+            str(p.status),
+            f"{p.growth_mb:.0f}",
+            f"{p.seconds:.2f}",
+        ]
+        for p in sorted(peaks, key=lambda p: -p.growth_mb)
+    ]
+    headers = ["endpoint", "format", "items", "body MB", "answer MB", "status", "peak growth MB"]
+    return table([*headers, "s"], rows)
+
+
+def over_bound(peaks: list[Peak]) -> tuple[list[str], list[str]]:
+    """The requests that peaked above BOUND_MB, and those not answered 200."""
+    over = [
+        f"{p.request.endpoint} {p.request.form} {p.growth_mb:.0f} MB"
+        for p in peaks
+        if p.growth_mb > BOUND_MB
+    ]
+    refused = [
+        f"{p.request.endpoint} {p.request.form} {p.status}" for p in peaks if p.status != 200
+    ]
+    return over, refused
+
+
+def main(argv: list[str] | None = None) -> int:
+    parser = argparse.ArgumentParser(prog="python -m attack.memory", description=__doc__)
+    parser.add_argument(
+        "--only", action="append", metavar="PATH", help="an endpoint's path (repeatable)"
+    )
+    parser.add_argument("--form", choices=("JSON", ".npy"), help="one form only")
+    parser.add_argument("--items", type=int, default=MAX_ITEMS, help="default: %(default)s")
+    args = parser.parse_args(argv)
+    requests = [
+        r
+        for r in requests_at_limit(args.items, MAX_BODY)
+        if (not args.only or r.endpoint.split("?")[0] in args.only)
+        and (args.form is None or r.form == args.form)
+    ]
+    if not requests:
+        parser.error("no endpoint of the spec matches")
+    settings, _ = deployed_settings()
+    try:
+        peaks = measure(requests, settings)
+    except ToolError as exc:
+        print(f"attack.memory: the run could not be carried out: {exc}", file=sys.stderr)
+        return 2
+    say(peak_table(peaks))
+    over, refused = over_bound(peaks)
+    for line in over:
+        say(f"over {BOUND_MB:.0f} MB: {line}")
+    for line in refused:
+        say(f"not answered 200: {line}")
+    return 1 if over or refused else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

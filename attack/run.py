@@ -230,10 +230,8 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
 def memory_at_limit(mode: str) -> Goal:
     """Every endpoint at its item limit (the short form: the worst few and the worst of each
     tag at a tenth of it), on a server configured as deployed."""
-    env, limit = memory.manifest_settings()
-    env.pop("VERSOR_LOG_LEVEL", None)
-    settings = server_env(int(env.get("VERSOR_WORKERS", "1")), env)
-    max_items, max_body = 1_000_000, 64 * 1024 * 1024  # the defaults the manifest keeps
+    settings, limit = memory.deployed_settings()
+    max_items, max_body = memory.MAX_ITEMS, memory.MAX_BODY
     requests = memory.requests_at_limit(max_items, max_body)
     say(f"\nMemory at the item limit ({max_items} items, bodies within {max_body} bytes):")
     if mode == "short":  # the worst at a tenth of the limit, then those at the limit
@@ -243,27 +241,8 @@ def memory_at_limit(mode: str) -> Goal:
         say(f"  the short form: the worst {len(requests)} of {len(tenth)} at {max_items // 10}")
     peaks = memory.measure(requests, settings)
     peaks.sort(key=lambda p: -p.growth_mb)
-    rows = [
-        [
-            p.request.endpoint,
-            p.request.form,
-            str(p.request.items),
-            f"{len(p.request.body) / memory.MB:.1f}",
-            f"{p.answer_bytes / memory.MB:.1f}",
-            str(p.status),
-            f"{p.growth_mb:.0f}",
-            f"{p.seconds:.2f}",
-        ]
-        for p in peaks
-    ]
-    headers = ["endpoint", "format", "items", "body MB", "answer MB", "status", "peak growth MB"]
-    headers.append("s")
-    say(table(headers, rows))
-    over = [f"{p.request.endpoint} {p.request.form} {p.growth_mb:.0f} MB" for p in peaks
-            if p.growth_mb > memory.BOUND_MB]  # fmt: skip
-    refused = [
-        f"{p.request.endpoint} {p.request.form} {p.status}" for p in peaks if p.status != 200
-    ]
+    say(memory.peak_table(peaks))
+    over, refused = memory.over_bound(peaks)
     worst = peaks[0]
     return Goal(
         f"every endpoint's peak at its item limit within {memory.BOUND_MB:.0f} MB of idle",

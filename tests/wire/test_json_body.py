@@ -6,14 +6,20 @@ simdjson fast path agrees with the strict path bit for bit on every document (si
 small fields included, the sign of an integer -0 included), takes exactly what the strict path
 takes, and steps aside for anything it cannot prove."""
 
+import functools
 import json
 import math
+from collections.abc import Iterator
+from contextlib import contextmanager
+from types import SimpleNamespace
 from typing import Any
+from unittest import mock
 
 import httpx
 import numpy as np
 import orjson
 import pytest
+import simdjson
 from hypothesis import given, settings
 from hypothesis import strategies as st
 from pydantic import BaseModel, ValidationError
@@ -496,3 +502,207 @@ def test_numbers_round_trip_exactly_through_the_fast_path(client: httpx.Client) 
     w = [q[0] for q in response.json()["conjugate"][: len(values)]]
     assert w == values
     assert [math.copysign(1, x) for x in w] == [math.copysign(1, x) for x in values]
+
+
+# -- long arrays read a chunk at a time ---------------------------------------------------------
+
+
+@contextmanager
+def chunked(cut_min: int, chunk: int) -> Iterator[None]:
+    """The fast path cutting arrays whose inside is over ``cut_min`` bytes into chunks of
+    about ``chunk`` bytes (tiny ones here, so that small documents are cut at every place)."""
+    with mock.patch.multiple(json_body, CUT_MIN_BYTES=cut_min, CHUNK_BYTES=chunk):
+        yield
+
+
+def fast_outcome(model: Any, body: bytes, max_items: int) -> Any:
+    """What the fast path makes of a body: None, the decoded model's fields, or its problem."""
+    try:
+        decoded = json_body._decode_fast(model, body, max_items)
+    except ProblemError as exc:
+        return ("problem", exc.kind, exc.detail, exc.errors)
+    return decoded
+
+
+def same_outcome(a: Any, b: Any) -> bool:
+    if a is None or b is None or isinstance(a, tuple) or isinstance(b, tuple):
+        return bool(a == b)
+    return same_decoding(a, b)
+
+
+def loose(document: Any, indent: int | None, separators: tuple[str, str]) -> bytes:
+    return (
+        json.dumps(document, indent=indent, separators=separators)
+        .replace("Infinity", "1e400")
+        .replace(f'"{MINUS_ZERO}"', "-0")
+        .encode()
+    )
+
+
+# Edits of a body's text at one place: what a chunk boundary must not hide.
+EDITS = st.sampled_from([b",", b"[", b"]", b" ", b"-", b"e", b"0", b"", b'"', b"[]", b",,"])
+
+
+@settings(max_examples=examples(300), deadline=None)
+@given(
+    points=st.lists(st.lists(SCALARS, min_size=2, max_size=4), max_size=12),
+    quaternion=st.one_of(
+        st.just([1, 0, 0, 0]), st.lists(st.lists(SCALARS, min_size=4, max_size=4), max_size=12)
+    ),
+    indent=st.sampled_from([None, 0, 2]),
+    separators=st.sampled_from([(",", ":"), (", ", ": "), (" ,\n", " : ")]),
+    edit=st.one_of(st.none(), st.tuples(st.floats(0, 1), st.integers(0, 2), EDITS)),
+    sizes=st.tuples(st.integers(4, 40), st.integers(1, 60)),
+    max_items=st.sampled_from([10**6, 5]),
+)
+def test_reading_in_chunks_changes_nothing(
+    points: Any,
+    quaternion: Any,
+    indent: int | None,
+    separators: tuple[str, str],
+    edit: Any,
+    sizes: tuple[int, int],
+    max_items: int,
+) -> None:
+    """Whatever the body, valid or broken at any place, and wherever its chunks end, the fast
+    path reading long arrays in chunks answers exactly as it does reading the body whole."""
+    body = loose({"quaternion": quaternion, "points": points}, indent, separators)
+    if edit is not None:
+        where, drop, insert = edit
+        at = int(where * len(body))
+        body = body[:at] + insert + body[at + drop :]
+    with chunked(len(body) + 1, len(body) + 1):
+        whole = fast_outcome(RotateRequest, body, max_items)
+    with chunked(*sizes):
+        assert same_outcome(fast_outcome(RotateRequest, body, max_items), whole)
+
+
+@settings(max_examples=examples(100), deadline=None)
+@given(
+    matrices=st.lists(
+        st.lists(st.lists(st.floats(-2, 2), min_size=3, max_size=3), min_size=3, max_size=3),
+        min_size=2,
+        max_size=8,
+    ),
+    sizes=st.tuples(st.integers(4, 40), st.integers(1, 60)),
+)
+def test_regular_batches_are_read_in_chunks_bit_for_bit(
+    matrices: Any, sizes: tuple[int, int]
+) -> None:
+    body = orjson.dumps({"matrix": matrices, "orthonormalize": True}, option=orjson.OPT_INDENT_2)
+    with chunked(*sizes):
+        assert json_body._Cuts.read(body).cuts  # the matrices were read in chunks, not whole
+        fast = json_body._decode_fast(FromMatrixRequest, body, 10**6)
+    assert fast is not None
+    assert same_decoding(fast, strict(FromMatrixRequest, body))
+
+
+class RecordingParser:
+    """simdjson's parser, noting the size of every document it is given in ``sizes``."""
+
+    def __init__(self, sizes: list[int]) -> None:
+        self.parser = simdjson.Parser()
+        self.sizes = sizes
+
+    def parse(self, data: bytes | bytearray) -> Any:
+        self.sizes.append(len(data))
+        return self.parser.parse(data)
+
+
+def test_simdjson_never_sees_more_than_a_chunk_of_a_long_array(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    points = np.random.default_rng(5).normal(size=(150_000, 3))
+    body = orjson.dumps(
+        {"quaternion": [0.5, 0.5, 0.5, 0.5], "points": points}, option=orjson.OPT_SERIALIZE_NUMPY
+    )
+    sizes: list[int] = []
+    parser = functools.partial(RecordingParser, sizes)
+    recording = SimpleNamespace(Parser=parser, Array=simdjson.Array, Object=simdjson.Object)
+    monkeypatch.setattr(json_body, "simdjson", recording)
+    fast = json_body._decode_fast(RotateRequest, body, 10**6)
+    assert fast is not None
+    np.testing.assert_array_equal(fast.points.values, points)
+    assert len(body) > 3 * json_body.CHUNK_BYTES
+    # Each chunk ends at the first comma between two points past CHUNK_BYTES.
+    assert len(sizes) > 3
+    assert max(sizes) <= json_body.CHUNK_BYTES + 100
+    assert sum(sizes) < len(body) + 1000  # every byte parsed once
+
+
+def errors_of(model: Any, body: bytes, max_items: int = 10**6) -> Any:
+    """The decoded body, or its problem."""
+    try:
+        return json_body.decode(model, body, max_items)
+    except ProblemError as exc:
+        return (exc.kind, exc.detail, exc.errors, exc.error_count)
+
+
+def strict_errors_of(model: Any, body: bytes, max_items: int = 10**6) -> Any:
+    """The same from the strict path alone, whatever the body's size."""
+    try:
+        json_body.check_number_limit(model, body, max_items)
+        document = json_body.parse(body)
+        json_body.check_item_limit(document, max_items, model)
+        return json_body.validate(model, document)
+    except ProblemError as exc:
+        return (exc.kind, exc.detail, exc.errors, exc.error_count)
+
+
+LONG = b"[" + b",".join([b"[0.5, 0.5, 0.5, 0.5]"] * 6000) + b"]"
+
+
+@pytest.mark.parametrize(
+    "body",
+    [
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG[:-1] + b",]}",  # a trailing comma
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG.replace(b"],[", b"],,[", 1) + b"}",
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG[:70_000] + b"][" + LONG[70_001:] + b"}",
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG[:70_000] + b"]]" + LONG[70_000:] + b"}",
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG[:70_000] + b"-" + LONG[70_000:] + b"}",
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG[:-1] + b",[0.5, 0.5, 0.5]]}",  # ragged
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG[:-1] + b",[0.5, 0.5, 0.5, [0.5]]]}",
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG[:-1] + b",[-0, 1, 0, 0]]}",
+        b'{"a": ["#0"], "b": ' + LONG + b"}",  # a marker of the body's own
+        b'{"a": ' + LONG + b', "b": ["#0"]}',
+        b'{"a": ' + LONG + b', "b": ["#1"]}',
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG + b', "order": "' + LONG + b'"}',  # in a string
+        b'{"a": [' + LONG.replace(b"[", b"").replace(b"]", b"") + b'], "b": [1, 0, 0, 0]}',
+        b'{"a": [1, 0, 0, 0' + b" " * 70_000 + b'], "b": ' + LONG + b"}",  # one long item
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG + b"}",
+        b'{"a": [1, 0, 0, 0], "b": ' + LONG + b"} ,",
+    ],
+)
+def test_long_arrays_in_chunks_are_judged_as_the_strict_path_judges_them(body: bytes) -> None:
+    expected = strict_errors_of(QuaternionPair, body)
+    with chunked(len(body) + 1, len(body) + 1):
+        whole = errors_of(QuaternionPair, body)
+    with chunked(64, 256):
+        small_chunks = errors_of(QuaternionPair, body)
+    for got in (whole, small_chunks, errors_of(QuaternionPair, body)):
+        if isinstance(expected, tuple):
+            assert got == expected
+        else:
+            assert same_decoding(got, expected)
+
+
+def test_a_long_array_over_the_item_limit_is_the_strict_paths_413() -> None:
+    body = b'{"a": [1, 0, 0, 0], "b": ' + LONG + b"}"
+    with chunked(64, 256):
+        assert json_body._Cuts.read(body).cuts
+        fast = errors_of(QuaternionPair, body, max_items=5999)
+    assert fast == strict_errors_of(QuaternionPair, body, max_items=5999)
+    assert fast[2][0].message == "6000 items, limit 5999"
+
+
+@settings(max_examples=examples(200), deadline=None)
+@given(
+    body=st.binary(max_size=300).map(lambda b: bytes(b"[], 0"[x % 5] for x in b)),
+    step=st.integers(1, 64),
+    limit=st.integers(1, 20),
+)
+def test_the_longest_run_is_the_same_a_block_at_a_time(body: bytes, step: int, limit: int) -> None:
+    with mock.patch.object(json_body, "_COUNT_STEP", len(body) + 1):
+        whole = json_body._longest_run(body, limit)
+    with mock.patch.object(json_body, "_COUNT_STEP", step):
+        assert json_body._longest_run(body, limit) == whole

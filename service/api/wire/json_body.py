@@ -9,9 +9,10 @@ The document is parsed by orjson, and only where orjson could have read it other
 duplicate key it kept the last of, an integer ``-0``) or refuses it, by the standard
 library's decoder with hooks, which also says where a malformed body is wrong (line, column,
 pointer). For large bodies ``decode`` first tries a fast path that parses with simdjson and
-copies each batch field straight into a NumPy array (no Python float per number); like the
-orjson step it only ever *accepts*: whenever it cannot prove the document valid exactly as
-the strict path would judge it, the strict path decides, errors and all.
+copies each batch field straight into a NumPy array (no Python float per number), a long
+array a chunk at a time, so that what it holds beside the body is little more than the
+arrays; like the orjson step it only ever *accepts*: whenever it cannot prove the document
+valid exactly as the strict path would judge it, the strict path decides, errors and all.
 """
 
 import difflib
@@ -25,6 +26,7 @@ from dataclasses import dataclass
 from typing import Any, TypeVar
 
 import numpy as np
+import numpy.typing as npt
 import orjson
 import simdjson
 from pydantic import BaseModel, ValidationError
@@ -34,6 +36,7 @@ from service.api.contract.fields import (
     BATCH_TAGS,
     MANY,
     Batch,
+    FloatArray,
     OneOrMany,
     batch_fields,
     nested_lists,
@@ -426,22 +429,21 @@ def _longest_run(body: bytes | bytearray, limit: int) -> tuple[int, int]:
     """The most values between two brackets of ``body``, counted only where there could be
     more than ``limit`` (0 where nowhere could), and the offset of the bracket before them:
     a stretch of fewer than 2 * limit bytes holds at most ``limit`` values, each a digit and
-    a comma at least."""
+    a comma at least. A megabyte at a time, each block's brackets after the last one of the
+    block before: the positions of every bracket of a large body are never held at once."""
     data = np.frombuffer(body, dtype=np.uint8)
-    brackets = np.concatenate(
-        [
-            np.flatnonzero((block == ord("[")) | (block == ord("]"))) + start
-            for start in range(0, len(data), _COUNT_STEP)
-            for block in (data[start : start + _COUNT_STEP],)
-        ]
-    )
-    if len(brackets) < 2:
-        return 0, 0
-    long = np.flatnonzero(np.diff(brackets) >= 2 * limit)
-    for i in long.tolist():
-        run = int(np.count_nonzero(data[brackets[i] : brackets[i + 1]] == ord(","))) + 1
-        if run > limit:
-            return run, int(brackets[i])
+    before = np.empty(0, dtype=np.intp)  # the last bracket seen
+    for start in range(0, len(data), _COUNT_STEP):
+        block = data[start : start + _COUNT_STEP]
+        found = np.flatnonzero((block == ord("[")) | (block == ord("]")))
+        if not len(found):
+            continue
+        brackets = np.concatenate([before, found + start])
+        for i in np.flatnonzero(np.diff(brackets) >= 2 * limit).tolist():
+            run = int(np.count_nonzero(data[brackets[i] : brackets[i + 1]] == ord(","))) + 1
+            if run > limit:
+                return run, int(brackets[i])
+        before = brackets[-1:]
     return 0, 0
 
 
@@ -482,17 +484,41 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
     its own. Regularity is checked on the raw bytes: with numbers and whitespace deleted, the
     document must equal the skeleton its values imply (so a ragged batch or a nested array,
     which simdjson's flattening copy would not notice, steps aside).
+
+    simdjson's document of a body takes several times the body (a padded copy, an index of
+    every comma, bracket and number, two 8-byte slots per number), so the long arrays of
+    numbers (``_Cuts``) are parsed a chunk at a time into their arrays, and simdjson sees the
+    rest of the body with a marker in place of each: the body is valid JSON where that frame
+    and every chunk are, and its skeleton is checked in the same pieces.
     """
+    cuts = _Cuts.read(body)
     try:
-        document = simdjson.Parser().parse(body)
+        return _decode_frame(model, body, max_items, cuts)
+    except _UncutError:
+        pass
+    del cuts
+    return _decode_frame(model, body, max_items, _Cuts(body, []))
+
+
+class _UncutError(Exception):
+    """A cut that is not a batch of items (one long item, an array in a small field): the
+    body is read again, whole, as the fast path reads a body without cuts."""
+
+
+def _decode_frame(
+    model: type[ModelT], body: bytes | bytearray, max_items: int, cuts: "_Cuts"
+) -> ModelT | None:
+    try:
+        document = simdjson.Parser().parse(cuts.frame)
     except (ValueError, RuntimeError):  # not JSON or UTF-8, a number out of range, too deep
         return None
     if not isinstance(document, simdjson.Object):
         return None
-    read = _read_object(model, document, (), max_items)
-    if read is None:
+    read = _read_object(model, document, (), max_items, cuts)
+    if read is None or not cuts.all_taken() or cuts.irregular:
         return None
-    if body.translate(None, _NUMBER_AND_SPACE) != read.skeleton.translate(None, _NUMBER_AND_SPACE):
+    skeleton = read.skeleton.translate(None, _NUMBER_AND_SPACE)
+    if cuts.frame.translate(None, _NUMBER_AND_SPACE) != skeleton:
         return None
     zeros = any((batch.values == 0).any() for batch in read.batches())
     if (zeros or _holds_integer_zero(list(read.small.values()))) and _has_integer_minus_zero(body):
@@ -504,11 +530,261 @@ def _decode_fast(model: type[ModelT], body: bytes | bytearray, max_items: int) -
     return read.fill(instance)
 
 
+# An array of numbers whose inside is at least this long is read a chunk of about
+# CHUNK_BYTES at a time (see _Cuts); a shorter one with the rest of the body.
+CUT_MIN_BYTES = 64 * 1024
+CHUNK_BYTES = 1 << 20
+
+# 1 for each byte no array of JSON numbers holds (nested or not, with any whitespace), else 0.
+_BREAKS = bytes(byte not in b"0123456789.eE+-,[] \t\n\r" for byte in range(256))
+_OPEN, _CLOSE, _COMMA = ord("["), ord("]"), ord(",")
+
+
+@dataclass(slots=True)
+class _Cut:
+    """A long array of numbers of the body, read a chunk at a time: how many items it holds,
+    the shape of its first item, whether every item has that shape (as the skeleton check
+    would find), and all its numbers, flat (as simdjson's flattening copy gives them)."""
+
+    items: int
+    shape: tuple[int, ...]
+    regular: bool
+    numbers: FloatArray
+
+    def batch(self, where: str, spec: OneOrMany, max_items: int) -> Batch | None:
+        """The batch of a field whose items this array holds, or None: as ``_copy_batch``."""
+        if -1 in spec.item_shape:
+            return None
+        size = math.prod(spec.item_shape)
+        if self.numbers.size > max_items * size:
+            raise _too_many_numbers(where, self.numbers.size, max_items * size)
+        if self.numbers.size != self.items * size:
+            return None
+        return Batch(self.numbers.reshape((self.items, *spec.item_shape)), pointer=where)
+
+
+class _Cuts:
+    """The long arrays of numbers of a body, each read a chunk at a time, and the frame: the
+    body with the inside of each replaced by a marker, the string ``"#k"`` for the k-th.
+
+    Soundness: a cut's chunks are stretches of its inside between commas, each parsed as the
+    inside of an array of at least one value; the frame is parsed as the whole document. If
+    the frame is valid JSON with ``["#k"]`` there, putting a valid sequence of values back
+    in place of the marker gives valid JSON, with the values the chunks read (a stretch that
+    was not an array's inside, say one within a string, leaves ``#`` outside any string in
+    the frame, which is then not JSON). The markers are taken in the order of the body, each
+    exactly once, or the fast path steps aside: one the body itself holds cannot pass for a
+    cut's. Only byte stretches of the array bytes (numbers, commas, brackets, whitespace) are
+    cut, so no string, key or object of the body is ever in a chunk.
+    """
+
+    def __init__(self, frame: bytes | bytearray, cuts: list[_Cut]) -> None:
+        self.frame = frame
+        self.cuts = cuts
+        self.taken = 0
+        self.irregular = False  # a batch taken whose skeleton is not its items'
+
+    @classmethod
+    def read(cls, body: bytes | bytearray) -> "_Cuts":
+        """The cuts of ``body`` and its frame; none where a chunk is not JSON (an array that
+        holds something else than numbers, say), so that simdjson reads the body whole."""
+        data = np.frombuffer(body, dtype=np.uint8)
+        layouts = [
+            layout
+            for start, end in _array_runs(body, CUT_MIN_BYTES)
+            if (layout := _layout(body, data, start, end)) is not None
+            and layout.close - layout.first > CUT_MIN_BYTES
+        ]
+        if not layouts:
+            return cls(body, [])
+        parser = simdjson.Parser()
+        cuts: list[_Cut] = []
+        parts: list[bytes | memoryview] = []
+        at = 0
+        with memoryview(body) as view:
+            for index, layout in enumerate(layouts):
+                cut = _read_cut(view, layout, parser)
+                if cut is None:  # (not an array of values: the body is read whole)
+                    return cls(body, [])
+                cuts.append(cut)
+                parts += [view[at : layout.first], f'"#{index}"'.encode()]
+                at = layout.close
+            parts.append(view[at:])
+            frame = b"".join(parts)
+            del parts
+        return cls(frame, cuts)
+
+    @staticmethod
+    def marker(value: Any) -> int | None:
+        """The index of the cut a value of the frame stands for, or None."""
+        if isinstance(value, simdjson.Array) and len(value) == 1:
+            text = value[0]
+            if isinstance(text, str) and text[:1] == "#" and text[1:].isdigit():
+                return int(text[1:])
+        return None
+
+    def take(self, index: int) -> _Cut | None:
+        """The cut ``index`` if it is the next in the body's order, else None."""
+        if index != self.taken or index >= len(self.cuts):
+            return None
+        self.taken += 1
+        return self.cuts[index]
+
+    def all_taken(self) -> bool:
+        return self.taken == len(self.cuts)
+
+
+def _array_runs(body: bytes | bytearray, least: int) -> list[tuple[int, int]]:
+    """The maximal stretches [start, end) of array bytes in ``body`` at least ``least`` long;
+    a megabyte at a time, those holding no other byte (most, in a large body) at a glance."""
+    runs: list[tuple[int, int]] = []
+    began = 0  # where the run reaching into the next block began
+    for start in range(0, len(body), _COUNT_STEP):
+        breaks = body[start : start + _COUNT_STEP].translate(_BREAKS)
+        if breaks.find(1) < 0:
+            continue
+        where = np.flatnonzero(np.frombuffer(breaks, dtype=np.bool_)) + start
+        starts = np.concatenate([[began], where[:-1] + 1])
+        long = np.flatnonzero(where - starts >= least)
+        runs += [(int(starts[i]), int(where[i])) for i in long.tolist()]
+        began = int(where[-1]) + 1
+    if len(body) - began >= least:
+        runs.append((began, len(body)))
+    return runs
+
+
+@dataclass(frozen=True, slots=True)
+class _Layout:
+    """An array of a run of array bytes: its inside [first, close), where its chunks end (the
+    last at ``close``), and how many commas it holds."""
+
+    first: int
+    close: int
+    ends: list[int]
+    commas: int
+
+
+def _layout(
+    body: bytes | bytearray, data: npt.NDArray[np.uint8], start: int, end: int
+) -> _Layout | None:
+    """The array that opens a run of array bytes (after any whitespace) and closes at its
+    last closing bracket, or None. (Any stretch from an opening to a closing bracket is sound
+    to cut, see ``_Cuts``; one that is not an array's inside is not JSON in the frame.)"""
+    head = bytes(body[start : min(end, start + 64)])
+    open_ = start + len(head) - len(head.lstrip(b" \t\n\r"))
+    if open_ >= end or body[open_] != _OPEN:
+        return None
+    close = body.rfind(b"]", open_, end)
+    if close < 0:
+        return None
+    first = open_ + 1
+    ends = list(_chunk_ends(body, data, first, close))
+    commas = sum(
+        int(np.count_nonzero(data[at : min(at + _COUNT_STEP, close)] == _COMMA))
+        for at in range(first, close, _COUNT_STEP)
+    )
+    return _Layout(first, close, ends, commas)
+
+
+def _chunk_ends(
+    body: bytes | bytearray, data: npt.NDArray[np.uint8], first: int, close: int
+) -> Iterator[int]:
+    """Where the chunks of the inside [first, close) of an array end: at the first comma
+    between two of its items (depth 1) at least CHUNK_BYTES past the chunk's start, and at
+    ``close``. Items nesting k arrays, written without whitespace between their brackets,
+    end with k closing brackets and a comma, which nothing else in such items does (found by
+    ``bytes.find``); else the depth is counted."""
+    head = bytes(body[first : first + 64]).translate(None, b" \t\n\r")
+    nesting = len(head) - len(head.lstrip(b"["))
+    boundary = b"]" * nesting + b","
+    start = first
+    while close - start > CHUNK_BYTES:
+        scan = start + CHUNK_BYTES
+        found = body.find(boundary, scan, close)
+        if found >= 0:
+            comma: int | None = found + nesting
+        else:
+            block = data[start:scan]
+            depth = 1 + int(np.count_nonzero(block == _OPEN))
+            comma = _depth_one_comma(
+                data, scan, close, depth - int(np.count_nonzero(block == _CLOSE))
+            )
+        if comma is None:
+            break
+        yield comma
+        start = comma + 1
+    yield close
+
+
+def _depth_one_comma(data: npt.NDArray[np.uint8], scan: int, limit: int, depth: int) -> int | None:
+    """The first comma at depth 1 from ``scan`` (where the depth is ``depth``) before
+    ``limit``, looked for in windows of growing size; or None."""
+    width = 4096
+    while scan < limit:
+        block = data[scan : min(scan + width, limit)]
+        where = np.flatnonzero((block == _OPEN) | (block == _CLOSE) | (block == _COMMA))
+        kinds = block[where]
+        level = np.cumsum((kinds == _OPEN).astype(np.intp) - (kinds == _CLOSE)) + depth
+        found = np.flatnonzero((kinds == _COMMA) & (level == 1))
+        if len(found):
+            return scan + int(where[found[0]])
+        if len(level):
+            depth = int(level[-1])
+        scan, width = scan + len(block), 2 * width
+    return None
+
+
+def _read_cut(view: memoryview, layout: _Layout, parser: "simdjson.Parser") -> _Cut | None:
+    """The array of ``layout``, a chunk at a time, or None where a chunk is not the inside of
+    an array of at least one value."""
+    numbers: FloatArray = np.empty(layout.commas + 1)  # at most one number more than commas
+    items = count = 0
+    shape: tuple[int, ...] = ()
+    item = b""
+    regular = True
+    start = layout.first
+    for end in layout.ends:
+        text = b"".join((b"[", view[start:end], b"]"))
+        start = end + 1
+        try:
+            chunk = parser.parse(text)
+        except (ValueError, RuntimeError):
+            return None
+        if not isinstance(chunk, simdjson.Array) or not len(chunk):
+            return None
+        if not items:
+            shape = _first_shape(chunk)
+            item = _skeleton(shape)
+        size = len(chunk)
+        flat = np.frombuffer(chunk.as_buffer(of_type="d"), dtype=np.float64)
+        del chunk  # (the parser reads the next chunk only once nothing refers to this one)
+        if count + flat.size > len(numbers):
+            return None  # (more numbers than commas: not JSON, which simdjson refused)
+        numbers[count : count + flat.size] = flat
+        regular = regular and text.translate(None, _NUMBER_AND_SPACE) == (
+            b"[" + (item + b",") * (size - 1) + item + b"]"
+        )
+        items, count = items + size, count + flat.size
+    return _Cut(items, shape, regular, numbers[:count])
+
+
+def _first_shape(array: "simdjson.Array") -> tuple[int, ...]:
+    """The shape of an array's first item, read along first elements: () for a number."""
+    shape: list[int] = []
+    node = array[0]
+    while isinstance(node, simdjson.Array):
+        shape.append(len(node))
+        if not len(node):
+            break
+        node = node[0]
+    return tuple(shape)
+
+
 @dataclass(frozen=True, slots=True)
 class _Read:
     """An object of the body as the fast path read it: its small fields as values (its batch
     fields as empty lists, to be validated as empty batches), its batches, the elements of
-    its nested lists, and the skeleton of its bytes."""
+    its nested lists, and the skeleton of its bytes (a cut's marker where the frame has it)."""
 
     small: dict[str, Any]
     arrays: dict[str, Batch]
@@ -537,6 +813,7 @@ def _read_object(
     document: "simdjson.Object",
     where: tuple[str | int, ...],
     max_items: int,
+    cuts: _Cuts,
 ) -> _Read | None:
     """An object of the body (at ``where``) as the fast path reads it, or None."""
     keys = list(document.keys())
@@ -550,10 +827,26 @@ def _read_object(
     for key in keys:
         value = document[key]
         spec = fields.get(key)
-        if isinstance(value, simdjson.Array) and len(value) > max_items:
+        index = _Cuts.marker(value)
+        if index is not None:
+            cut = cuts.take(index)
+            if cut is None:
+                return None
+            if cut.items > max_items:  # as the strict path would
+                raise _too_many_items(pointer(*where, key), cut.items, max_items)
+            if spec is None or 1 + len(cut.shape) <= spec.depth:
+                raise _UncutError  # a long array in a small field, or one long item
+            batch = cut.batch(pointer(*where, key), spec, max_items)
+            if batch is None:
+                return None
+            cuts.irregular |= not cut.regular or cut.shape != spec.item_shape
+            arrays[key] = batch
+            small[key] = []  # validated as an empty batch, then replaced
+            part = f'["#{index}"]'.encode()
+        elif isinstance(value, simdjson.Array) and len(value) > max_items:
             # as the strict path would
             raise _too_many_items(pointer(*where, key), len(value), max_items)
-        if spec is not None and isinstance(value, simdjson.Array) and _is_many(value, spec):
+        elif spec is not None and isinstance(value, simdjson.Array) and _is_many(value, spec):
             batch = _copy_batch(value, pointer(*where, key), spec, max_items)
             if batch is None:
                 return None
@@ -562,11 +855,11 @@ def _read_object(
             part = _skeleton(batch.values.shape)
         elif key in nested and isinstance(value, simdjson.Array):
             read: list[_Read] = []
-            for index in range(len(value)):
-                element = value[index]
+            for position in range(len(value)):
+                element = value[position]
                 if not isinstance(element, simdjson.Object):
                     return None
-                inner = _read_object(nested[key], element, (*where, key, index), max_items)
+                inner = _read_object(nested[key], element, (*where, key, position), max_items, cuts)
                 if inner is None:
                     return None
                 read.append(inner)
@@ -608,6 +901,16 @@ def _is_many(value: "simdjson.Array", spec: OneOrMany) -> bool:
     return len(value) == 0 or depth > spec.depth
 
 
+def _too_many_numbers(where: str, count: int, limit: int) -> ProblemError:
+    # More numbers than max_items whole items, in fewer items (an item of 8 000 000 numbers,
+    # say): refused here rather than rebuilt as Python floats by the strict path.
+    return ProblemError(
+        TOO_LARGE,
+        f"The request holds more numbers than the limit of {limit} in {where}.",
+        [ErrorItem(pointer=where, message=f"{count} numbers, limit {limit}")],
+    )
+
+
 def _copy_batch(
     value: "simdjson.Array", where: str, spec: OneOrMany, max_items: int
 ) -> Batch | None:
@@ -619,13 +922,7 @@ def _copy_batch(
         return None
     size = math.prod(spec.item_shape)
     if flat.size > max_items * size:
-        # More numbers than max_items whole items, in fewer items (an item of 8 000 000
-        # numbers, say): refused here rather than rebuilt as Python floats by the strict path.
-        raise ProblemError(
-            TOO_LARGE,
-            f"The request holds more numbers than the limit of {max_items * size} in {where}.",
-            [ErrorItem(pointer=where, message=f"{flat.size} numbers, limit {max_items * size}")],
-        )
+        raise _too_many_numbers(where, flat.size, max_items * size)
     if flat.size != len(value) * size:
         return None
     return Batch(flat.reshape((len(value), *spec.item_shape)), pointer=where)

@@ -22,6 +22,11 @@ from service.core.quaternion import Order, to_order
 FloatArray = npt.NDArray[np.float64]
 Field = FloatArray | npt.NDArray[np.bool_] | float | bool
 
+# Rows of an answer's array that one call of orjson writes. orjson builds a node for every
+# row of a multi-dimensional array before it writes a byte, which for a million matrices
+# holds several times the answer itself; a block at a time holds one block's nodes.
+ENCODE_ROWS = 4096
+
 
 class Answer:
     """The result of an endpoint: ``fields`` by name, each an array of one row per item (or,
@@ -65,6 +70,26 @@ def render(
             name: np.ascontiguousarray(value) if isinstance(value, np.ndarray) else value
             for name, value in fields.items()
         }
-    # orjson writes the arrays from their buffers: no Python float per number.
-    content = orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY)
-    return Response(content=content, media_type=JSON, headers=headers)
+    return Response(content=json_document(document), media_type=JSON, headers=headers)
+
+
+def json_document(document: Mapping[str, Any]) -> bytes:
+    """``orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY)``, byte for byte, with each
+    long array written ENCODE_ROWS rows at a time into the one answer: orjson writes the
+    arrays from their buffers (no Python float per number), and what it holds besides the
+    answer is one block's worth."""
+    parts: list[bytes | memoryview] = []
+    for name, value in document.items():
+        parts += [b"," if parts else b"{", orjson.dumps(name), b":"]
+        if isinstance(value, np.ndarray) and value.ndim and len(value) > ENCODE_ROWS:
+            parts.append(b"[")
+            for start in range(0, len(value), ENCODE_ROWS):
+                block = orjson.dumps(
+                    value[start : start + ENCODE_ROWS], option=orjson.OPT_SERIALIZE_NUMPY
+                )
+                parts += [b"," if start else b"", memoryview(block)[1:-1]]
+            parts.append(b"]")
+        else:
+            parts.append(orjson.dumps(value, option=orjson.OPT_SERIALIZE_NUMPY))
+    parts.append(b"}" if parts else b"{}")
+    return b"".join(parts)
