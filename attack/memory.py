@@ -43,9 +43,10 @@ from scripts.processes import PROJECT_DIR
 SPEC = PROJECT_DIR / "openapi" / "openapi.json"
 MANIFEST = PROJECT_DIR / "deploy" / "kubernetes" / "deployment.yaml"
 MB = 1e6
-# A request's peak above the idle level, per worker: two of them at once (the heavy threads of
-# a worker on 2 cores) and the idle worker (about 70 MB) stay within the manifest's 1 GiB.
-BOUND_MB = 400.0
+# A request's peak above the idle level: the manifest's pod (1 GiB) runs one worker with one
+# heavy thread (VERSOR_HEAVY_THREADS=1), so one such peak, the idle worker (about 70 MB) and the
+# bodies of five 64 MiB requests waiting their turn fit in it.
+BOUND_MB = 650.0
 # Back to within this much of the idle level between requests, or the server is restarted:
 # what stays resident of one request may be reused by the next, so a peak above idle is
 # over-stated by at most this, never under-stated.

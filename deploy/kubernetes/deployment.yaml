@@ -56,9 +56,13 @@ spec:
               value: "20"
             - name: VERSOR_LOG_LEVEL
               value: info
+            # One large request computing at a time (the pod has one CPU; the node's cores
+            # would otherwise set it): its peak and the bodies waiting fit in the limit.
+            - name: VERSOR_HEAVY_THREADS
+              value: "1"
           resources:
-            # Idle: about 65 MB. A request at the item limit (1 000 000 points) peaks at
-            # about 300 MB while its JSON is parsed and written.
+            # Idle: about 70 MB. A request at the item limit (1 000 000 items) peaks at up to
+            # 650 MB above that (README, "peak growth"; make attack holds every endpoint to it).
             requests:
               cpu: 500m
               memory: 256Mi

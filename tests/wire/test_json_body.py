@@ -9,6 +9,7 @@ takes, and steps aside for anything it cannot prove."""
 import functools
 import json
 import math
+import re
 from collections.abc import Iterator
 from contextlib import contextmanager
 from types import SimpleNamespace
@@ -706,3 +707,22 @@ def test_the_longest_run_is_the_same_a_block_at_a_time(body: bytes, step: int, l
         whole = json_body._longest_run(body, limit)
     with mock.patch.object(json_body, "_COUNT_STEP", step):
         assert json_body._longest_run(body, limit) == whole
+
+
+@settings(max_examples=examples(200), deadline=None)
+@given(
+    body=st.binary(max_size=400).map(lambda b: bytes(b'[], 0"a'[x % 7] for x in b)),
+    step=st.integers(1, 64),
+    least=st.integers(1, 30),
+)
+def test_runs_of_array_bytes_are_found_alike_few_or_many_and_in_any_blocks(
+    body: bytes, step: int, least: int
+) -> None:
+    expected = [
+        (m.start(), m.end())
+        for m in re.finditer(rb"[\[\], 0]+", body)
+        if m.end() - m.start() >= least
+    ]
+    for few in (0, 3, 64):
+        with mock.patch.multiple(json_body, _COUNT_STEP=step, _FEW_BREAKS=few):
+            assert json_body._array_runs(body, least) == expected

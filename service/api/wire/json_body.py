@@ -531,13 +531,15 @@ def _decode_frame(
 
 
 # An array of numbers whose inside is at least this long is read a chunk of about
-# CHUNK_BYTES at a time (see _Cuts); a shorter one with the rest of the body.
-CUT_MIN_BYTES = 64 * 1024
+# CHUNK_BYTES at a time (see _Cuts); a shorter one with the rest of the body, whose document
+# costs a few megabytes at most (and a body shorter than this is not looked into).
+CUT_MIN_BYTES = 1 << 20
 CHUNK_BYTES = 1 << 20
 
 # 1 for each byte no array of JSON numbers holds (nested or not, with any whitespace), else 0.
 _BREAKS = bytes(byte not in b"0123456789.eE+-,[] \t\n\r" for byte in range(256))
 _OPEN, _CLOSE, _COMMA = ord("["), ord("]"), ord(",")
+_FEW_BREAKS = 64
 
 
 @dataclass(slots=True)
@@ -588,6 +590,8 @@ class _Cuts:
     def read(cls, body: bytes | bytearray) -> "_Cuts":
         """The cuts of ``body`` and its frame; none where a chunk is not JSON (an array that
         holds something else than numbers, say), so that simdjson reads the body whole."""
+        if len(body) <= CUT_MIN_BYTES:
+            return cls(body, [])
         data = np.frombuffer(body, dtype=np.uint8)
         layouts = [
             layout
@@ -641,9 +645,15 @@ def _array_runs(body: bytes | bytearray, least: int) -> list[tuple[int, int]]:
     began = 0  # where the run reaching into the next block began
     for start in range(0, len(body), _COUNT_STEP):
         breaks = body[start : start + _COUNT_STEP].translate(_BREAKS)
-        if breaks.find(1) < 0:
+        found = [breaks.find(1)]
+        if found[0] < 0:
             continue
-        where = np.flatnonzero(np.frombuffer(breaks, dtype=np.bool_)) + start
+        while found[-1] >= 0 and len(found) <= _FEW_BREAKS:  # a few (keys): each found
+            found.append(breaks.find(1, found[-1] + 1))
+        if found[-1] < 0:
+            where = np.array(found[:-1]) + start
+        else:  # many (strings, objects): all at once
+            where = np.flatnonzero(np.frombuffer(breaks, dtype=np.bool_)) + start
         starts = np.concatenate([[began], where[:-1] + 1])
         long = np.flatnonzero(where - starts >= least)
         runs += [(int(starts[i]), int(where[i])) for i in long.tolist()]
