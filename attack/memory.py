@@ -127,7 +127,7 @@ def _elements(spec: dict[str, Any], field: dict[str, Any]) -> dict[str, Any] | N
 
 def _json_value(spec: dict[str, Any], field: dict[str, Any], value: Any, n: int) -> bytes:
     """A field of the example with its batches holding ``n`` items: a batch field repeated,
-    a count of items set to ``n``, each element of a list of objects the same way."""
+    a count of items set to ``n``, the elements of a list of objects sharing them."""
     item = _batch_item(field)
     if item is not None:
         increasing = "increasing" in field.get("description", "")
@@ -135,8 +135,11 @@ def _json_value(spec: dict[str, Any], field: dict[str, Any], value: Any, n: int)
     if field.get("type") == "integer" and "VERSOR_MAX_ITEMS" in field.get("description", ""):
         return str(n).encode()
     elements = _elements(spec, field)
-    if elements is not None and isinstance(value, list):
-        return b"[" + b",".join(_json_object(spec, elements, e, n) for e in value) + b"]"
+    if elements is not None and isinstance(value, list) and value:
+        # The elements hold the items between them: the number limit counts a nested
+        # list's items once, whatever its elements.
+        share = max(1, n // len(value))
+        return b"[" + b",".join(_json_object(spec, elements, e, share) for e in value) + b"]"
     return json.dumps(value).encode()
 
 

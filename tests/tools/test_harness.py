@@ -59,13 +59,17 @@ def test_a_request_at_the_item_limit_is_answered(
         assert re.search(rb"'shape': \(%d," % LIMIT, request_.body[:128])
         return
     document = json.loads(request_.body)
-    # The batches of the body, those of a list's elements too (compose's transforms).
+    # The batches of the body; a list's elements (compose's transforms) share the items.
     elements = [v for v in document.values() if isinstance(v, list) and isinstance(v[0], dict)]
-    objects = [document, *(e for element_list in elements for e in element_list)]
-    batches = [
-        v for o in objects for v in o.values() if isinstance(v, list) and not isinstance(v[0], dict)
-    ]
-    assert all(len(v) == LIMIT for v in batches)
+    own = [v for v in document.values() if isinstance(v, list) and not isinstance(v[0], dict)]
+    assert all(len(v) == LIMIT for v in own)
+    assert all(
+        len(v) == LIMIT // len(listed)
+        for listed in elements
+        for element in listed
+        for v in element.values()
+        if isinstance(v, list)
+    )
     assert document.get("count", LIMIT) == LIMIT
 
 
