@@ -1,7 +1,7 @@
 # versor: HTTP service for unit quaternions and 3D rotations.
 #
-# Build:  docker build -t versor .      (podman: podman build --format docker -t versor .)
-# Run:    docker run --rm -p 8000:8000 versor
+# Build:  docker build -t versor:0.1.0 .   (podman: podman build --format docker -t versor:0.1.0 .)
+# Run:    docker run --rm -p 127.0.0.1:8001:8000 versor:0.1.0   (the README's Deploy section)
 #
 # The base image is named by tag. To make builds reproducible, pin it by digest in
 # both stages, e.g. FROM debian:bookworm-slim@sha256:<digest>, where <digest> is what
