@@ -501,6 +501,34 @@ def wrong_answers(target: Target, out: Outcome) -> None:
                 out.fail(f"rotate near the float64 maximum: wrong 200 {point}")
 
 
+def cache_keys(target: Target, out: Outcome) -> None:
+    """Answers whose format follows Accept say so (Vary: Accept), so that a cache between
+    client and service never hands one client the other's format: small and large, on the
+    event loop and off it; a route that answers JSON only does not vary."""
+    small = {"quaternion": [1, 0, 0, 0], "points": [[1, 2, 3]]}
+    large = {"quaternion": [1, 0, 0, 0], "points": [[1, 2, 3]] * 20_000}
+    for size, document in (("small", small), ("large", large)):
+        body = json.dumps(document).encode()
+        for accept, media_type in ((None, JSON_TYPE), (NPY_TYPE, NPY_TYPE), ("*/*", JSON_TYPE)):
+            label = f"rotate, {size}, Accept {accept or 'absent'}"
+            data = _post(ROTATE, body)
+            if accept is not None:
+                data = data.replace(b"\r\n\r\n", f"\r\nAccept: {accept}\r\n\r\n".encode(), 1)
+            answer = _exchange(target.base_url, data)
+            out.judge(label, answer, {200})
+            if answer is None or answer.status != 200:
+                continue
+            if answer.headers.get("vary") != "Accept":
+                out.fail(f"{label}: Vary is {answer.headers.get('vary')!r}, not 'Accept'")
+            if answer.headers.get("content-type") != media_type:
+                out.fail(f"{label}: answered {answer.headers.get('content-type')}")
+    pair = json.dumps({"a": [1, 0, 0, 0], "b": [1, 0, 0, 0]}).encode()
+    answer = _exchange(target.base_url, _post("/v1/quaternions/add", pair))
+    out.judge("add (JSON only)", answer, {200})
+    if answer is not None and "vary" in answer.headers:
+        out.fail(f"add (JSON only): Vary {answer.headers['vary']!r} on a route of one format")
+
+
 def error_amplification(target: Target, out: Outcome) -> None:
     """100 000 bad items in a 2.2 MB body, in parallel: 422s listing 50 errors, cheaply."""
     body = json.dumps({"a": [[True] * 4] * 100_000, "b": [1, 0, 0, 0]}).encode()
@@ -592,6 +620,7 @@ CASES: list[tuple[str, Case]] = [
     ("slow body", slow_body),
     ("forged .npy", forged_npy),
     ("wrong answers", wrong_answers),
+    ("cache keys", cache_keys),
     ("error amplification", error_amplification),
     ("numbers in an item", numbers_in_an_item),
     ("numbers in a matrix row", numbers_in_a_matrix_row),

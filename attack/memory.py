@@ -11,7 +11,9 @@ own items repeated (a field documented as increasing counts on from its example 
 each count documented as "at most VERSOR_MAX_ITEMS" set to it; where the body would pass the
 body limit, with as many items as fit. Its .npy form, where the spec documents one, is the
 documented form (``x-versor-npy``) that takes the most fields as columns, each row the
-example's items side by side. So a new endpoint is measured without a change here.
+example's items side by side. A field named ``method`` chooses the algorithm, whose memory
+may differ: each of its documented values is measured (``interpolate method=cubic``). So a
+new endpoint is measured without a change here.
 
 Each request runs alone on a server configured like the Kubernetes manifest (its workers,
 every other setting at its default). Its peak is exact: the worker's VmHWM, reset to its VmRSS
@@ -64,6 +66,11 @@ class Request:
     items: int
     body: bytes
     small: bytes  # the same with 2 items, to warm the server up
+    variant: str = ""  # "method=cubic": the example with another documented method
+
+    @property
+    def name(self) -> str:
+        return f"{self.endpoint} {self.variant}" if self.variant else self.endpoint
 
     @property
     def content_type(self) -> str:
@@ -196,37 +203,65 @@ def _query_value(value: Any) -> str:
     return str(value)
 
 
+def _variants(properties: dict[str, Any], example: dict[str, Any]) -> list[tuple[str, Any]]:
+    """The example, and the example with each other documented value of its ``method``."""
+    methods = properties.get("method", {}).get("enum", [])
+    others = [m for m in methods if m != example.get("method", methods[0] if methods else None)]
+    return [("", example)] + [(f"method={m}", {**example, "method": m}) for m in others]
+
+
 def requests_at_limit(max_items: int, max_body: int, spec_path: Path = SPEC) -> list[Request]:
     spec = json.loads(spec_path.read_text())
     found = []
     for path, operations in spec["paths"].items():
         operation = operations.get("post") or {}
         content = operation.get("requestBody", {}).get("content", {})
-        example = content.get(JSON, {}).get("example")
-        if example is None:
+        documented = content.get(JSON, {}).get("example")
+        if documented is None:
             continue
         properties = _resolve(spec, content[JSON]["schema"])["properties"]
-        tag = (operation.get("tags") or [""])[0]
-        builders = {"JSON": functools.partial(_json_body, spec, properties, example)}
-        npy_form = _npy_form(operation) if NPY in content else None
-        query = ""
-        if npy_form is not None:
-            rows = npy_form["rows"]
-            builders[".npy"] = functools.partial(_npy_body, spec, properties, example, rows)
-            # The example's other fields as the form's query parameters.
-            given = {k: _query_value(example[k]) for k in npy_form["query"]}
-            names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
-            given |= {k: _query_value(v) for k, v in example.items() if k in names - set(rows)}
-            query = urlencode(given)
-        for form, build in builders.items():
-            n, full = max_items, build(max_items)
-            for _ in range(8):  # fewer items until the body is within the limit
-                if len(full) <= max_body:
-                    break
-                n = int(n * max_body / len(full) * 0.999)
-                full = build(n)
-            target = f"{path}?{query}" if form == ".npy" and query else path
-            found.append(Request(target, tag, form, n, full, build(2)))
+        for variant, example in _variants(properties, documented):
+            found += _requests(
+                spec, path, operation, properties, variant, example, max_items, max_body
+            )
+    return found
+
+
+def _requests(
+    spec: dict[str, Any],
+    path: str,
+    operation: dict[str, Any],
+    properties: dict[str, Any],
+    variant: str,
+    example: Any,
+    max_items: int,
+    max_body: int,
+) -> list[Request]:
+    """An operation's requests at the item limit from one example: JSON, and .npy where
+    the spec documents a form."""
+    found = []
+    content = operation["requestBody"]["content"]
+    tag = (operation.get("tags") or [""])[0]
+    builders = {"JSON": functools.partial(_json_body, spec, properties, example)}
+    npy_form = _npy_form(operation) if NPY in content else None
+    query = ""
+    if npy_form is not None:
+        rows = npy_form["rows"]
+        builders[".npy"] = functools.partial(_npy_body, spec, properties, example, rows)
+        # The example's other fields as the form's query parameters.
+        given = {k: _query_value(example[k]) for k in npy_form["query"]}
+        names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
+        given |= {k: _query_value(v) for k, v in example.items() if k in names - set(rows)}
+        query = urlencode(given)
+    for form, build in builders.items():
+        n, full = max_items, build(max_items)
+        for _ in range(8):  # fewer items until the body is within the limit
+            if len(full) <= max_body:
+                break
+            n = int(n * max_body / len(full) * 0.999)
+            full = build(n)
+        target = f"{path}?{query}" if form == ".npy" and query else path
+        found.append(Request(target, tag, form, n, full, build(2), variant))
     return found
 
 
@@ -249,8 +284,8 @@ def worst(requests: list[Request], peaks: list["Peak"], count: int = 3) -> list[
     ranked = sorted(peaks, key=lambda p: -p.growth_mb)
     tags = dict.fromkeys(p.request.tag for p in ranked)
     first = [next(p for p in ranked if p.request.tag == tag) for tag in tags]
-    chosen = {(p.request.endpoint, p.request.form) for p in ranked[:count] + first}
-    return [r for r in requests if (r.endpoint, r.form) in chosen]
+    chosen = {(p.request.name, p.request.form) for p in ranked[:count] + first}
+    return [r for r in requests if (r.name, r.form) in chosen]
 
 
 # -- measuring ----------------------------------------------------------------------------------
@@ -327,7 +362,7 @@ def peak_table(peaks: list[Peak]) -> str:
     """The peaks, the worst first, as ``make attack`` prints them."""
     rows = [
         [
-            p.request.endpoint,
+            p.request.name,
             p.request.form,
             str(p.request.items),
             f"{len(p.request.body) / MB:.1f}",
@@ -345,13 +380,11 @@ def peak_table(peaks: list[Peak]) -> str:
 def over_bound(peaks: list[Peak]) -> tuple[list[str], list[str]]:
     """The requests that peaked above BOUND_MB, and those not answered 200."""
     over = [
-        f"{p.request.endpoint} {p.request.form} {p.growth_mb:.0f} MB"
+        f"{p.request.name} {p.request.form} {p.growth_mb:.0f} MB"
         for p in peaks
         if p.growth_mb > BOUND_MB
     ]
-    refused = [
-        f"{p.request.endpoint} {p.request.form} {p.status}" for p in peaks if p.status != 200
-    ]
+    refused = [f"{p.request.name} {p.request.form} {p.status}" for p in peaks if p.status != 200]
     return over, refused
 
 

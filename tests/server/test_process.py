@@ -15,22 +15,26 @@ from collections.abc import Iterator
 from typing import Any
 
 import httpx
+import numpy as np
 import pytest
 from fastapi import FastAPI, Request
 
 from scripts.harness.servers import rss_mib
+from scripts.harness.wire import npy_bytes
 from scripts.processes import HOST, ServerProcess, free_port
 from scripts.raw_http import connect, parse, read_until_closed, unread_by_server
-from service.api.serving import offload
+from service.api.serving import endpoint, offload
 from service.api.serving.middleware import InFlight, Recorder, ServingMiddleware
+from service.api.wire import json_body, npy, replies
 from service.app import create_app
-from service.logs import DropReported, JsonFormatter, log_config
+from service.logs import DropReported, JsonFormatter, log_config, running_loop
 from service.metrics import Metrics
 from service.settings import Settings
 from tests.support import DEADLINE, wait_until
 from tests.support.servers import serve
 
 MULTIPLY = "/v1/quaternions/multiply"
+ROTATE = "/v1/rotations/rotate"
 PAIR = {"a": [1, 0, 0, 0], "b": [0, 1, 0, 0]}
 MIB = 1024 * 1024
 
@@ -127,6 +131,42 @@ def test_heavy_work_runs_in_at_most_heavy_threads_at_once() -> None:
     finally:
         offload.set_heavy_threads(None, workers=1)
     assert most == threads
+
+
+@pytest.mark.parametrize("fmt", ["json", "npy"])
+def test_a_large_request_is_decoded_computed_and_encoded_off_the_event_loop(
+    fmt: str, monkeypatch: pytest.MonkeyPatch
+) -> None:
+    # The event loop must stay free for the probes while a large body is read and answered
+    # (a Kubernetes probe times out after 1 s): a large request's decoding, kernel and
+    # encoding run where no event loop runs (a worker thread), a small one's on the loop.
+    on_loop: dict[str, list[bool]] = {"decode": [], "render": []}
+
+    def recording(name: str, function: Any) -> Any:
+        def wrapper(*args: Any, **kwargs: Any) -> Any:
+            on_loop[name].append(running_loop() is not None)
+            return function(*args, **kwargs)
+
+        return wrapper
+
+    module = npy if fmt == "npy" else json_body
+    monkeypatch.setattr(module, "decode", recording("decode", module.decode))
+    monkeypatch.setattr(endpoint, "render", recording("render", replies.render))
+    small = [[1.0, 2.0, 3.0]]
+    large = [[float(i), 2.0, 3.0] for i in range(20_000)]  # over 256 KiB and 4096 items
+    with serve(create_app(Settings())) as url, httpx.Client(base_url=url, timeout=60) as http:
+        for points in (small, large):
+            if fmt == "npy":
+                answer = http.post(
+                    ROTATE,
+                    params={"quaternion": "0,1,0,0"},
+                    content=npy_bytes(np.array(points)),
+                    headers={"content-type": "application/x-npy"},
+                )
+            else:
+                answer = http.post(ROTATE, json={"quaternion": [0, 1, 0, 0], "points": points})
+            assert answer.status_code == 200, answer.text
+    assert on_loop == {"decode": [True, False], "render": [True, False]}
 
 
 def test_heavy_threads_default_to_the_cores_shared_among_the_workers() -> None:

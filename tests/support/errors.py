@@ -410,6 +410,13 @@ CATALOGUE = [
         [("/axes/2", "axis is zero")],
     ),
     Bad(
+        "number for a Davenport kind",
+        "/v1/rotations/from-davenport",
+        doc({"axes": [[1, 0, 0], [0, 1, 0], [0, 0, 1]], "kind": 3, "angles": [1, 2, 3]}),
+        422,
+        [("/kind", "expected 'extrinsic', 'intrinsic', 'e' or 'i', got 3")],
+    ),
+    Bad(
         "Davenport axes not orthogonal",
         "/v1/rotations/to-davenport",
         doc(
@@ -486,6 +493,22 @@ CATALOGUE = [
         ".npy: a query number with padding",
         f"{ROTATE}?quaternion=1,%200,0,0",
         npy_bytes([[1.0, 2.0, 3.0]]),
+        422,
+        detail="query parameters are invalid",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a query number with a trailing newline",
+        f"{ROTATE}?quaternion=1,0,0,0%0A",
+        npy_bytes([[1.0, 2.0, 3.0]]),
+        422,
+        detail="query parameters are invalid",
+        content_type="application/x-npy",
+    ),
+    Bad(
+        ".npy: a query t in other digits",
+        "/v1/rotations/slerp?t=0.%D9%A5",  # 0. and an Arabic-Indic five: not 0.5
+        npy_bytes([[1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, 0.0]]),
         422,
         detail="query parameters are invalid",
         content_type="application/x-npy",

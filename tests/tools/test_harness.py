@@ -47,7 +47,29 @@ def test_every_documented_npy_form_is_measured() -> None:
     assert {r.endpoint.split("?")[0] for r in _requests() if r.form == ".npy"} == documented
 
 
-@pytest.mark.parametrize("request_", _requests(), ids=lambda r: f"{r.endpoint} {r.form}")
+def test_every_documented_method_is_measured_with_its_method() -> None:
+    # A method is another algorithm, with memory of its own (a cubic spline holds more than
+    # slerp): each documented value is sent, so the table cannot show only the cheap one.
+    spec = json.loads(memory.SPEC.read_text())
+    documented = set()
+    for path, operations in spec["paths"].items():
+        content = operations.get("post", {}).get("requestBody", {}).get("content", {})
+        if "example" not in content.get("application/json", {}):
+            continue
+        schema = content["application/json"]["schema"]
+        name = schema.get("$ref", "").split("/")[-1]
+        properties = spec["components"]["schemas"].get(name, schema).get("properties", {})
+        documented |= {(path, m) for m in properties.get("method", {}).get("enum", [])}
+    assert ("/v1/rotations/interpolate", "cubic") in documented
+    sent = {
+        (r.endpoint, json.loads(r.body)["method"])
+        for r in _requests()
+        if r.form == "JSON" and b'"method"' in r.body
+    }
+    assert sent == documented
+
+
+@pytest.mark.parametrize("request_", _requests(), ids=lambda r: f"{r.name} {r.form}")
 def test_a_request_at_the_item_limit_is_answered(
     client_with: ServerFactory, request_: memory.Request
 ) -> None:
