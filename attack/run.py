@@ -14,8 +14,9 @@ request alone on a server configured like the Kubernetes manifest.
 Goals: no 5xx and no wrong 200 in any case (every refusal a problem document); the server's
 memory (all its processes together) never above ``RSS_LIMIT_MIB`` (512 MiB short, 768 full),
 nor above a case's own bound; every probe a 200, within ``PROBE_LIMIT_MS`` outside the burst
-and at a p99 within it during the burst; after the burst, memory back within 20 % of its idle
-level (read after one warm-up request, as a serving server idles); every endpoint's peak at
+and at a p99 within it during the burst; the burst run a second time leaves memory within
+10 % of where the first left it (no leak; how far above idle the first leaves it, read after
+one warm-up request, is reported); every endpoint's peak at
 its item limit within ``memory.BOUND_MB`` above idle. Prints tables and the goals; exits 1
 when a goal is not met, 2 when the run could not be carried out. ``--short`` (for CI) uses
 fewer connections, a smaller burst and a few endpoints at their limit: about 90 s; the
@@ -32,7 +33,7 @@ import traceback
 from dataclasses import dataclass, field
 
 from attack import memory
-from attack.cases import CASES, FULL, SHORT, Case, Outcome, Target, warm_up
+from attack.cases import CASES, FULL, SHORT, Case, Outcome, Target, heavy_burst, warm_up
 from scripts.harness.report import Goal, failed, say, table
 from scripts.harness.servers import RssSampler, Server, ToolError, server_env
 
@@ -43,7 +44,17 @@ RSS_LIMIT_MIB = {"short": 512, "full": 768}
 PROBE_LIMIT_MS = 500.0
 PROBE_INTERVAL = 0.1
 BURST = "heavy burst"
-SETTLE_LIMIT = 1.2  # memory after the burst, relative to idle
+# Memory after the burst, relative to idle: reported, not judged. glibc keeps the free top of
+# each thread's arena for the next request (up to twice the largest block it has freed below
+# 32 MiB) and malloc_trim cannot return a thread arena's top, so after a burst some tens of MiB
+# stay resident, to be reused: 16 to 36 % above idle, from run to run. With one arena
+# (MALLOC_ARENA_MAX=1) the trim hands it all back (6 to 9 %), but a 1e6-point rotation then runs
+# at 0.74x the speed, so the service keeps glibc's defaults.
+SETTLE_LIMIT = 1.2
+# What is judged: memory after the same burst a second time, relative to after the first. A
+# leak grows with each burst; the allocator's reuse does not (six bursts in a row here: 235,
+# 226, 227, 227, 227, 216 MiB, from an idle 191).
+GROWTH_LIMIT = 1.1
 SETTLE_SECONDS = 15.0
 ATTACK_SETTINGS = {
     "VERSOR_HEADER_TIMEOUT": "2",  # short, so the slow-client cases end quickly
@@ -151,6 +162,13 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
             print(f"attack: {name} ...", file=sys.stderr, flush=True)
             outcomes.append(run_case(name, case, target, sampler))
         after = settle(sampler, idle)
+        again = None
+        if any(name == BURST for name, _ in cases):
+            # The burst once more: what a leak leaves grows with each burst, what the
+            # allocator keeps for reuse does not (see GROWTH_LIMIT).
+            print(f"attack: {BURST}, again ...", file=sys.stderr, flush=True)
+            outcomes.append(run_case(f"{BURST}, again", heavy_burst, target, sampler))
+            again = settle(sampler, idle)
         time.sleep(0.3)
     finally:
         probes.stop()
@@ -184,8 +202,9 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
 
     peak = sampler.peak_kib() / 1024
     rss_limit = RSS_LIMIT_MIB[mode]
-    burst = next((out for out in outcomes if out.name == BURST), None)
-    in_burst = probes.during(burst) if burst else []
+    bursts = [out for out in outcomes if out.name.startswith(BURST)]
+    burst = bursts[0] if bursts else None
+    in_burst = [p for out in bursts for p in probes.during(out)]
     calm = [p for p in probes.results if p not in in_burst]
     failed_probes = [p for p in probes.results if p["status"] != 200]
     slowest = max((p["ms"] for p in calm), default=float("inf"))
@@ -211,9 +230,21 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
             f"memory after the burst within {SETTLE_LIMIT - 1:.0%} of idle",
             after <= idle * SETTLE_LIMIT,
             f"{after:.0f} MiB after, {idle:.0f} MiB idle ({after / idle - 1:+.0%})",
+            fails_run=False,
         ),
         Goal("the server survived", alive, "running at the end" if alive else log[-1500:]),
     ]
+    if again is not None:
+        goals.insert(
+            4,
+            Goal(
+                f"no leak: memory after the burst again within {GROWTH_LIMIT - 1:.0%} of after"
+                " the first",
+                again <= after * GROWTH_LIMIT,
+                f"{again:.0f} MiB after the second, {after:.0f} MiB after the first "
+                f"({again / after - 1:+.0%})",
+            ),
+        )
     if burst is not None:
         goals.insert(
             3,
@@ -221,7 +252,7 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
                 f"/ready p99 within {PROBE_LIMIT_MS:.0f} ms during the burst, a CPU hog beside it",
                 bool(in_burst) and burst_p99 <= PROBE_LIMIT_MS,
                 f"p99 {burst_p99:.0f} ms, max {max((p['ms'] for p in in_burst), default=0):.0f}"
-                f" ms of {len(in_burst)} probes in {burst.seconds:.1f} s",
+                f" ms of {len(in_burst)} probes in {sum(out.seconds for out in bursts):.1f} s",
             ),
         )
     return goals
