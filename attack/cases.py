@@ -122,7 +122,11 @@ def _exchange(base_url: str, data: bytes, timeout: float = 30) -> Answer | None:
 
 
 def _post(
-    path: str, body: bytes, content_type: str = JSON_TYPE, host: str = "versor.test"
+    path: str,
+    body: bytes,
+    content_type: str = JSON_TYPE,
+    host: str = "versor.test",
+    accept: str | None = None,
 ) -> bytes:
     headers = [
         ("Host", host),
@@ -130,6 +134,8 @@ def _post(
         ("Content-Type", content_type),
         ("Content-Length", str(len(body))),
     ]
+    if accept is not None:
+        headers.append(("Accept", accept))
     return request(path, "POST", headers, body)
 
 
@@ -511,10 +517,7 @@ def cache_keys(target: Target, out: Outcome) -> None:
         body = json.dumps(document).encode()
         for accept, media_type in ((None, JSON_TYPE), (NPY_TYPE, NPY_TYPE), ("*/*", JSON_TYPE)):
             label = f"rotate, {size}, Accept {accept or 'absent'}"
-            data = _post(ROTATE, body)
-            if accept is not None:
-                data = data.replace(b"\r\n\r\n", f"\r\nAccept: {accept}\r\n\r\n".encode(), 1)
-            answer = _exchange(target.base_url, data)
+            answer = _exchange(target.base_url, _post(ROTATE, body, accept=accept))
             out.judge(label, answer, {200})
             if answer is None or answer.status != 200:
                 continue

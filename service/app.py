@@ -72,17 +72,17 @@ def include_api(app: FastAPI) -> tuple[list[BaseRoute], list[Mount]]:
         documented.include_router(router, prefix=prefix)
         if prefix:
             mounted.setdefault(prefix, []).extend(router.routes)
-    apps = []
-    for prefix, routes in mounted.items():
-        # No redirect for a trailing slash: the 404 names the path meant (see problems.py).
-        apps.append(Router(routes, redirect_slashes=False))
-        app.mount(prefix, apps[-1])
+    # No redirect for a trailing slash: the 404 names the path meant (see problems.py).
+    mounts = [
+        Mount(prefix, app=Router(routes, redirect_slashes=False))
+        for prefix, routes in mounted.items()
+    ]
+    app.router.routes.extend(mounts)  # what app.mount does, one mount at a time
     # The routers without a prefix (the probes) after the mounts, which cost them a prefix
     # test each: the API's routes are not tried after theirs.
     for prefix, router in ROUTERS:
         if not prefix:
             app.include_router(router)
-    mounts = [r for r in app.router.routes if isinstance(r, Mount) and r.app in apps]
     return list(documented.routes), mounts
 
 
