@@ -10,7 +10,11 @@ from urllib.parse import urlencode
 import httpx
 import numpy as np
 import pytest
+from pydantic import BaseModel
 
+from service.api.contract.fields import batch_fields, nested_lists
+from service.api.serving.endpoint import EndpointRoute
+from service.app import ROUTERS
 from tests.support import ok, problem
 from tests.support.formats import (
     NPY,
@@ -18,6 +22,7 @@ from tests.support.formats import (
     QUARTER_TURN_Z,
     ROTATE,
     ROTATED,
+    FloatArray,
     npy_bytes,
     post_npy,
     read_npy,
@@ -29,6 +34,71 @@ pytestmark = pytest.mark.contract
 MULTIPLY = "/v1/quaternions/multiply"
 TO_MATRIX = "/v1/rotations/to-matrix"
 FROM_MATRIX = "/v1/rotations/from-matrix"
+
+
+def _item(model: type[BaseModel], path: str) -> FloatArray:
+    """An item that every field takes: the identity (a quaternion [1, 0, 0, 0], a dual
+    quaternion [1, 0, …], an identity matrix), zeros for vectors and scalars."""
+    head, *rest = path.split("/")
+    spec = batch_fields(nested_lists(model)[head] if rest else model)[rest[-1] if rest else head]
+    shape = tuple(3 if n == -1 else n for n in spec.item_shape)  # (as many angles as "xyz")
+    if len(shape) == 2:
+        return np.eye(shape[0])
+    item = np.zeros(shape)
+    if shape in ((4,), (8,)):
+        item[0] = 1.0
+    return item
+
+
+#: A value of each required field that is no batch, which a .npy request gives in its query.
+REQUIRED_FIELDS = {"sequence": "xyz", "kind": "extrinsic"}
+
+
+def _text(item: FloatArray) -> str:
+    return ",".join(map(str, item.ravel()))
+
+
+def _forms() -> list[Any]:
+    """Every form of every route that answers .npy: its path, one row of identity items, and
+    the query parameters it needs."""
+    forms = []
+    for prefix, router in ROUTERS:
+        for route in router.routes:
+            if not isinstance(route, EndpointRoute) or route.signature.layout is None:
+                continue
+            layout, model = route.signature.layout, route.signature.model
+            assert model is not None
+            for form in layout.forms if layout.answers else ():
+                row = np.concatenate([_item(model, name).ravel() for name in form.fields])
+                if len(form.fields) == 1 and _item(model, form.fields[0]).ndim == 2:
+                    row = _item(model, form.fields[0])  # matrices: (N, 3, 3)
+                params = {name: _text(_item(model, name)) for name in form.query}
+                batches = {*batch_fields(model), *nested_lists(model)}
+                for name in sorted(set(model.model_fields) - batches):
+                    if model.model_fields[name].is_required():
+                        params[name] = REQUIRED_FIELDS[name]  # (a new one: add it here)
+                path = prefix + route.path
+                forms.append(pytest.param(path, row, params, id=f"{path} {row.shape}"))
+    return forms
+
+
+#: The routes where no items is a problem rather than no answers.
+EMPTY_IS_A_PROBLEM = {"/v1/rotations/mean": "The mean of no rotations is undefined."}
+
+
+@pytest.mark.parametrize(("path", "row", "params"), _forms())
+def test_an_empty_npy_batch_gets_an_empty_npy_answer_of_the_items_shape(
+    client: httpx.Client, path: str, row: FloatArray, params: dict[str, str]
+) -> None:
+    one = post_npy(client, path, npy_bytes(row[np.newaxis]), params, accept=NPY)
+    assert one.status_code == 200, one.text
+    empty = post_npy(client, path, npy_bytes(row[np.newaxis][:0]), params, accept=NPY)
+    if path in EMPTY_IS_A_PROBLEM:
+        assert empty.status_code == 422, empty.text
+        assert empty.json()["detail"] == EMPTY_IS_A_PROBLEM[path]
+        return
+    assert empty.status_code == 200, empty.text
+    assert read_npy(empty.content).shape == (0, *read_npy(one.content).shape[1:])
 
 
 # --- .npy bodies ---------------------------------------------------------------------------

@@ -2,6 +2,7 @@
 time is byte for byte what orjson writes of the whole document, and orjson is never given
 more than a block of a long array at once."""
 
+import io
 from types import SimpleNamespace
 from typing import Any
 from unittest import mock
@@ -75,3 +76,14 @@ def test_orjson_is_given_one_block_of_a_long_array_at_a_time(
     arrays = [value for value in given if isinstance(value, np.ndarray)]
     assert len(arrays) == 4
     assert max(len(value) for value in arrays) == replies.ENCODE_ROWS
+
+
+@pytest.mark.parametrize("rows", [0, 1, 5])
+def test_a_npy_answer_of_several_fields_is_their_columns_side_by_side(rows: int) -> None:
+    rng = np.random.default_rng(rows)
+    rotation, translation = rng.normal(size=(rows, 4)), rng.normal(size=(rows, 3))
+    answer = Answer(single=False, rotation=rotation, translation=translation)
+    response = render(answer, "application/x-npy", "xyzw", frozenset({"rotation"}))
+    array = np.load(io.BytesIO(bytes(response.body)), allow_pickle=False)
+    assert array.shape == (rows, 7)
+    assert np.array_equal(array, np.concatenate([rotation[:, [1, 2, 3, 0]], translation], axis=1))

@@ -7,6 +7,7 @@ here directly rather than validated against the response models again: the model
 document them, and the test suite checks every answer against its model.
 """
 
+import math
 from collections.abc import Mapping
 from typing import Any
 
@@ -60,7 +61,10 @@ def render(
             (only,) = fields.values()
             array = np.asarray(only, np.float64)
         else:
-            columns = [np.asarray(f, np.float64).reshape(len(f), -1) for f in fields.values()]
+            # Each field flattened to (N, k): k from its item shape, since -1 cannot be
+            # inferred from an empty batch.
+            arrays = [np.asarray(f, np.float64) for f in fields.values()]
+            columns = [a.reshape(len(a), math.prod(a.shape[1:])) for a in arrays]
             array = np.concatenate(columns, axis=1)
         return Response(content=npy.encode(array), media_type=NPY, headers=headers)
     if answer.single:
