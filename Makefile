@@ -8,6 +8,7 @@ STAMP := $(VENV)/.installed
 RUNTIME_STAMP := $(VENV)/.installed-runtime
 COMPOSE_STAMP := $(VENV)/.installed-compose
 PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
+UV_PIP := $(BIN)/uv pip install --quiet --python $(BIN)/python
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test test-all lint typecheck unit unit-all k8s-validate openapi lock clean \
@@ -21,20 +22,24 @@ help:  ## List the targets
 # What the server needs, and nothing else: the runtime lock, then versor itself (built with
 # the setuptools pinned in the dev lock). `make run` stops here. The pip pinned in the dev lock
 # replaces the venv's own first: older pips refuse a locked package asked for with an extra
-# (selenium's urllib3[socks]) in hash-checking mode once a newer release of it is out.
+# (selenium's urllib3[socks]) in hash-checking mode once a newer release of it is out. pip then
+# installs uv from the dev lock, and uv the rest from the same hash-pinned locks: the same
+# packages, several times faster (it fetches and unpacks in parallel).
 $(RUNTIME_STAMP): requirements/runtime.lock requirements/dev.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
 	awk '/^pip==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/pip.lock
 	$(PIP) --require-hashes -r $(VENV)/pip.lock
+	awk '/^uv==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/uv.lock
+	$(PIP) --require-hashes -r $(VENV)/uv.lock
 	awk '/^setuptools==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/build.lock
-	$(PIP) --require-hashes -r requirements/runtime.lock -r $(VENV)/build.lock
-	$(PIP) --no-deps --no-build-isolation -e .
+	$(UV_PIP) --require-hashes -r requirements/runtime.lock -r $(VENV)/build.lock
+	$(UV_PIP) --no-deps --no-build-isolation -e .
 	@touch $@
 
 # The development tools on top, and the Python client (clients/python) from the source tree.
 $(STAMP): $(RUNTIME_STAMP) requirements/dev.lock clients/python/pyproject.toml
-	$(PIP) --require-hashes -r requirements/dev.lock
-	$(PIP) --no-deps --no-build-isolation -e ./clients/python
+	$(UV_PIP) --require-hashes -r requirements/dev.lock
+	$(UV_PIP) --no-deps --no-build-isolation -e ./clients/python
 	@touch $@
 
 # podman-compose alone, pinned with its hashes in the dev lock (its dependencies are in the
@@ -168,7 +173,7 @@ k8s-validate: $(STAMP)  ## Validate deploy/kubernetes/*.yaml against the Kuberne
 
 browser-test: $(STAMP)  ## The playground and docs pages in headless Chromium (installs Debian's chromium if missing)
 	$(BIN)/python -m scripts.browser --install
-	$(BIN)/pytest -m browser tests/web/test_browser_pages.py
+	$(BIN)/pytest -n 2 --dist worksteal -m browser tests/web/test_browser_pages.py
 
 screenshots: $(STAMP)  ## Regenerate docs/playground.png, the README's picture (headless Chromium)
 	$(BIN)/python -m scripts.browser --install --screenshot docs/playground.png

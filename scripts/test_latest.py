@@ -5,7 +5,7 @@
 (default: make unit's, -n auto -m "not slow and not browser").
 
 Builds ``.venv-latest/`` afresh: the project and its dev tools from the lock files, as
-``make install`` does, then ``pip install --upgrade`` of FastAPI, Starlette, pydantic,
+``make install`` does, then ``uv pip install --upgrade`` of FastAPI, Starlette, pydantic,
 pydantic-core, uvicorn, httptools, NumPy and orjson. Runs pytest there (without its cache),
 then prints which versions ran, the locked ones beside them, and the result. Exits with
 pytest's status. Run it before raising a pin: a failure here is what the raise would break.
@@ -31,6 +31,8 @@ PACKAGES = (
     "orjson",
 )
 PIP = ("-m", "pip", "install", "--quiet", "--disable-pip-version-check")
+#: uv (from the dev lock, as make install does) installs the rest.
+UV_PIP = (VENV / "bin" / "uv", "pip", "install", "--quiet", "--python", PYTHON)
 
 
 def run(*argv: str | Path) -> None:
@@ -67,10 +69,11 @@ def main(argv: list[str]) -> int:
     print(f"test-latest: building {VENV.name}/ from the lock files ...", flush=True)
     run(sys.executable, "-m", "venv", "--clear", VENV)
     run(PYTHON, *PIP, "--require-hashes", "-r", lock_excerpt("pip", VENV / "pip.lock"))
-    run(PYTHON, *PIP, "--require-hashes", "-r", PROJECT / "requirements" / "dev.lock")
-    run(PYTHON, *PIP, "--no-deps", "--no-build-isolation", "-e", ".", "-e", "./clients/python")
-    print(f"test-latest: pip install --upgrade {' '.join(PACKAGES)} ...", flush=True)
-    run(PYTHON, *PIP, "--upgrade", *PACKAGES)
+    run(PYTHON, *PIP, "--require-hashes", "-r", lock_excerpt("uv", VENV / "uv.lock"))
+    run(*UV_PIP, "--require-hashes", "-r", PROJECT / "requirements" / "dev.lock")
+    run(*UV_PIP, "--no-deps", "--no-build-isolation", "-e", ".", "-e", "./clients/python")
+    print(f"test-latest: uv pip install --upgrade {' '.join(PACKAGES)} ...", flush=True)
+    run(*UV_PIP, "--upgrade", *PACKAGES)
     arguments = argv or ["-n", "auto", "--dist", "worksteal", "-m", "not slow and not browser"]
     pytest = [str(PYTHON), "-m", "pytest", "-p", "no:cacheprovider", *arguments]
     status = subprocess.run(pytest, cwd=PROJECT, check=False).returncode

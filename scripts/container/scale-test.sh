@@ -5,7 +5,8 @@
 #   1. set up rootful podman and a local debian:bookworm-slim (setup-podman.sh); build the
 #      versor image and the balancer's image (deploy/haproxy/) with --pull=never;
 #   2. bring the project up (its own name, free loopback ports), wait until HAProxy has every
-#      replica UP, run the contract suite (pytest -m contract) against the balancer;
+#      replica UP, run the contract suite against the balancer (pytest -m "contract and not
+#      slow": the slow ones check the arithmetic, which make container-test checks);
 #   3. python -m load.scale: 30 s of mixed load while one replica is SIGKILLed and another
 #      SIGTERMed and both started again (no failed or wrong answer allowed), then the
 #      throughput of 10 000-point batches with 3, 2 and 1 replicas, and the ratios;
@@ -103,8 +104,12 @@ ok "HAProxy on $url has 3 replicas UP (checked on /ready); statistics on $stats"
 podman ps --filter "label=com.docker.compose.project=$PROJECT" \
     --format '    {{.Names}}  {{.Image}}  {{.Ports}}'
 
-step "contract suite against the balancer"
-VERSOR_TEST_BASE_URL=$url timeout 600 "$BIN/pytest" -m contract -q -p no:cacheprovider
+# The slow contract tests (the mpmath sweeps, schemathesis over the spec) check the image's
+# arithmetic and spec, which make container-test checks against this image; through the
+# balancer, every other contract test, in two test processes.
+step "contract suite against the balancer (but the slow tests)"
+VERSOR_TEST_BASE_URL=$url timeout 600 "$BIN/pytest" -n 2 --dist worksteal \
+    -m "contract and not slow" -q -p no:cacheprovider
 
 # 3. ------------------------------------------------------------------------------
 step "faults under load, then throughput against replicas (python -m load.scale)"

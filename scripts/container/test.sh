@@ -179,7 +179,9 @@ run main --publish 127.0.0.1::8000
 wait_healthy main 60
 main_url=$(url main 8000)
 [ "$("$PYTHON" "$PROBE" health "$main_url")" = "$version" ] || fail "/health version"
-VERSOR_TEST_BASE_URL=$main_url timeout 600 "$BIN/pytest" -m contract -q -p no:cacheprovider
+# Two test processes (the client side is what takes the time: references, hypothesis).
+VERSOR_TEST_BASE_URL=$main_url timeout 600 "$BIN/pytest" -n 2 --dist worksteal -m contract -q \
+    -p no:cacheprovider
 read -r n_pages n_assets n_bytes < <("$PYTHON" "$PROBE" pages "$main_url") || fail "pages and assets"
 [ "$n_assets" -ge 7 ] || fail "the pages load $n_assets assets, expected the playground's and both docs bundles"
 ok "the playground, /docs and /redoc: $n_pages pages, $n_assets assets ($((n_bytes / 1000)) kB), all from the container"

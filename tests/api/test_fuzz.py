@@ -18,6 +18,8 @@ from hypothesis import strategies as st
 from pydantic import BaseModel
 
 from scripts.fuzz import fuzz
+from service.api.contract.fields import nested_lists
+from service.api.serving.endpoint import EndpointRoute
 from service.app import ROUTERS
 from tests.support.hypothesis_profiles import examples
 
@@ -30,35 +32,18 @@ ROUTES: dict[str, type[BaseModel]] = {
     if isinstance(route, APIRoute) and "POST" in (route.methods or ())
 }
 PATHS = sorted(ROUTES)
-FIELDS = [
-    "a",
-    "b",
-    "quaternion",
-    "points",
-    "matrix",
-    "axis",
-    "angle",
-    "rotations",
-    "order",
-    "normalize",
-    "orthonormalize",
-    # the endpoints that work with rotations
-    "start",
-    "end",
-    "t",
-    "times",
-    "at",
-    "method",
-    "derivatives",
-    "weights",
-    "primary",
-    "sensitivity",
-    "count",
-    "seed",
-    "exponent",
-    "group",
-    "inverse",
-]
+#: Every field name of every request model (a nested list's elements' too), so that
+#: documents often hold the names the routes read.
+FIELDS = sorted(
+    {
+        name
+        for prefix, router in ROUTERS
+        for route in router.routes
+        if isinstance(route, EndpointRoute) and (body := route.signature.model) is not None
+        for model in (body, *nested_lists(body).values())
+        for name in model.model_fields
+    }
+)
 
 numbers = st.one_of(
     st.integers(min_value=-(10**30), max_value=10**30),

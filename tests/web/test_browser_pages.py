@@ -59,7 +59,7 @@ from scripts.processes import PROJECT_DIR
 from service.app import create_app
 from service.settings import Settings
 from service.web.pages import STATIC_DIR
-from tests.support import ok
+from tests.support import ok, spec
 from tests.support.formats import npy_bytes, read_npy
 from tests.support.servers import BASE_URL_VARIABLE, serve
 
@@ -860,7 +860,14 @@ def operations(spec: dict[str, Any]) -> list[tuple[str, str, str]]:
     ]
 
 
-def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(page: Page) -> None:
+#: The spec's tags: "Try it out" is run tag by tag, so that two test processes share the work.
+TAGS = sorted({op["tags"][0] for item in spec()["paths"].values() for op in item.values()})
+
+
+@pytest.mark.parametrize("tag", TAGS)
+def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(
+    page: Page, tag: str
+) -> None:
     page.open("/docs")
     listed = operations(page.spec)
     blocks = wait_for(
@@ -874,12 +881,20 @@ def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(page:
     assert {b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text for b in blocks} == {
         path for _, path, _ in listed
     }
-    SHOTS.mkdir(parents=True, exist_ok=True)
-    (SHOTS / "docs.png").write_bytes(page.driver.get_screenshot_as_png())
+    if tag == TAGS[0]:  # (one picture of the page)
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        (SHOTS / "docs.png").write_bytes(page.driver.get_screenshot_as_png())
+    tagged = {
+        path
+        for path, item in page.spec["paths"].items()
+        if item.get("post", {}).get("tags") == [tag]
+    }
+    tried = []
     for block in blocks:
-        if "opblock-post" not in (block.get_attribute("class") or ""):
-            continue
         path = block.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text
+        if "opblock-post" not in (block.get_attribute("class") or "") or path not in tagged:
+            continue
+        tried.append(path)
         page.script("arguments[0].scrollIntoView({block: 'center'})", block)
         block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()
         wait_for(found_in(block, "button.execute"), what=path)[0].click()
@@ -896,6 +911,7 @@ def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(page:
         ]["example"]
         assert json.loads(body.text) == example, path
         block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()  # fold it again
+    assert sorted(tried) == sorted(tagged)
 
 
 def test_redoc_lists_every_operation(page: Page) -> None:
