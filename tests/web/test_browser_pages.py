@@ -266,6 +266,100 @@ def page(driver: Chrome, server_url: str) -> Iterator[Page]:
         browser.check_clean()
 
 
+# --- The API docs (first: the longest tests, shared best by two processes when they start) ---
+
+
+def found_in(element: WebElement, selector: str) -> Callable[[], list[WebElement]]:
+    return lambda: element.find_elements(By.CSS_SELECTOR, selector)
+
+
+def texts_in(element: WebElement, selector: str) -> Callable[[], list[str]]:
+    return lambda: [e.text for e in element.find_elements(By.CSS_SELECTOR, selector) if e.text]
+
+
+def operations(spec: dict[str, Any]) -> list[tuple[str, str, str]]:
+    """(method, path, summary) of every operation the spec lists."""
+    return [
+        (method, path, operation["summary"])
+        for path, item in spec["paths"].items()
+        for method, operation in item.items()
+    ]
+
+
+#: The spec's tags: "Try it out" is run tag by tag, so that two test processes share the work.
+TAGS = sorted({op["tags"][0] for item in spec()["paths"].values() for op in item.values()})
+
+
+@pytest.mark.parametrize("tag", TAGS)
+def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(
+    page: Page, tag: str
+) -> None:
+    page.open("/docs")
+    listed = operations(page.spec)
+    blocks = wait_for(
+        lambda: (
+            (found := page.driver.find_elements(By.CSS_SELECTOR, ".opblock"))
+            and len(found) == len(listed)
+            and found
+        ),
+        what="the operations",
+    )
+    assert {b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text for b in blocks} == {
+        path for _, path, _ in listed
+    }
+    if tag == TAGS[0]:  # (one picture of the page)
+        SHOTS.mkdir(parents=True, exist_ok=True)
+        (SHOTS / "docs.png").write_bytes(page.driver.get_screenshot_as_png())
+    tagged = {
+        path
+        for path, item in page.spec["paths"].items()
+        if item.get("post", {}).get("tags") == [tag]
+    }
+    tried = []
+    for block in blocks:
+        path = block.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text
+        if "opblock-post" not in (block.get_attribute("class") or "") or path not in tagged:
+            continue
+        tried.append(path)
+        page.script("arguments[0].scrollIntoView({block: 'center'})", block)
+        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()
+        wait_for(found_in(block, "button.execute"), what=path)[0].click()
+        status = wait_for(
+            texts_in(block, ".live-responses-table tbody .response-col_status"),
+            what=f"the answer of {path}",
+        )
+        assert status == ["200"], path
+        body = block.find_element(
+            By.CSS_SELECTOR, ".live-responses-table tbody .response-col_description pre"
+        )
+        example = page.spec["paths"][path]["post"]["responses"]["200"]["content"][
+            "application/json"
+        ]["example"]
+        assert json.loads(body.text) == example, path
+        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()  # fold it again
+    assert sorted(tried) == sorted(tagged)
+
+
+def test_redoc_lists_every_operation(page: Page) -> None:
+    page.open("/redoc")
+    listed = operations(page.spec)
+    sections = wait_for(
+        lambda: (
+            (found := page.driver.find_elements(By.CSS_SELECTOR, "[data-section-id^='operation/']"))
+            and len(found) == len(listed)
+            and found
+        ),
+        what="the operations",
+    )
+    text = page.driver.find_element(By.TAG_NAME, "body").text
+    for _, _, summary in listed:
+        assert summary in text, summary
+    assert len(sections) == len(listed)
+
+
+# --- The playground ------------------------------------------------------------------------
+
+
 def test_typed_quaternion_shows_the_matrix_and_axis_angle_the_api_answers(page: Page) -> None:
     page.open()
     q = [0.9238795325112867, 0.0, 0.3826834323650898, 0.0]  # 45 degrees about y
@@ -841,94 +935,6 @@ def test_screw_slider_moves_the_body_frame_along_the_api_screw_motion(page: Page
     page.settle()
     assert page.shown("#screw-rotation") == api(1)["rotation"] == t2["rotation"]
     assert page.shown("#screw-translation") == api(1)["translation"]
-
-
-def found_in(element: WebElement, selector: str) -> Callable[[], list[WebElement]]:
-    return lambda: element.find_elements(By.CSS_SELECTOR, selector)
-
-
-def texts_in(element: WebElement, selector: str) -> Callable[[], list[str]]:
-    return lambda: [e.text for e in element.find_elements(By.CSS_SELECTOR, selector) if e.text]
-
-
-def operations(spec: dict[str, Any]) -> list[tuple[str, str, str]]:
-    """(method, path, summary) of every operation the spec lists."""
-    return [
-        (method, path, operation["summary"])
-        for path, item in spec["paths"].items()
-        for method, operation in item.items()
-    ]
-
-
-#: The spec's tags: "Try it out" is run tag by tag, so that two test processes share the work.
-TAGS = sorted({op["tags"][0] for item in spec()["paths"].values() for op in item.values()})
-
-
-@pytest.mark.parametrize("tag", TAGS)
-def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(
-    page: Page, tag: str
-) -> None:
-    page.open("/docs")
-    listed = operations(page.spec)
-    blocks = wait_for(
-        lambda: (
-            (found := page.driver.find_elements(By.CSS_SELECTOR, ".opblock"))
-            and len(found) == len(listed)
-            and found
-        ),
-        what="the operations",
-    )
-    assert {b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text for b in blocks} == {
-        path for _, path, _ in listed
-    }
-    if tag == TAGS[0]:  # (one picture of the page)
-        SHOTS.mkdir(parents=True, exist_ok=True)
-        (SHOTS / "docs.png").write_bytes(page.driver.get_screenshot_as_png())
-    tagged = {
-        path
-        for path, item in page.spec["paths"].items()
-        if item.get("post", {}).get("tags") == [tag]
-    }
-    tried = []
-    for block in blocks:
-        path = block.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text
-        if "opblock-post" not in (block.get_attribute("class") or "") or path not in tagged:
-            continue
-        tried.append(path)
-        page.script("arguments[0].scrollIntoView({block: 'center'})", block)
-        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()
-        wait_for(found_in(block, "button.execute"), what=path)[0].click()
-        status = wait_for(
-            texts_in(block, ".live-responses-table tbody .response-col_status"),
-            what=f"the answer of {path}",
-        )
-        assert status == ["200"], path
-        body = block.find_element(
-            By.CSS_SELECTOR, ".live-responses-table tbody .response-col_description pre"
-        )
-        example = page.spec["paths"][path]["post"]["responses"]["200"]["content"][
-            "application/json"
-        ]["example"]
-        assert json.loads(body.text) == example, path
-        block.find_element(By.CSS_SELECTOR, ".opblock-summary-control").click()  # fold it again
-    assert sorted(tried) == sorted(tagged)
-
-
-def test_redoc_lists_every_operation(page: Page) -> None:
-    page.open("/redoc")
-    listed = operations(page.spec)
-    sections = wait_for(
-        lambda: (
-            (found := page.driver.find_elements(By.CSS_SELECTOR, "[data-section-id^='operation/']"))
-            and len(found) == len(listed)
-            and found
-        ),
-        what="the operations",
-    )
-    text = page.driver.find_element(By.TAG_NAME, "body").text
-    for _, _, summary in listed:
-        assert summary in text, summary
-    assert len(sections) == len(listed)
 
 
 # --- Security headers and calls from another origin -----------------------------------------
