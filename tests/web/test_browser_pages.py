@@ -286,6 +286,16 @@ def operations(spec: dict[str, Any]) -> list[tuple[str, str, str]]:
     ]
 
 
+def one_per_operation(page: Page, selector: str, count: int) -> list[WebElement]:
+    """The page's elements matching ``selector``, once there are ``count`` of them."""
+
+    def found() -> list[WebElement]:
+        elements = page.driver.find_elements(By.CSS_SELECTOR, selector)
+        return elements if len(elements) == count else []
+
+    return list(wait_for(found, what=f"the {count} operations"))
+
+
 #: The spec's tags: "Try it out" is run tag by tag, so that two test processes share the work.
 TAGS = sorted({op["tags"][0] for item in spec()["paths"].values() for op in item.values()})
 
@@ -296,14 +306,7 @@ def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(
 ) -> None:
     page.open("/docs")
     listed = operations(page.spec)
-    blocks = wait_for(
-        lambda: (
-            (found := page.driver.find_elements(By.CSS_SELECTOR, ".opblock"))
-            and len(found) == len(listed)
-            and found
-        ),
-        what="the operations",
-    )
+    blocks = one_per_operation(page, ".opblock", len(listed))
     assert {b.find_element(By.CSS_SELECTOR, ".opblock-summary-path").text for b in blocks} == {
         path for _, path, _ in listed
     }
@@ -343,14 +346,7 @@ def test_swagger_ui_lists_every_operation_and_try_it_out_runs_each_example(
 def test_redoc_lists_every_operation(page: Page) -> None:
     page.open("/redoc")
     listed = operations(page.spec)
-    sections = wait_for(
-        lambda: (
-            (found := page.driver.find_elements(By.CSS_SELECTOR, "[data-section-id^='operation/']"))
-            and len(found) == len(listed)
-            and found
-        ),
-        what="the operations",
-    )
+    sections = one_per_operation(page, "[data-section-id^='operation/']", len(listed))
     text = page.driver.find_element(By.TAG_NAME, "body").text
     for _, _, summary in listed:
         assert summary in text, summary
