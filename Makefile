@@ -56,7 +56,7 @@ run: $(RUNTIME_STAMP)  ## Start the server (VERSOR_HOST, VERSOR_PORT, ... are ho
 
 test: lint typecheck unit k8s-validate  ## Lint, type-check, the fast tests, the manifests (~2 min)
 
-test-all: lint typecheck unit-all k8s-validate browser-test  ## All of make test's checks, the slow tests too, the browser tests (~8 min)
+test-all: lint typecheck unit-all k8s-validate browser-test  ## All of make test's checks, the slow tests too, the browser tests (~6 min)
 
 lint: $(STAMP)  ## ruff check and ruff format --check
 	$(BIN)/ruff check .
