@@ -726,3 +726,20 @@ def test_runs_of_array_bytes_are_found_alike_few_or_many_and_in_any_blocks(
     for few in (0, 3, 64):
         with mock.patch.multiple(json_body, _COUNT_STEP=step, _FEW_BREAKS=few):
             assert json_body._array_runs(body, least) == expected
+
+
+@settings(max_examples=examples(500), deadline=None)
+@given(
+    st.lists(
+        st.sampled_from(
+            [b"-0", b"-", b"0", b",", b"]", b"}", b" ", b"\n", b"\r", b"\t", b".", b"e", b"1", b"["]
+        ),
+        max_size=12,
+    )
+)
+def test_an_integer_minus_zero_is_found_wherever_one_of_its_endings_follows(
+    parts: list[bytes],
+) -> None:
+    body = b"".join(parts)
+    endings = (b",", b"]", b" ", b"\n", b"\r", b"\t", b"}")
+    assert json_body._has_integer_minus_zero(body) == any(b"-0" + end in body for end in endings)

@@ -20,6 +20,7 @@ import functools
 import itertools
 import json
 import math
+import re
 from collections import Counter
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass
@@ -895,8 +896,14 @@ def _holds_integer_zero(value: Any) -> bool:
     return type(value) is int and value == 0
 
 
+# "-0" followed by what can end a number: an integer -0 (and a few floats' exponents, which
+# only send the body to the strict path). One pass of the regex engine, where a search for
+# each ending took six times as long on a long body.
+_INTEGER_MINUS_ZERO = re.compile(rb"-0[,\]} \n\r\t]")
+
+
 def _has_integer_minus_zero(body: bytes | bytearray) -> bool:
-    return any(b"-0" + end in body for end in (b",", b"]", b" ", b"\n", b"\r", b"\t", b"}"))
+    return _INTEGER_MINUS_ZERO.search(body) is not None
 
 
 def _is_many(value: "simdjson.Array", spec: OneOrMany) -> bool:
