@@ -9,6 +9,8 @@ RUNTIME_STAMP := $(VENV)/.installed-runtime
 COMPOSE_STAMP := $(VENV)/.installed-compose
 PIP := $(BIN)/python -m pip install --quiet --disable-pip-version-check
 UV_PIP := $(BIN)/uv pip install --quiet --python $(BIN)/python
+# $(call excerpt,PACKAGE,FILE): PACKAGE's lines in the dev lock (its pin and hashes), as FILE.
+excerpt = awk '/^$(1)==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(2)
 
 .DEFAULT_GOAL := help
 .PHONY: help install run test test-all lint typecheck unit unit-all k8s-validate openapi lock clean \
@@ -27,11 +29,11 @@ help:  ## List the targets
 # packages, several times faster (it fetches and unpacks in parallel).
 $(RUNTIME_STAMP): requirements/runtime.lock requirements/dev.lock pyproject.toml
 	$(PYTHON) -m venv $(VENV)
-	awk '/^pip==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/pip.lock
+	$(call excerpt,pip,$(VENV)/pip.lock)
 	$(PIP) --require-hashes -r $(VENV)/pip.lock
-	awk '/^uv==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/uv.lock
+	$(call excerpt,uv,$(VENV)/uv.lock)
 	$(PIP) --require-hashes -r $(VENV)/uv.lock
-	awk '/^setuptools==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/build.lock
+	$(call excerpt,setuptools,$(VENV)/build.lock)
 	$(UV_PIP) --require-hashes -r requirements/runtime.lock -r $(VENV)/build.lock
 	$(UV_PIP) --no-deps --no-build-isolation -e .
 	@touch $@
@@ -45,7 +47,7 @@ $(STAMP): $(RUNTIME_STAMP) requirements/dev.lock clients/python/pyproject.toml
 # podman-compose alone, pinned with its hashes in the dev lock (its dependencies are in the
 # runtime lock), for the Compose targets after `make run`.
 $(COMPOSE_STAMP): $(RUNTIME_STAMP) requirements/dev.lock
-	awk '/^podman-compose==/ {p = 1} p {print} p && !/\\$$/ {exit}' requirements/dev.lock > $(VENV)/compose.lock
+	$(call excerpt,podman-compose,$(VENV)/compose.lock)
 	$(PIP) --require-hashes --no-deps -r $(VENV)/compose.lock
 	@touch $@
 

@@ -68,16 +68,20 @@ def _forms() -> list[Any]:
                 continue
             layout, model = route.signature.layout, route.signature.model
             assert model is not None
-            for form in layout.forms if layout.answers else ():
-                row = np.concatenate([_item(model, name).ravel() for name in form.fields])
-                if len(form.fields) == 1 and _item(model, form.fields[0]).ndim == 2:
-                    row = _item(model, form.fields[0])  # matrices: (N, 3, 3)
-                params = {name: _text(_item(model, name)) for name in form.query}
-                batches = {*batch_fields(model), *nested_lists(model)}
-                for name in sorted(set(model.model_fields) - batches):
-                    if model.model_fields[name].is_required():
-                        params[name] = REQUIRED_FIELDS[name]  # (a new one: add it here)
-                path = prefix + route.path
+            if not layout.answers or not layout.forms:
+                continue
+            batches = {*batch_fields(model), *nested_lists(model)}
+            required = {
+                name: REQUIRED_FIELDS[name]  # (a new one: add it here)
+                for name in sorted(set(model.model_fields) - batches)
+                if model.model_fields[name].is_required()
+            }
+            path = prefix + route.path
+            for form in layout.forms:
+                items = [_item(model, name) for name in form.fields]
+                matrices = len(items) == 1 and items[0].ndim == 2  # rows (N, 3, 3)
+                row = items[0] if matrices else np.concatenate([item.ravel() for item in items])
+                params = {name: _text(_item(model, name)) for name in form.query} | required
                 forms.append(pytest.param(path, row, params, id=f"{path} {row.shape}"))
     return forms
 

@@ -2,7 +2,6 @@
 time is byte for byte what orjson writes of the whole document, and orjson is never given
 more than a block of a long array at once."""
 
-import io
 from types import SimpleNamespace
 from typing import Any
 from unittest import mock
@@ -16,6 +15,7 @@ from hypothesis.extra import numpy as hnp
 
 from service.api.wire import replies
 from service.api.wire.replies import Answer, json_document, render
+from tests.support.formats import read_npy
 from tests.support.hypothesis_profiles import examples
 
 pytestmark = pytest.mark.contract
@@ -84,6 +84,6 @@ def test_a_npy_answer_of_several_fields_is_their_columns_side_by_side(rows: int)
     rotation, translation = rng.normal(size=(rows, 4)), rng.normal(size=(rows, 3))
     answer = Answer(single=False, rotation=rotation, translation=translation)
     response = render(answer, "application/x-npy", "xyzw", frozenset({"rotation"}))
-    array = np.load(io.BytesIO(bytes(response.body)), allow_pickle=False)
+    array = read_npy(bytes(response.body))
     assert array.shape == (rows, 7)
     assert np.array_equal(array, np.concatenate([rotation[:, [1, 2, 3, 0]], translation], axis=1))
