@@ -336,10 +336,15 @@ def test_the_compose_targets_install_podman_compose_alone_from_the_dev_lock(
     """After `make run` (the runtime lock only), `make compose-up` needs podman-compose: the
     Makefile takes its pinned, hashed entry out of the dev lock."""
     makefile = (ROOT / "Makefile").read_text()
-    rule = re.search(r"^\$\(COMPOSE_STAMP\):.*\n((?:\t.*\n)+)", makefile, re.M)
-    assert rule, "no $(COMPOSE_STAMP) rule"
-    awk = next(line.strip() for line in rule[1].splitlines() if line.strip().startswith("awk"))
-    command = awk.replace("$$", "$").replace("$(VENV)", str(tmp_path))
+    # What make would run for the stamp, in a venv of tmp_path (-n: printed, not run).
+    planned = subprocess.run(
+        ["make", "-n", "--always-make", f"VENV={tmp_path}", f"{tmp_path}/.installed-compose"],
+        cwd=ROOT,
+        capture_output=True,
+        text=True,
+        check=True,
+    ).stdout.splitlines()
+    command = next(line for line in planned if line.endswith(f"> {tmp_path}/compose.lock"))
     subprocess.run(command, shell=True, cwd=ROOT, check=True)
     picked = (tmp_path / "compose.lock").read_text().splitlines()
     assert picked[0].startswith("podman-compose==")
