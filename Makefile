@@ -87,7 +87,7 @@ fuzz: $(STAMP)  ## schemathesis against a live server, a long campaign (a few mi
 bench: $(STAMP)  ## Benchmarks: core vs SciPy, HTTP, batch, memory (a few minutes; bench/results/)
 	$(BIN)/python -m bench.run
 
-bench-smoke: $(STAMP)  ## A quick smoke run of the benchmark runner (tiny sizes, ~15 s)
+bench-smoke: $(STAMP)  ## A quick smoke run of the benchmark runner (tiny sizes, ~40 s)
 	$(BIN)/python -m bench.run --quick
 
 load: $(STAMP)  ## Load run: 60 s, 2 workers, 64 connections of mixed requests (load/README.md)

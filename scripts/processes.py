@@ -1,5 +1,6 @@
 """Helpers shared by the tools that start servers and drive them (tests, fuzz, bench, load):
-a free loopback port, a Debian command installed on demand, and a server process."""
+a free loopback port, a Debian command installed on demand, what ``/proc`` says of a process
+tree's sockets, and a server process."""
 
 import contextlib
 import http.client
@@ -16,14 +17,24 @@ from typing import IO, Self
 
 HOST = "127.0.0.1"
 PROJECT_DIR = Path(__file__).resolve().parent.parent
+TCP_ESTABLISHED = "01"
+TCP_LISTEN = "0A"
+
+_handed_out: set[int] = set()
 
 
 def free_port() -> int:
-    """An ephemeral TCP port that is free on the loopback interface right now."""
-    with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
-        sock.bind((HOST, 0))
-        port: int = sock.getsockname()[1]
-        return port
+    """An ephemeral TCP port that is free on the loopback interface right now and that this
+    process has not handed out before. The kernel may give one free port to two binds in a
+    row, and two servers started on one port would be measured as one."""
+    for _ in range(1000):
+        with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
+            sock.bind((HOST, 0))
+            port: int = sock.getsockname()[1]
+        if port not in _handed_out:
+            _handed_out.add(port)
+            return port
+    raise RuntimeError("no loopback port left that this process has not handed out")
 
 
 def debian_command(command: str, package: str) -> str | None:
@@ -43,12 +54,69 @@ def debian_command(command: str, package: str) -> str | None:
     return None
 
 
+# -- /proc ------------------------------------------------------------------------------------
+
+
+def parent_of(pid: int) -> int | None:
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return None
+    # The command name (field 2) is in parentheses and may hold spaces: split after it.
+    return int(stat.rsplit(")", 1)[1].split()[1])
+
+
+def descendants(root: int) -> list[int]:
+    """``root`` and every process below it, parents before children."""
+    children: dict[int, list[int]] = {}
+    for entry in Path("/proc").iterdir():
+        if entry.name.isdigit() and (ppid := parent_of(int(entry.name))) is not None:
+            children.setdefault(ppid, []).append(int(entry.name))
+    tree, queue = [], [root]
+    while queue:
+        pid = queue.pop(0)
+        tree.append(pid)
+        queue.extend(sorted(children.get(pid, [])))
+    return tree
+
+
+def socket_inodes(pid: int) -> set[int]:
+    """The inodes of the sockets ``pid`` has open."""
+    inodes: set[int] = set()
+    try:
+        fds = list(Path(f"/proc/{pid}/fd").iterdir())
+    except OSError:
+        return inodes
+    for fd in fds:
+        try:
+            target = os.readlink(fd)
+        except OSError:
+            continue
+        if target.startswith("socket:["):
+            inodes.add(int(target[8:-1]))
+    return inodes
+
+
+def tcp_sockets(port: int, state: str) -> list[tuple[int, int]]:
+    """(remote port, inode) of the IPv4 sockets bound locally to ``port`` in ``state``."""
+    found = []
+    for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
+        fields = line.split()
+        local, remote, sock_state, inode = fields[1], fields[2], fields[3], int(fields[9])
+        if int(local.split(":")[1], 16) == port and sock_state == state and inode:
+            found.append((int(remote.split(":")[1], 16), inode))
+    return found
+
+
+# -- servers ----------------------------------------------------------------------------------
+
+
 class ServerProcess:
     """A server command in its own process group on ``HOST``:``port``, run in ``cwd`` (this
     project), its output kept in a temporary file. ``launch`` starts it, ``wait_ready`` polls
-    ``GET ready_path`` for a 200, ``stop`` ends the whole group (SIGTERM, then SIGKILL), so no
-    worker outlives it. As a context manager it launches, waits, and always stops. Failures
-    raise ``error``."""
+    ``GET ready_path`` for a 200 from its own listening socket, ``stop`` ends the whole group
+    (SIGTERM, then SIGKILL), so no worker outlives it. As a context manager it launches,
+    waits, and always stops. Failures raise ``error``."""
 
     error: type[Exception] = RuntimeError
 
@@ -113,7 +181,7 @@ class ServerProcess:
                 conn = http.client.HTTPConnection(HOST, self.port, timeout=5)
                 try:
                     conn.request("GET", self.ready_path)
-                    if conn.getresponse().status == 200:
+                    if conn.getresponse().status == 200 and self.holds_port():
                         return
                 finally:
                     conn.close()
@@ -121,6 +189,13 @@ class ServerProcess:
                 pass
             time.sleep(0.05)
         raise self.error(f"{self.name} was not ready within {timeout:.0f} s:\n{self.log_tail()}")
+
+    def holds_port(self) -> bool:
+        """Whether this process tree holds the listening socket on ``port``. Another process
+        may hold it first (a server of another test run): its 200 is not this one being ready;
+        this one then fails to bind and exits, and ``wait_ready`` shows its output."""
+        listening = {inode for _, inode in tcp_sockets(self.port, TCP_LISTEN)}
+        return any(socket_inodes(pid) & listening for pid in descendants(self.pid))
 
     def stop(self) -> None:
         """SIGTERM to the process group, then SIGKILL if it has not exited in 20 s."""

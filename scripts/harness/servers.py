@@ -13,11 +13,19 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Self
 
-from scripts.processes import HOST, ServerProcess, debian_command, free_port
+from scripts.processes import (
+    HOST,
+    TCP_ESTABLISHED,
+    TCP_LISTEN,
+    ServerProcess,
+    debian_command,
+    descendants,
+    free_port,
+    socket_inodes,
+    tcp_sockets,
+)
 
 BLAS_VARIABLES = ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS")
-TCP_ESTABLISHED = "01"
-TCP_LISTEN = "0A"
 
 
 class ToolError(RuntimeError):
@@ -56,57 +64,6 @@ def reset_peak(pid: int) -> bool:
     except OSError:
         return False
     return True
-
-
-def parent_of(pid: int) -> int | None:
-    try:
-        stat = Path(f"/proc/{pid}/stat").read_text()
-    except OSError:
-        return None
-    # The command name (field 2) is in parentheses and may hold spaces: split after it.
-    return int(stat.rsplit(")", 1)[1].split()[1])
-
-
-def descendants(root: int) -> list[int]:
-    """``root`` and every process below it, parents before children."""
-    children: dict[int, list[int]] = {}
-    for entry in Path("/proc").iterdir():
-        if entry.name.isdigit() and (ppid := parent_of(int(entry.name))) is not None:
-            children.setdefault(ppid, []).append(int(entry.name))
-    tree, queue = [], [root]
-    while queue:
-        pid = queue.pop(0)
-        tree.append(pid)
-        queue.extend(sorted(children.get(pid, [])))
-    return tree
-
-
-def socket_inodes(pid: int) -> set[int]:
-    """The inodes of the sockets ``pid`` has open."""
-    inodes: set[int] = set()
-    try:
-        fds = list(Path(f"/proc/{pid}/fd").iterdir())
-    except OSError:
-        return inodes
-    for fd in fds:
-        try:
-            target = os.readlink(fd)
-        except OSError:
-            continue
-        if target.startswith("socket:["):
-            inodes.add(int(target[8:-1]))
-    return inodes
-
-
-def tcp_sockets(port: int, state: str) -> list[tuple[int, int]]:
-    """(remote port, inode) of the IPv4 sockets bound locally to ``port`` in ``state``."""
-    found = []
-    for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
-        fields = line.split()
-        local, remote, sock_state, inode = fields[1], fields[2], fields[3], int(fields[9])
-        if int(local.split(":")[1], 16) == port and sock_state == state and inode:
-            found.append((int(remote.split(":")[1], 16), inode))
-    return found
 
 
 # -- servers ------------------------------------------------------------------------------------
