@@ -56,6 +56,9 @@ SETTLE_LIMIT = 1.2
 # 226, 227, 227, 227, 216 MiB, from an idle 191).
 GROWTH_LIMIT = 1.1
 SETTLE_SECONDS = 15.0
+# Steady: memory the trim hands back is gone within a second of it (TRIM_AFTER, 0.5 s, in
+# serving/offload.py); after 3 s without a fall, what is left stays (readings over 15 s agree).
+STEADY_SECONDS = 3.0
 ATTACK_SETTINGS = {
     "VERSOR_HEADER_TIMEOUT": "2",  # short, so the slow-client cases end quickly
     "VERSOR_BODY_TIMEOUT": "8",
@@ -128,12 +131,19 @@ def run_case(name: str, case: Case, target: Target, sampler: RssSampler) -> Outc
 
 
 def settle(sampler: RssSampler, idle: float) -> float:
-    """Memory (MiB) once the burst is over: the first reading within the limit, or the last."""
-    deadline = time.monotonic() + SETTLE_SECONDS
+    """Memory (MiB) once the burst is over: the first reading within the limit, or the first
+    that has not fallen by over 1 MiB in ``STEADY_SECONDS`` (what the allocator keeps stays),
+    or the last at ``SETTLE_SECONDS``."""
+    started = time.monotonic()
+    readings: list[tuple[float, float]] = []
     while True:
-        now = sampler.sample().total_kib / 1024
-        if now <= idle * SETTLE_LIMIT or time.monotonic() > deadline:
-            return now
+        now, mib = time.monotonic(), sampler.sample().total_kib / 1024
+        readings.append((now, mib))
+        steady = [m for t, m in readings if now - t >= STEADY_SECONDS]
+        if mib <= idle * SETTLE_LIMIT or (steady and steady[-1] - mib <= 1.0):
+            return mib
+        if now - started > SETTLE_SECONDS:
+            return mib
         time.sleep(0.25)
 
 
@@ -290,7 +300,7 @@ def memory_at_limit(mode: str) -> Goal:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m attack.run", description=__doc__)
-    parser.add_argument("--short", action="store_true", help="the CI form, about 90 s")
+    parser.add_argument("--short", action="store_true", help="the CI form, about 70 s")
     names = [name for name, _ in CASES]
     parser.add_argument(
         "--only", action="append", choices=names, metavar="CASE", help=f"one of {names}"
