@@ -8,8 +8,7 @@ import os
 import socket
 import subprocess
 import sys
-import time
-from collections.abc import Callable, Iterator
+from collections.abc import Iterator
 from contextlib import contextmanager
 from html.parser import HTMLParser
 from typing import Any
@@ -26,7 +25,7 @@ from service.app import create_app
 from service.settings import Settings, origin_problem
 from service.web import pages
 from service.web.headers import ALLOW_HEADERS, EXPOSE_HEADERS, MAX_AGE
-from tests.support import problem
+from tests.support import problem, wait_until
 from tests.support.formats import npy_bytes, read_npy
 from tests.support.servers import ServerFactory, serve
 
@@ -530,12 +529,6 @@ def slot_held(http: httpx.Client) -> Iterator[None]:
             "Content-Length: 100\r\n\r\n{".encode()
         )
         yield
-
-
-def wait_until(condition: Callable[[], bool], what: str, timeout: float = 10) -> None:
-    deadline = time.monotonic() + timeout
-    while not condition():
-        assert time.monotonic() < deadline, f"timed out waiting for {what}"
 
 
 def test_a_preflight_counts_against_the_concurrency_limit_like_any_request(
