@@ -43,7 +43,7 @@ def _axes(sequence: str) -> list[int]:
 def from_euler(sequence: str, angles: FloatArray) -> FloatArray:
     """Unit quaternions (N, 4) of Euler angles (N, len(sequence)) in radians about the axes of
     a 1- to 3-letter ``sequence``."""
-    axes = _BASIS[_axes(sequence)]
+    axes = _BASIS[_axes(sequence)][np.newaxis]
     return _compose_about_axes(axes, angles, extrinsic=is_extrinsic(sequence))
 
 
@@ -53,10 +53,7 @@ def from_davenport(axes: FloatArray, angles: FloatArray, *, extrinsic: bool) -> 
     one triple (3, 3) for every item, or one per item (N, 3, 3); axes and angles broadcast
     their leading axis (1 with N, N with 1, N with N). With the basis axes this is
     ``from_euler``."""
-    triples = _triples(axes)
-    q = from_axis_angle(triples[:, 0], angles[:, 0])
-    q = _then(q, triples[:, 1], angles[:, 1], extrinsic)
-    return _then(q, triples[:, 2], angles[:, 2], extrinsic)
+    return _compose_about_axes(_triples(axes), angles, extrinsic=extrinsic)
 
 
 def _triples(axes: FloatArray) -> FloatArray:
@@ -65,14 +62,20 @@ def _triples(axes: FloatArray) -> FloatArray:
 
 
 def _compose_about_axes(axes: FloatArray, angles: FloatArray, *, extrinsic: bool) -> FloatArray:
+    """The rotations by angles (N, k) about k axes, one set (1, k, 3) or one per item
+    (N, k, 3), block by block (so that the steps' temporaries are a block's, not N items')."""
+
     # Extrinsic: each later rotation acts on the fixed frame, so it multiplies on the left
     # (q = q3·q2·q1); intrinsic: on the moving frame, on the right (q = q1·q2·q3).
-    q = from_axis_angle(axes[:1], angles[:, 0])
-    if len(axes) > 1:
-        q = _then(q, axes[1:2], angles[:, 1], extrinsic)
-    if len(axes) > 2:
-        q = _then(q, axes[2:3], angles[:, 2], extrinsic)
-    return q
+    def kernel(about: FloatArray, block: FloatArray) -> FloatArray:
+        q = from_axis_angle(about[:, 0], block[:, 0])
+        if about.shape[1] > 1:
+            q = _then(q, about[:, 1], block[:, 1], extrinsic)
+        if about.shape[1] > 2:
+            q = _then(q, about[:, 2], block[:, 2], extrinsic)
+        return q
+
+    return blockwise(kernel, axes, angles)
 
 
 def _then(q: FloatArray, axis: FloatArray, angle: FloatArray, extrinsic: bool) -> FloatArray:
@@ -121,34 +124,39 @@ def to_davenport(
     triples = _triples(axes)
     if not extrinsic:
         triples = triples[:, ::-1]
+
+    # The axes' frame is computed block by block with the quaternions: per-item axes then
+    # cost a block's temporaries, not several arrays of N triples.
+    def kernel(block: FloatArray, triple: FloatArray) -> FloatArray:
+        turn, basis, lam, flip = _davenport_frame(triple)
+        turned = multiply(turn, block)
+        a = np.ascontiguousarray(turned[:, 0])
+        if len(triple) == 1:  # one triple: one matrix product for the whole block
+            projected = turned[:, 1:] @ basis[0]
+        else:
+            projected = np.einsum("ni,nij->nj", turned[:, 1:], basis)
+        b, c, d = components(projected)
+        angles = _angles(a, b, c, d, extrinsic, 1, lam)
+        angles[1] *= flip
+        return items(angles)
+
+    return _split(blockwise(kernel, q, triples))
+
+
+def _davenport_frame(
+    triples: FloatArray,
+) -> tuple[FloatArray, FloatArray, FloatArray, FloatArray]:
+    """Per triple (n1, n2, n3), K of them: the turn by λ about n2 (K, 4), the basis (K, 3, 3)
+    whose columns are n1, n2 and n1 × n2 (so v·n1, v·n2, v·(n1 × n2) are one product), λ
+    (K,) and the flip (K,) of ±1 that picks SciPy's alternative set when λ < 0, so that basis
+    axes give as_euler's angles."""
     n1, n2, n3 = triples[:, 0], triples[:, 1], triples[:, 2]
     cross = np.cross(n1, n2)
     lam = np.arctan2(np.einsum("ij,ij->i", n3, cross), np.einsum("ij,ij->i", n3, n1))
-    # The alternative set of angles of SciPy, so that basis axes give as_euler's angles.
     flip = np.where(lam < 0, -1.0, 1.0)
     n2, cross, lam = n2 * flip[:, np.newaxis], cross * flip[:, np.newaxis], lam * flip
     turn = np.concatenate([np.cos(lam / 2)[:, np.newaxis], np.sin(lam / 2)[:, np.newaxis] * n2], 1)
-    # Columns n1, n2, n1 × n2: v·n1, v·n2, v·(n1 × n2) in one product.
-    basis = np.stack([n1, n2, cross], axis=2)
-    # Per triple: the turn, the basis, λ and the flip, as one (K, 18) row.
-    per_axes = np.concatenate(
-        [turn, basis.reshape(-1, 9), lam[:, np.newaxis], flip[:, np.newaxis]], 1
-    )
-
-    def kernel(block: FloatArray, rows: FloatArray) -> FloatArray:
-        turned = multiply(rows[:, :4], block)
-        a = np.ascontiguousarray(turned[:, 0])
-        matrices = rows[:, 4:13].reshape(-1, 3, 3)
-        if len(rows) == 1:  # one triple: one matrix product for the whole block
-            projected = turned[:, 1:] @ matrices[0]
-        else:
-            projected = np.einsum("ni,nij->nj", turned[:, 1:], matrices)
-        b, c, d = components(projected)
-        angles = _angles(a, b, c, d, extrinsic, 1, rows[:, 13])
-        angles[1] *= rows[:, 14]
-        return items(angles)
-
-    return _split(blockwise(kernel, q, per_axes))
+    return turn, np.stack([n1, n2, cross], axis=2), lam, flip
 
 
 def _angles(

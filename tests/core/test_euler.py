@@ -24,6 +24,7 @@ from service.core.euler import (
     to_davenport,
     to_euler,
 )
+from service.core.quaternion import BLOCK
 from service.core.rotation import from_axis_angle
 from tests.support.reference import EXTRINSIC, SEQUENCES, angle_error, max_error_up_to_sign
 from tests.support.strategies import CORE_SETTINGS, FloatArray, unit_quaternions
@@ -287,8 +288,9 @@ def davenport_axes_per_item(n: int, seed: int) -> FloatArray:
 
 @pytest.mark.parametrize("kind", ["extrinsic", "intrinsic"])
 def test_davenport_with_axes_per_item_matches_scipy(kind: str) -> None:
-    # SciPy 1.17 broadcasts the axes: one triple per rotation.
-    n = 3000
+    # SciPy 1.17 broadcasts the axes: one triple per rotation. Over two blocks: each block
+    # of quaternions meets its own triples.
+    n = 2 * BLOCK + 3000
     axes = davenport_axes_per_item(n, seed=11)
     q = random_quaternions(n, seed=12)
     extrinsic = kind == "extrinsic"
