@@ -40,29 +40,28 @@ def serve(app: ASGIApp) -> Iterator[str]:
     base URL."""
     # The protocol `python -m service` serves with, with the app's own limits.
     protocol = protocol_for(getattr(getattr(app, "state", None), "settings", None) or Settings())
-    config = uvicorn.Config(
-        app,
-        host="127.0.0.1",
-        port=0,
-        log_level="warning",
-        lifespan="on",
-        http=protocol,
-        ws="none",
-    )
+    config = uvicorn.Config(app, log_level="warning", lifespan="on", http=protocol, ws="none")
     server = _ThreadServer(config)
-    thread = threading.Thread(target=server.run, name="uvicorn", daemon=True)
+    # A socket bound here, on a port the kernel picks, served by uvicorn (``Server.run``'s
+    # documented ``sockets``): the port is read from it, not from the server's internals.
+    sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
+    sock.bind(("127.0.0.1", 0))
+    host, port = sock.getsockname()[:2]
+    thread = threading.Thread(
+        target=server.run, kwargs={"sockets": [sock]}, name="uvicorn", daemon=True
+    )
     thread.start()
     deadline = time.monotonic() + START_DEADLINE
-    while not server.started:
-        if not thread.is_alive() or time.monotonic() > deadline:
-            raise RuntimeError("uvicorn did not start")
-        time.sleep(0.01)
-    (host, port) = server.servers[0].sockets[0].getsockname()[:2]
     try:
+        while not server.started:
+            if not thread.is_alive() or time.monotonic() > deadline:
+                raise RuntimeError("uvicorn did not start")
+            time.sleep(0.01)
         yield f"http://{host}:{port}"
     finally:
         server.should_exit = True
         thread.join(timeout=30)
+        sock.close()
 
 
 class HeldRequest:
