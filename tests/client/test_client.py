@@ -385,7 +385,9 @@ def test_a_server_over_its_concurrency_limit_is_retried_after_retry_after(
 
 
 class Closing:
-    """A loopback listener that accepts connections and closes them at once, counting them."""
+    """A loopback listener that accepts connections, reads each request whole and closes the
+    connection without an answer, counting them. (Closed with part of a request unread, the
+    kernel would reset the connection instead, and the client would see another error.)"""
 
     def __init__(self) -> None:
         self.sock = socket.create_server(("127.0.0.1", 0))
@@ -403,13 +405,38 @@ class Closing:
             except TimeoutError:
                 continue
             self.accepted += 1
-            conn.recv(65536)
-            conn.close()
+            with conn:
+                conn.settimeout(30)
+                _read_request(conn)
 
     def stop(self) -> None:
         self.stopping = True
         self.thread.join()
         self.sock.close()
+
+
+def _read_request(conn: socket.socket) -> None:
+    """Read one request, its head and its Content-Length body."""
+    data = b""
+    while b"\r\n\r\n" not in data:
+        chunk = conn.recv(65536)
+        if not chunk:
+            return
+        data += chunk
+    head, _, body = data.partition(b"\r\n\r\n")
+    length = next(
+        (
+            int(line.split(b":", 1)[1])
+            for line in head.split(b"\r\n")[1:]
+            if line.lower().startswith(b"content-length:")
+        ),
+        0,
+    )
+    while len(body) < length:
+        chunk = conn.recv(65536)
+        if not chunk:
+            return
+        body += chunk
 
 
 def test_a_connection_closed_without_an_answer_is_retried_then_raised() -> None:
