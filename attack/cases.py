@@ -1,9 +1,8 @@
 """The attacks: each sends one class of hostile (or merely heavy) traffic and judges every
-answer. A case returns an ``Outcome``: what it sent, the statuses it got, and its failures
-(a 5xx, a 200 where a refusal was due or with a wrong answer, a connection the server kept
-open past its timeout, a refusal not written as a problem).
-
-Sizes come from a ``Scale`` (full or short); timeouts from the server's settings (run.py).
+answer into an ``Outcome``: what it sent, the statuses it got, and its failures (a 5xx, a 200
+where a refusal was due or with a wrong answer, a connection the server kept open past its
+timeout, a refusal not written as a problem). Sizes come from a ``Scale`` (full or short),
+timeouts from the server's settings (run.py).
 """
 
 import contextlib
@@ -13,27 +12,27 @@ import struct
 import threading
 import time
 from collections import Counter
-from collections.abc import Callable, Iterable
+from collections.abc import Callable
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
 from scripts.harness.servers import CpuHog
 from scripts.harness.wire import npy_bytes
-from scripts.raw_http import Answer, connect, parse_or_none, read_until_closed, request
+from scripts.raw_http import Answer, connect, parse_or_none, read_until_closed, request, trickle
 
 MULTIPLY = "/v1/quaternions/multiply"
 ROTATE = "/v1/rotations/rotate"
 TO_MATRIX = "/v1/rotations/to-matrix"
-INVERSE = "/v1/quaternions/inverse"
-COMPOSE = "/v1/rotations/compose"
-FROM_MATRIX = "/v1/rotations/from-matrix"
 JSON_TYPE = "application/json"
 NPY_TYPE = "application/x-npy"
+PROBLEM_TYPE = "application/problem+json"
 MIB = 1024 * 1024
 # Large JSON bodies take the fast path from 32 KiB (README); padding makes a small one large.
 FAST_PATH_PADDING = 40 * 1024
+BURST_POINTS = 100_000  # in each request of the heavy burst
 
 
 @dataclass(frozen=True)
@@ -41,27 +40,12 @@ class Scale:
     connections: int  # for the connection floods
     silent: int  # silent sockets
     burst: int  # parallel heavy requests
-    burst_points: int
     amplification: int  # parallel error-amplification requests
     announced_hold: float  # seconds the announced-body connections are held
 
 
-FULL = Scale(
-    connections=32,
-    silent=300,
-    burst=50,
-    burst_points=100_000,
-    amplification=4,
-    announced_hold=3.0,
-)
-SHORT = Scale(
-    connections=16,
-    silent=100,
-    burst=16,
-    burst_points=100_000,
-    amplification=2,
-    announced_hold=1.5,
-)
+FULL = Scale(connections=32, silent=300, burst=50, amplification=4, announced_hold=3.0)
+SHORT = Scale(connections=16, silent=100, burst=16, amplification=2, announced_hold=1.5)
 
 
 @dataclass(frozen=True)
@@ -85,57 +69,49 @@ class Outcome:
     _lock: threading.Lock = field(default_factory=threading.Lock, repr=False)
 
     def judge(
-        self, label: str, answer: Answer | None, allowed: Iterable[int | None], problem: bool = True
+        self,
+        label: str,
+        answer: Answer | None,
+        allowed: set[int | None],
+        body: bytes | None = None,
     ) -> None:
         """Count ``answer`` (None: closed without one) and fail it unless its status is
-        ``allowed``; a refusal must be a problem document, a 5xx never happens."""
-        allowed = set(allowed)
+        ``allowed`` and, a 200, its body ``body`` (when given); a refusal must be a problem
+        document, a 5xx never happens."""
         status = None if answer is None else answer.status
         with self._lock:
             self.sent += 1
             self.statuses["closed" if status is None else str(status)] += 1
-            if status is not None and status >= 500 and status not in allowed:
-                self.failures.append(f"{label}: {status}")
-            elif status not in allowed:
-                self.failures.append(
-                    f"{label}: got {status}, expected one of {sorted(allowed, key=str)}"
-                )
-            elif (
-                answer is not None
-                and problem
-                and status is not None
-                and status >= 400
-                and answer.headers.get("content-type") != "application/problem+json"
-            ):
-                self.failures.append(f"{label}: {status} is not a problem document")
+        if status not in allowed:
+            expected = f"got {status}, expected one of {sorted(allowed, key=str)}"
+            self.fail(f"{label}: {status if status is not None and status >= 500 else expected}")
+        elif answer is None:
+            return
+        elif answer.status >= 400 and answer.headers.get("content-type") != PROBLEM_TYPE:
+            self.fail(f"{label}: {status} is not a problem document")
+        elif answer.status == 200 and body is not None and answer.body != body:
+            self.fail(f"{label}: wrong answer {answer.body[:80]!r}")
 
     def fail(self, message: str) -> None:
         with self._lock:
             self.failures.append(message)
 
 
-def _exchange(base_url: str, data: bytes, timeout: float = 30) -> Answer | None:
+def _exchange(base_url: str, *pieces: bytes, timeout: float = 30) -> Answer | None:
+    """``pieces`` sent on a new connection 0.1 s apart (most likely in separate reads), and
+    the answer, read until the server closes the connection."""
     with connect(base_url, timeout) as sock:
         with contextlib.suppress(BrokenPipeError, ConnectionResetError):
-            sock.sendall(data)  # a refusal may come before the server has read it all
+            sock.sendall(pieces[0])  # a refusal may come before the server has read it all
+            for piece in pieces[1:]:
+                time.sleep(0.1)
+                sock.sendall(piece)
         return parse_or_none(read_until_closed(sock))
 
 
-def _post(
-    path: str,
-    body: bytes,
-    content_type: str = JSON_TYPE,
-    host: str = "versor.test",
-    accept: str | None = None,
-) -> bytes:
-    headers = [
-        ("Host", host),
-        ("Connection", "close"),
-        ("Content-Type", content_type),
-        ("Content-Length", str(len(body))),
-    ]
-    if accept is not None:
-        headers.append(("Accept", accept))
+def _post(path: str, body: bytes, media: str = JSON_TYPE, accept: str | None = None) -> bytes:
+    headers = [("Host", "versor.test"), ("Connection", "close"), ("Content-Type", media)]
+    headers += [("Content-Length", str(len(body)))] + ([("Accept", accept)] if accept else [])
     return request(path, "POST", headers, body)
 
 
@@ -152,18 +128,16 @@ def header_flood(target: Target, out: Outcome) -> None:
     """One 64 MiB header value, streamed: refused (431) long before its end."""
 
     def one(_: int) -> None:
+        sent = 0
         with connect(target.base_url, 30) as sock:
-            sent = 0
-            try:
+            with contextlib.suppress(BrokenPipeError, ConnectionResetError):
                 sock.sendall(b"GET /health HTTP/1.1\r\nHost: versor.test\r\nX-Flood: ")
                 while sent < 64 * MIB:
                     sock.sendall(b"v" * 65536)
                     sent += 65536
-            except (BrokenPipeError, ConnectionResetError):
-                pass
             out.judge("64 MiB header", parse_or_none(read_until_closed(sock)), {431})
-            if sent >= 8 * MIB:
-                out.fail(f"64 MiB header: {sent // MIB} MiB sent before the refusal")
+        if sent >= 8 * MIB:
+            out.fail(f"64 MiB header: {sent // MIB} MiB sent before the refusal")
 
     _parallel(4, one)
 
@@ -182,11 +156,11 @@ def long_target(target: Target, out: Outcome) -> None:
 
 def silent_sockets(target: Target, out: Outcome) -> None:
     """Connections that never say anything: each closed by the server at the head timeout."""
-    socks = []
-    try:
-        for _ in range(target.scale.silent):
-            sock = connect(target.base_url, target.header_timeout + 5)
-            socks.append(sock)
+    with contextlib.ExitStack() as stack:
+        socks = [
+            stack.enter_context(connect(target.base_url, target.header_timeout + 5))
+            for _ in range(target.scale.silent)
+        ]
         for sock in socks:
             try:
                 data = read_until_closed(sock)
@@ -194,28 +168,16 @@ def silent_sockets(target: Target, out: Outcome) -> None:
                 out.fail("a silent socket was still open 5 s after the head timeout")
                 continue
             out.judge("silent socket", parse_or_none(data), {None})
-    finally:
-        for sock in socks:
-            sock.close()
 
 
 def slow_headers(target: Target, out: Outcome) -> None:
     """Heads sent a byte every 0.2 s: a 408 at the head timeout."""
-    head = request("/health")
 
     def one(_: int) -> None:
         with connect(target.base_url, target.header_timeout + 5) as sock:
             started = time.monotonic()
-            try:
-                for byte in head:
-                    sock.sendall(bytes([byte]))
-                    time.sleep(0.2)
-                    if time.monotonic() - started > target.header_timeout + 5:
-                        break
-            except (BrokenPipeError, ConnectionResetError):
-                pass
-            answer = parse_or_none(read_until_closed(sock))
-            out.judge("slow head", answer, {408})
+            trickle(sock, request("/health"), 0.2)
+            out.judge("slow head", parse_or_none(read_until_closed(sock)), {408})
             if time.monotonic() - started > target.header_timeout + 3:
                 out.fail("a slow head was held past its timeout")
 
@@ -227,16 +189,9 @@ def slow_body(target: Target, out: Outcome) -> None:
     body = json.dumps({"a": [1, 0, 0, 0], "b": [0, 1, 0, 0]}).encode()
 
     def one(_: int) -> None:
-        raw = _post(MULTIPLY, body)
-        head, payload = raw[: -len(body)], raw[-len(body) :]
         with connect(target.base_url, target.body_timeout + 10) as sock:
-            try:
-                sock.sendall(head)
-                for byte in payload:
-                    sock.sendall(bytes([byte]))
-                    time.sleep(0.3)
-            except (BrokenPipeError, ConnectionResetError):
-                pass
+            sock.sendall(_post(MULTIPLY, body)[: -len(body)])
+            trickle(sock, body, 0.3)
             out.judge("slow body", parse_or_none(read_until_closed(sock)), {408})
 
     _parallel(min(8, target.scale.connections), one)
@@ -246,108 +201,91 @@ def announced_bodies(target: Target, out: Outcome) -> None:
     """Heads announcing 64 MiB bodies that never come (half with Expect: 100-continue), held
     open: no memory is reserved for them (see the RSS goal); each ends in a 408 or is closed."""
     n = target.scale.connections
-
-    def head(i: int) -> bytes:
-        headers = [
-            ("Host", "versor.test"),
-            ("Content-Type", JSON_TYPE),
-            ("Content-Length", str(64 * MIB)),
+    headers = [
+        ("Host", "versor.test"),
+        ("Content-Type", JSON_TYPE),
+        ("Content-Length", str(64 * MIB)),
+    ]
+    with contextlib.ExitStack() as stack:
+        socks = [
+            stack.enter_context(connect(target.base_url, target.body_timeout + 10))
+            for _ in range(n)
         ]
-        if i % 2:
-            headers.append(("Expect", "100-continue"))
-        return request(MULTIPLY, "POST", headers)
-
-    socks = [connect(target.base_url, target.body_timeout + 10) for _ in range(n)]
-    try:
         for i, sock in enumerate(socks):
-            sock.sendall(head(i))
+            sock.sendall(
+                request(MULTIPLY, "POST", headers + [("Expect", "100-continue")] * (i % 2))
+            )
         time.sleep(target.scale.announced_hold)
         for sock in socks:
             sock.sendall(b'{"a": [1, ')  # a little, then close: a disconnected client
             sock.close()
-        out.sent += n
-        out.statuses["closed by the client"] += n
-    finally:
-        for sock in socks:
-            sock.close()
+    out.sent += n
+    out.statuses["closed by the client"] += n
 
 
 # -- framing -----------------------------------------------------------------------------------
 
-FRAMING: list[tuple[str, bytes, set[int | None]]] = [
-    ("bad request line", b"GET /health HTTP/1.1 x\r\nHost: a\r\n\r\n", {400}),
-    ("HTTP/2 preface", b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n", {400}),
-    ("TLS client hello", b"\x16\x03\x01\x00\xa5\x01\x00\x00\xa1\x03\x03" + b"\x00" * 64, {400}),
-    ("no Host", b"GET /health HTTP/1.1\r\nConnection: close\r\n\r\n", {400}),
-    ("two Hosts", b"GET /health HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n", {400}),
+POST_MULTIPLY = b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\n"
+CHUNKED_JSON = b"Content-Type: application/json\r\nTransfer-Encoding: chunked\r\n\r\n"
+FRAMING: list[tuple[str, bytes, int]] = [
+    ("bad request line", b"GET /health HTTP/1.1 x\r\nHost: a\r\n\r\n", 400),
+    ("HTTP/2 preface", b"PRI * HTTP/2.0\r\n\r\nSM\r\n\r\n", 400),
+    ("TLS client hello", b"\x16\x03\x01\x00\xa5\x01\x00\x00\xa1\x03\x03" + b"\x00" * 64, 400),
+    ("no Host", b"GET /health HTTP/1.1\r\nConnection: close\r\n\r\n", 400),
+    ("two Hosts", b"GET /health HTTP/1.1\r\nHost: a\r\nHost: b\r\n\r\n", 400),
     (
         "Content-Length with chunked (smuggling)",
-        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Length: 4\r\n"
-        b"Transfer-Encoding: chunked\r\n\r\n0\r\n\r\nGET /health HTTP/1.1\r\nHost: a\r\n\r\n",
-        {400},
+        POST_MULTIPLY + b"Content-Length: 4\r\nTransfer-Encoding: chunked\r\n\r\n0\r\n\r\n"
+        b"GET /health HTTP/1.1\r\nHost: a\r\n\r\n",
+        400,
     ),
     (
         "two Content-Lengths",
-        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Length: 4\r\n"
-        b"Content-Length: 40\r\n\r\n{}{}",
-        {400},
+        POST_MULTIPLY + b"Content-Length: 4\r\nContent-Length: 40\r\n\r\n{}{}",
+        400,
     ),
-    (
-        "negative Content-Length",
-        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Length: -1\r\n\r\n",
-        {400},
-    ),
-    (
-        "gzip transfer coding",
-        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nTransfer-Encoding: gzip\r\n\r\n",
-        {501},
-    ),
-    (
-        "bad chunk size",
-        b"POST /v1/quaternions/multiply HTTP/1.1\r\nHost: a\r\nContent-Type: application/json"
-        b"\r\nTransfer-Encoding: chunked\r\n\r\nfffffffffffffffffff\r\n",
-        {400},
-    ),
-    ("NUL in a header", b"GET /health HTTP/1.1\r\nHost: a\r\nX: a\x00b\r\n\r\n", {400}),
-    ("header without a colon", b"GET /health HTTP/1.1\r\nHost: a\r\nnocolon\r\n\r\n", {400}),
+    ("negative Content-Length", POST_MULTIPLY + b"Content-Length: -1\r\n\r\n", 400),
+    ("gzip transfer coding", POST_MULTIPLY + b"Transfer-Encoding: gzip\r\n\r\n", 501),
+    ("bad chunk size", POST_MULTIPLY + CHUNKED_JSON + b"fffffffffffffffffff\r\n", 400),
+    ("NUL in a header", b"GET /health HTTP/1.1\r\nHost: a\r\nX: a\x00b\r\n\r\n", 400),
+    ("header without a colon", b"GET /health HTTP/1.1\r\nHost: a\r\nnocolon\r\n\r\n", 400),
     (
         "obsolete line folding",
         b"GET /health HTTP/1.1\r\nHost: a\r\nX: a\r\n b\r\nConnection: close\r\n\r\n",
-        {400},
+        400,
     ),
     (
         "WebSocket upgrade",
         b"GET /socket HTTP/1.1\r\nHost: a\r\nUpgrade: websocket\r\nConnection: Upgrade\r\n"
         b"Sec-WebSocket-Key: dGhlIHNhbXBsZSBub25jZQ==\r\nSec-WebSocket-Version: 13\r\n\r\n",
-        {404},
+        404,
     ),
     (
         "trailing slash, forged Host",
         b"POST /v1/quaternions/multiply/ HTTP/1.1\r\nHost: evil.example\r\nConnection: close\r\n"
         b"Content-Type: application/json\r\nContent-Length: 2\r\n\r\n{}",
-        {404},
+        404,
     ),
-    ("HEAD on a probe", b"HEAD /ready HTTP/1.1\r\nHost: a\r\nConnection: close\r\n\r\n", {200}),
+    ("HEAD on a probe", b"HEAD /ready HTTP/1.1\r\nHost: a\r\nConnection: close\r\n\r\n", 200),
     (
         "HTTP/1.0 with chunked (faulty framing)",
-        b"POST /v1/quaternions/multiply HTTP/1.0\r\nHost: a\r\nContent-Type: application/json"
-        b"\r\nTransfer-Encoding: chunked\r\n\r\n2\r\n{}\r\n0\r\n\r\n",
-        {400},
+        POST_MULTIPLY.replace(b"HTTP/1.1", b"HTTP/1.0") + CHUNKED_JSON + b"2\r\n{}\r\n0\r\n\r\n",
+        400,
     ),
-    ("HTTP/2.0 request line", b"GET /health HTTP/2.0\r\nHost: a\r\n\r\n", {505}),
-    ("HTTP/0.9 request line", b"GET /health HTTP/0.9\r\nHost: a\r\n\r\n", {505}),
-    ("two Host values in one", b"GET /health HTTP/1.1\r\nHost: a, b\r\n\r\n", {400}),
-    ("Host with a space", b"GET /health HTTP/1.1\r\nHost: bad host\r\n\r\n", {400}),
-    ("Host with a path", b"GET /health HTTP/1.1\r\nHost: a/b\r\n\r\n", {400}),
-    ("Host with a bad port", b"GET /health HTTP/1.1\r\nHost: a:80x\r\n\r\n", {400}),
+    ("HTTP/2.0 request line", b"GET /health HTTP/2.0\r\nHost: a\r\n\r\n", 505),
+    ("HTTP/0.9 request line", b"GET /health HTTP/0.9\r\nHost: a\r\n\r\n", 505),
+    ("two Host values in one", b"GET /health HTTP/1.1\r\nHost: a, b\r\n\r\n", 400),
+    ("Host with a space", b"GET /health HTTP/1.1\r\nHost: bad host\r\n\r\n", 400),
+    ("Host with a path", b"GET /health HTTP/1.1\r\nHost: a/b\r\n\r\n", 400),
+    ("Host with a bad port", b"GET /health HTTP/1.1\r\nHost: a:80x\r\n\r\n", 400),
 ]
 
 
 def framing(target: Target, out: Outcome) -> None:
     """Malformed and smuggling heads, upgrades, forged Host: each refused with its problem."""
-    for name, raw, allowed in FRAMING:
+    for name, raw, status in FRAMING:
         answer = _exchange(target.base_url, raw)
-        out.judge(name, answer, allowed)
+        out.judge(name, answer, {status})
         if answer is not None and ("location" in answer.headers or answer.status == 101):
             out.fail(f"{name}: answered {answer.status} {answer.headers.get('location', '')}")
 
@@ -377,20 +315,10 @@ def upgrade_bodies(target: Target, out: Outcome) -> None:
                 f"POST {TO_MATRIX} HTTP/1.1\r\nHost: versor.test\r\n"
                 f"Content-Type: application/json\r\n{headers}{framing}\r\n"
             ).encode()
-            for later in (False, True):
-                label = f"{upgrade}, {framing.split(':')[0]}{', body later' if later else ''}"
-                with connect(target.base_url, 30) as sock:
-                    with contextlib.suppress(BrokenPipeError, ConnectionResetError):
-                        if later:
-                            sock.sendall(head)
-                            time.sleep(0.1)  # apart, most likely in another read
-                            sock.sendall(body)
-                        else:
-                            sock.sendall(head + body)
-                    answer = parse_or_none(read_until_closed(sock))
-                out.judge(label, answer, {200})
-                if answer is not None and answer.status == 200 and answer.body != IDENTITY_MATRIX:
-                    out.fail(f"{label}: wrong answer {answer.body[:80]!r}")
+            label = f"{upgrade}, {framing.split(':')[0]}"
+            out.judge(label, _exchange(target.base_url, head + body), {200}, IDENTITY_MATRIX)
+            label += ", body later"
+            out.judge(label, _exchange(target.base_url, head, body), {200}, IDENTITY_MATRIX)
 
 
 def pipelined(target: Target, out: Outcome) -> None:
@@ -401,14 +329,10 @@ def pipelined(target: Target, out: Outcome) -> None:
     last = request(MULTIPLY, "POST", [*headers, ("Connection", "close")], body)
     with connect(target.base_url, 30) as sock:
         sock.sendall(one * 99 + last)
-        raw = read_until_closed(sock)
-    answers = raw.split(b"HTTP/1.1 ")[1:]
-    expected = b'{"product":[0.0,0.0,0.0,1.0]}'
+        answers = read_until_closed(sock).split(b"HTTP/1.1 ")[1:]
     for part in answers:
         answer = parse_or_none(b"HTTP/1.1 " + part)
-        out.judge("pipelined", answer, {200})
-        if answer is not None and answer.status == 200 and answer.body != expected:
-            out.fail(f"pipelined: wrong answer {answer.body[:80]!r}")
+        out.judge("pipelined", answer, {200}, b'{"product":[0.0,0.0,0.0,1.0]}')
     if len(answers) != 100:
         out.fail(f"pipelined: {len(answers)} answers to 100 requests")
 
@@ -416,76 +340,57 @@ def pipelined(target: Target, out: Outcome) -> None:
 # -- bodies ------------------------------------------------------------------------------------
 
 
-def _npy_header(text: str) -> bytes:
-    header = text.encode("latin1")
+def _npy_header(shape: str = "1, 4", descr: str = "'<f8'", key: str = "'descr'") -> bytes:
+    """A .npy header of ``shape`` and ``descr``, forged at will (``key``: the first key)."""
+    header = f"{{{key}: {descr}, 'fortran_order': False, 'shape': ({shape}), }}".encode("latin1")
     header += b" " * (64 - (10 + len(header) + 1) % 64) + b"\n"
     return b"\x93NUMPY\x01\x00" + len(header).to_bytes(2, "little") + header
 
 
 def forged_npy(target: Target, out: Outcome) -> None:
     """Forged .npy headers: each a 400, 413 or 422, never a 200 or a 500."""
-    normal = bytearray(npy_bytes(np.array([[1.0, 0.0, 0.0, 0.0]])))
-    normal[8:10] = b"\x0a\x00"
+    rewritten = bytearray(npy_bytes(np.array([[1.0, 0.0, 0.0, 0.0]])))
+    rewritten[8:10] = b"\x0a\x00"
     forged = {
-        "header length rewritten": bytes(normal),
-        "deep shape": _npy_header(
-            "{'descr': '<f8', 'fortran_order': False, 'shape': (" + "-" * 3000 + "1, 4), }"
+        "header length rewritten": (TO_MATRIX, bytes(rewritten)),
+        "deep shape": (TO_MATRIX, _npy_header("-" * 3000 + "1, 4")),
+        "boolean dimension": (TO_MATRIX, _npy_header("True, 4") + bytes(32)),
+        "bytes key": (TO_MATRIX, _npy_header(key="b'descr'")),
+        "integer key": (TO_MATRIX, _npy_header(key="1: 2, 'descr'")),
+        "wrapping shape with data": (
+            TO_MATRIX,
+            _npy_header("-4611686018427387903, 4") + struct.pack("<4d", 1, 0, 0, 0),
         ),
-        "boolean dimension": _npy_header(
-            "{'descr': '<f8', 'fortran_order': False, 'shape': (True, 4), }"
-        )
-        + bytes(32),
-        "bytes key": _npy_header("{b'descr': '<f8', 'fortran_order': False, 'shape': (1, 4), }"),
-        "integer key": _npy_header(
-            "{1: 2, 'descr': '<f8', 'fortran_order': False, 'shape': (1, 4), }"
-        ),
-        "wrapping shape with data": _npy_header(
-            "{'descr': '<f8', 'fortran_order': False, 'shape': (-4611686018427387903, 4), }"
-        )
-        + struct.pack("<4d", 1, 0, 0, 0),
-        "wrapping shape, no data": _npy_header(
-            "{'descr': '<f8', 'fortran_order': False, 'shape': (-4611686018427387904, 4), }"
-        ),
-        "object dtype": _npy_header("{'descr': '|O', 'fortran_order': False, 'shape': (1, 4), }")
-        + bytes(32),
-        "shape larger than the data": _npy_header(
-            "{'descr': '<f8', 'fortran_order': False, 'shape': (1000000, 4), }"
-        )
-        + bytes(32),
+        "wrapping shape, no data": (TO_MATRIX, _npy_header("-4611686018427387904, 4")),
+        "object dtype": (TO_MATRIX, _npy_header(descr="'|O'") + bytes(32)),
+        "shape larger than the data": (TO_MATRIX, _npy_header("1000000, 4") + bytes(32)),
+        "wrapping shape on multiply": (MULTIPLY, _npy_header("-2305843009213693951, 8")),
     }
-    for name, body in forged.items():
-        out.judge(
-            name, _exchange(target.base_url, _post(TO_MATRIX, body, NPY_TYPE)), {400, 413, 422}
-        )
-    multiply = _npy_header(
-        "{'descr': '<f8', 'fortran_order': False, 'shape': (-2305843009213693951, 8), }"
-    )
-    answer = _exchange(target.base_url, _post(MULTIPLY, multiply, NPY_TYPE))
-    out.judge("wrapping shape on multiply", answer, {400, 413, 422})
+    for name, (path, body) in forged.items():
+        answer = _exchange(target.base_url, _post(path, body, NPY_TYPE))
+        out.judge(name, answer, {400, 413, 422})
 
 
-def _json_answer(answer: Answer | None) -> object:
-    return json.loads(answer.body) if answer is not None and answer.status == 200 else None
+def _answered(answer: Answer | None, key: str) -> list[Any]:
+    """The field ``key`` of a 200's JSON body, [] for any other answer."""
+    return list(json.loads(answer.body)[key]) if answer is not None and answer.status == 200 else []
 
 
 def wrong_answers(target: Target, out: Outcome) -> None:
     """Inputs that once got a wrong 200: the right answer or a 422, on both JSON paths."""
     big = {"quaternion": [1e308, 1e308, 1e308, 1e308]}
-    answer = _exchange(target.base_url, _post(INVERSE, json.dumps(big).encode()))
+    answer = _exchange(target.base_url, _post("/v1/quaternions/inverse", json.dumps(big).encode()))
     out.judge("inverse of 1e308s", answer, {200, 422})
-    inverse = _json_answer(answer)
-    if isinstance(inverse, dict):
-        got = inverse["inverse"]
-        want = [2.5e-309, -2.5e-309, -2.5e-309, -2.5e-309]
-        if not all(math.isclose(g, w, rel_tol=1e-6) for g, w in zip(got, want, strict=True)):
-            out.fail(f"inverse of 1e308s: wrong 200 {got}")
+    want = [2.5e-309, -2.5e-309, -2.5e-309, -2.5e-309]
+    got = _answered(answer, "inverse")
+    if got and not all(math.isclose(g, w, rel_tol=1e-6) for g, w in zip(got, want, strict=True)):
+        out.fail(f"inverse of 1e308s: wrong 200 {got}")
     # -0 keeps its sign on the fast path (a padded body) as on the strict path
-    for name, document in {
-        "multiply -0": {"a": [-0.0, 0, 0, 0], "b": [1, 0, 0, 0]},
-        "axis-angle -0": {"axis": [0, 0, 1], "angle": -0.0},
-    }.items():
+    for name, path, document in (
+        ("multiply -0", MULTIPLY, {"a": [-0.0, 0, 0, 0], "b": [1, 0, 0, 0]}),
+        ("axis-angle -0", "/v1/rotations/from-axis-angle", {"axis": [0, 0, 1], "angle": -0.0}),
+    ):
         text = json.dumps(document).replace("-0.0", "-0")
-        path = MULTIPLY if "a" in document else "/v1/rotations/from-axis-angle"
         strict = _exchange(target.base_url, _post(path, text.encode()))
         padded = text[:-1] + " " * FAST_PATH_PADDING + "}"
         fast = _exchange(target.base_url, _post(path, padded.encode()))
@@ -495,16 +400,12 @@ def wrong_answers(target: Target, out: Outcome) -> None:
             out.fail(f"{name}: the paths disagree: {strict.body!r} and {fast.body!r}")
     c = 0.7071067811865476
     pair = {"quaternion": [[c, 0, 0, c], [c, 0, 0, c]], "points": [[1.5e308, 5e307, 0]]}
+    far = [-5e307, 1.5e308]  # the point turned by 90 degrees about z
     answer = _exchange(target.base_url, _post(ROTATE, json.dumps(pair).encode()))
     out.judge("rotate near the float64 maximum", answer, {200, 422})
-    rotated = _json_answer(answer)
-    if isinstance(rotated, dict):
-        for point in rotated["points"]:
-            if not (
-                math.isclose(point[0], -5e307, rel_tol=1e-9)
-                and math.isclose(point[1], 1.5e308, rel_tol=1e-9)
-            ):
-                out.fail(f"rotate near the float64 maximum: wrong 200 {point}")
+    for point in _answered(answer, "points"):
+        if not all(math.isclose(g, w, rel_tol=1e-9) for g, w in zip(point[:2], far, strict=True)):
+            out.fail(f"rotate near the float64 maximum: wrong 200 {point}")
 
 
 def cache_keys(target: Target, out: Outcome) -> None:
@@ -559,7 +460,7 @@ def numbers_in_a_matrix_row(target: Target, out: Outcome) -> None:
     before the row is built, so the server's memory grows by little more than the body."""
     out.rss_growth_limit_mib = 64
     body = b'{"matrix": [[' + b"0, " * 7_999_999 + b"0], [0, 1, 0], [0, 0, 1]]}"
-    answer = _exchange(target.base_url, _post(FROM_MATRIX, body))
+    answer = _exchange(target.base_url, _post("/v1/rotations/from-matrix", body))
     out.judge("8 000 000 numbers in one matrix row", answer, {413})
 
 
@@ -567,15 +468,14 @@ def item_limit_on_the_fast_path(target: Target, out: Outcome) -> None:
     """compose of one rotation more than VERSOR_MAX_ITEMS, on the fast path: a 413."""
     n = target.max_items + 1
     body = b'{"rotations": [' + b", ".join([b"[1, 0, 0, 0]"] * n) + b"]}"
-    answer = _exchange(target.base_url, _post(COMPOSE, body))
+    answer = _exchange(target.base_url, _post("/v1/rotations/compose", body))
     out.judge(f"compose of {n} rotations", answer, {413})
 
 
 def warm_up(target: Target) -> None:
     """One heavy request before the idle reading: a server's idle level is that of a server
     that has served (its worker threads started, its first-use caches filled)."""
-    points = np.zeros((target.scale.burst_points, 3))
-    document = {"quaternion": [1.0, 0.0, 0.0, 0.0], "points": points.tolist()}
+    document = {"quaternion": [1.0, 0.0, 0.0, 0.0], "points": [[0.0] * 3] * BURST_POINTS}
     answer = _exchange(target.base_url, _post(ROTATE, json.dumps(document).encode()), timeout=120)
     if answer is None or answer.status != 200:
         raise RuntimeError(f"the warm-up request failed: {answer}")
@@ -584,18 +484,16 @@ def warm_up(target: Target) -> None:
 def heavy_burst(target: Target, out: Outcome) -> None:
     """Honest heavy load: parallel JSON rotations of 100 000 points, all right, with a process
     spinning on one core beside the server (the probes' goal holds on a busy machine)."""
-    rng = np.random.default_rng(8)
-    points = rng.uniform(-1, 1, size=(target.scale.burst_points, 3))
+    points = np.random.default_rng(8).uniform(-1, 1, size=(BURST_POINTS, 3))
     document = {"quaternion": [0.5, 0.5, 0.5, 0.5], "points": points.tolist()}
     body = _post(ROTATE, json.dumps(document).encode())
-    # the rotation by 120 degrees about (1, 1, 1) cycles the coordinates: (x, y, z) -> (z, x, y)
-    expected = points[:, [2, 0, 1]]
     first = _exchange(target.base_url, body, timeout=120)
     out.judge("rotate 100 000 points", first, {200})
     if first is None or first.status != 200:
         return
     got = np.asarray(json.loads(first.body)["points"])
-    if got.shape != expected.shape or not np.allclose(got, expected, rtol=0, atol=1e-12):
+    # the rotation by 120 degrees about (1, 1, 1) cycles the coordinates: (x, y, z) -> (z, x, y)
+    if got.shape != points.shape or not np.allclose(got, points[:, [2, 0, 1]], rtol=0, atol=1e-12):
         out.fail("rotate 100 000 points: wrong answer")
         return
 
