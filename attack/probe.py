@@ -8,8 +8,8 @@ server's, not the client's.
 
 import http.client
 import json
+import select
 import sys
-import threading
 import time
 
 TIMEOUT = 5.0
@@ -17,32 +17,25 @@ TIMEOUT = 5.0
 
 def probe(port: int) -> tuple[float, int]:
     started = time.perf_counter()
+    conn = http.client.HTTPConnection("127.0.0.1", port, timeout=TIMEOUT)
     try:
-        conn = http.client.HTTPConnection("127.0.0.1", port, timeout=TIMEOUT)
-        try:
-            conn.request("GET", "/ready")
-            response = conn.getresponse()
-            response.read()
-            status = response.status
-        finally:
-            conn.close()
+        conn.request("GET", "/ready")
+        response = conn.getresponse()
+        response.read()
+        status = response.status
     except OSError:
         status = 0
+    finally:
+        conn.close()
     return (time.perf_counter() - started) * 1000, status
 
 
 def main(port: int, interval: float) -> None:
-    done = threading.Event()
-
-    def wait_for_stdin_to_close() -> None:
-        sys.stdin.read()
-        done.set()
-
-    threading.Thread(target=wait_for_stdin_to_close, daemon=True).start()
-    while not done.is_set():
+    pause = 0.0
+    while not select.select([sys.stdin], [], [], pause)[0]:  # readable: closed, nothing sent
         ms, status = probe(port)
         print(json.dumps({"t": time.monotonic(), "ms": round(ms, 2), "status": status}), flush=True)
-        done.wait(max(0.0, interval - ms / 1000))
+        pause = max(0.0, interval - ms / 1000)
 
 
 if __name__ == "__main__":

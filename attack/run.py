@@ -2,35 +2,24 @@
 
     python -m attack.run [--short] [--only CASE ...] [--no-memory]
 
-Starts ``python -m service`` with 2 workers on a free 127.0.0.1 port (``ATTACK_SETTINGS``
-below), then runs each case of attack/cases.py in turn: oversized, malformed, smuggling and
-upgrade heads, silent and slow clients, bodies announced and never sent, forged .npy files,
-inputs that once got wrong answers, error amplification, item and number limits, and a burst
-of honest heavy requests beside a process spinning on one core. Throughout, a probe process
-asks ``GET /ready`` every 0.1 s and a thread samples the resident memory of the server's
-processes every 0.05 s. Then every endpoint at its item limit (attack/memory.py), each
-request alone on a server configured like the Kubernetes manifest.
-
-Goals: no 5xx and no wrong 200 in any case (every refusal a problem document); the server's
-memory (all its processes together) never above ``RSS_LIMIT_MIB`` (512 MiB short, 768 full),
-nor above a case's own bound; every probe a 200, within ``PROBE_LIMIT_MS`` outside the burst
-and at a p99 within it during the burst; the burst run a second time leaves memory within
-10 % of where the first left it (no leak; how far above idle the first leaves it, read after
-one warm-up request, is reported); every endpoint's peak at
-its item limit within ``memory.BOUND_MB`` above idle. Prints tables and the goals; exits 1
-when a goal is not met, 2 when the run could not be carried out. ``--short`` (for CI) uses
-fewer connections, a smaller burst and a few endpoints at their limit: about 90 s; the
-full run takes a few minutes.
+Starts ``python -m service`` with 2 workers on a free 127.0.0.1 port (``ATTACK_SETTINGS``)
+and runs each case of attack/cases.py in turn, while a probe process (attack/probe.py) asks
+``GET /ready`` every 0.1 s and a thread samples the resident memory of the server's processes
+every 0.05 s; then every endpoint at its item limit (attack/memory.py). Prints the tables and
+the goals (the ``Goal`` lines below; README, "make attack"); exits 1 when a goal is not met, 2
+when the run could not be carried out. ``--short`` (for CI) uses fewer connections, a smaller
+burst and a few endpoints at their limit.
 """
 
 import argparse
 import json
 import subprocess
 import sys
-import threading
+import tempfile
 import time
 import traceback
-from dataclasses import dataclass, field
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 from attack import memory
 from attack.cases import CASES, FULL, SHORT, Case, Outcome, Target, heavy_burst, warm_up
@@ -64,47 +53,31 @@ ATTACK_SETTINGS = {
     "VERSOR_BODY_TIMEOUT": "8",
     "VERSOR_MAX_ITEMS": "100000",
 }
+Probe = dict[str, float]  # attack/probe.py's line: "t" (time.monotonic()), "ms", "status"
 
 
-@dataclass
-class Probes:
-    """The probe process (attack/probe.py) and what it has reported."""
-
-    port: int
-    results: list[dict[str, float]] = field(default_factory=list)
-    _process: subprocess.Popen[str] | None = None
-    _reader: threading.Thread | None = None
-
-    def _read(self) -> None:
-        assert self._process is not None
-        assert self._process.stdout is not None
-        for line in self._process.stdout:
-            self.results.append(json.loads(line))
-
-    def start(self) -> None:
-        self._process = subprocess.Popen(
-            [sys.executable, "-m", "attack.probe", str(self.port), str(PROBE_INTERVAL)],
-            stdin=subprocess.PIPE,
-            stdout=subprocess.PIPE,
-            text=True,
-        )
-        self._reader = threading.Thread(target=self._read, name="probes", daemon=True)
-        self._reader.start()
-
-    def stop(self) -> None:
-        if self._process is not None:
-            assert self._process.stdin is not None
-            self._process.stdin.close()
+@contextmanager
+def probing(port: int) -> Iterator[list[Probe]]:
+    """The probe process while the block runs; its probes once the block is over. It writes
+    them to a file, not a pipe: a pipe nobody reads fills up and stalls it."""
+    probes: list[Probe] = []
+    with tempfile.TemporaryFile("w+") as log:
+        argv = [sys.executable, "-m", "attack.probe", str(port), str(PROBE_INTERVAL)]
+        process = subprocess.Popen(argv, stdin=subprocess.PIPE, stdout=log, text=True)
+        try:
+            yield probes
+        finally:
             try:
-                self._process.wait(timeout=10)
+                process.communicate(timeout=10)  # closes its standard input: it stops
             except subprocess.TimeoutExpired:
-                self._process.kill()
-                self._process.wait()
-        if self._reader is not None:
-            self._reader.join(timeout=10)
+                process.kill()
+                process.wait()
+            log.seek(0)
+            probes += map(json.loads, log)
 
-    def during(self, out: Outcome) -> list[dict[str, float]]:
-        return [p for p in self.results if out.started <= p["t"] <= out.started + out.seconds]
+
+def during(probes: list[Probe], out: Outcome) -> list[Probe]:
+    return [p for p in probes if out.started <= p["t"] <= out.started + out.seconds]
 
 
 def p99(values: list[float]) -> float:
@@ -113,6 +86,7 @@ def p99(values: list[float]) -> float:
 
 
 def run_case(name: str, case: Case, target: Target, sampler: RssSampler) -> Outcome:
+    print(f"attack: {name} ...", file=sys.stderr, flush=True)
     out = Outcome(name)
     before = sampler.sample().total_kib / 1024
     out.started = time.monotonic()
@@ -140,21 +114,17 @@ def settle(sampler: RssSampler, idle: float) -> float:
         now, mib = time.monotonic(), sampler.sample().total_kib / 1024
         readings.append((now, mib))
         steady = [m for t, m in readings if now - t >= STEADY_SECONDS]
-        if mib <= idle * SETTLE_LIMIT or (steady and steady[-1] - mib <= 1.0):
-            return mib
-        if now - started > SETTLE_SECONDS:
+        settled = mib <= idle * SETTLE_LIMIT or (steady and steady[-1] - mib <= 1.0)
+        if settled or now - started > SETTLE_SECONDS:
             return mib
         time.sleep(0.25)
 
 
 def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
     """The cases against one server with 2 workers: their table, and their goals."""
-    server = Server("versor", server_env(WORKERS, ATTACK_SETTINGS), workers=WORKERS)
-    server.__enter__()
-    sampler = RssSampler(server.pid, interval=0.05)
-    probes = Probes(server.port)
     outcomes: list[Outcome] = []
-    try:
+    again = None
+    with Server("versor", server_env(WORKERS, ATTACK_SETTINGS), workers=WORKERS) as server:
         target = Target(
             base_url=server.base_url,
             header_timeout=float(ATTACK_SETTINGS["VERSOR_HEADER_TIMEOUT"]),
@@ -162,36 +132,31 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
             max_items=int(ATTACK_SETTINGS["VERSOR_MAX_ITEMS"]),
             scale=SHORT if mode == "short" else FULL,
         )
+        sampler = RssSampler(server.pid, interval=0.05)
         warm_up(target)
         time.sleep(1.5)  # past the heap trim that follows heavy work (serving/offload.py)
         idle = sampler.sample().total_kib / 1024
         sampler.start()
-        probes.start()
-        time.sleep(0.5)
-        for name, case in cases:
-            print(f"attack: {name} ...", file=sys.stderr, flush=True)
-            outcomes.append(run_case(name, case, target, sampler))
-        after = settle(sampler, idle)
-        again = None
-        if any(name == BURST for name, _ in cases):
-            # The burst once more: what a leak leaves grows with each burst, what the
-            # allocator keeps for reuse does not (see GROWTH_LIMIT).
-            print(f"attack: {BURST}, again ...", file=sys.stderr, flush=True)
-            outcomes.append(run_case(f"{BURST}, again", heavy_burst, target, sampler))
-            again = settle(sampler, idle)
-        time.sleep(0.3)
-    finally:
-        probes.stop()
-        sampler.stop()
-        alive = server.running()
-        log = server.log_tail(4000)
-        server.stop()
+        with probing(server.port) as probes:
+            try:
+                time.sleep(0.5)
+                outcomes += [run_case(name, case, target, sampler) for name, case in cases]
+                after = settle(sampler, idle)
+                if any(name == BURST for name, _ in cases):
+                    # The burst once more: what a leak leaves grows with each burst, what the
+                    # allocator keeps for reuse does not (see GROWTH_LIMIT).
+                    outcomes.append(run_case(f"{BURST}, again", heavy_burst, target, sampler))
+                    again = settle(sampler, idle)
+                time.sleep(0.3)
+            finally:
+                sampler.stop()
+        alive, log = server.running(), server.log_tail(4000)
 
     rows = []
     for out in outcomes:
         answers = ", ".join(f"{status}x{count}" for status, count in sorted(out.statuses.items()))
         peak = sampler.peak_kib(out.started, out.started + out.seconds + 0.2) / 1024
-        probe_ms = [p["ms"] for p in probes.during(out)]
+        probe_ms = [p["ms"] for p in during(probes, out)]
         rows.append(
             [
                 out.name,
@@ -213,12 +178,10 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
     peak = sampler.peak_kib() / 1024
     rss_limit = RSS_LIMIT_MIB[mode]
     bursts = [out for out in outcomes if out.name.startswith(BURST)]
-    burst = bursts[0] if bursts else None
-    in_burst = [p for out in bursts for p in probes.during(out)]
-    calm = [p for p in probes.results if p not in in_burst]
-    failed_probes = [p for p in probes.results if p["status"] != 200]
+    in_burst = [p for out in bursts for p in during(probes, out)]
+    calm = [p for p in probes if p not in in_burst]
+    failed_probes = [p for p in probes if p["status"] != 200]
     slowest = max((p["ms"] for p in calm), default=float("inf"))
-    burst_p99 = p99([p["ms"] for p in in_burst])
     goals = [
         Goal(
             "no 5xx, no wrong 200, every refusal a problem, every case within its memory",
@@ -233,58 +196,58 @@ def attack(cases: list[tuple[str, Case]], mode: str) -> list[Goal]:
         Goal(
             f"every /ready probe a 200, within {PROBE_LIMIT_MS:.0f} ms outside the burst",
             bool(calm) and not failed_probes and slowest <= PROBE_LIMIT_MS,
-            f"{len(probes.results)} probes, slowest outside the burst {slowest:.0f} ms, "
+            f"{len(probes)} probes, slowest outside the burst {slowest:.0f} ms, "
             f"{len(failed_probes)} failed",
         ),
+    ]
+    if bursts:
+        burst_p99 = p99([p["ms"] for p in in_burst])
+        goals.append(
+            Goal(
+                f"/ready p99 within {PROBE_LIMIT_MS:.0f} ms during the burst, a CPU hog beside it",
+                bool(in_burst) and burst_p99 <= PROBE_LIMIT_MS,
+                f"p99 {burst_p99:.0f} ms, max {max((p['ms'] for p in in_burst), default=0):.0f}"
+                f" ms of {len(in_burst)} probes in {sum(out.seconds for out in bursts):.1f} s",
+            )
+        )
+    goals.append(
         Goal(
             f"memory after the burst within {SETTLE_LIMIT - 1:.0%} of idle",
             after <= idle * SETTLE_LIMIT,
             f"{after:.0f} MiB after, {idle:.0f} MiB idle ({after / idle - 1:+.0%})",
             fails_run=False,
-        ),
-        Goal("the server survived", alive, "running at the end" if alive else log[-1500:]),
-    ]
+        )
+    )
     if again is not None:
-        goals.insert(
-            4,
+        goals.append(
             Goal(
                 f"no leak: memory after the burst again within {GROWTH_LIMIT - 1:.0%} of after"
                 " the first",
                 again <= after * GROWTH_LIMIT,
                 f"{again:.0f} MiB after the second, {after:.0f} MiB after the first "
                 f"({again / after - 1:+.0%})",
-            ),
+            )
         )
-    if burst is not None:
-        goals.insert(
-            3,
-            Goal(
-                f"/ready p99 within {PROBE_LIMIT_MS:.0f} ms during the burst, a CPU hog beside it",
-                bool(in_burst) and burst_p99 <= PROBE_LIMIT_MS,
-                f"p99 {burst_p99:.0f} ms, max {max((p['ms'] for p in in_burst), default=0):.0f}"
-                f" ms of {len(in_burst)} probes in {sum(out.seconds for out in bursts):.1f} s",
-            ),
-        )
+    goals.append(Goal("the server survived", alive, "running at the end" if alive else log[-1500:]))
     return goals
 
 
 def memory_at_limit(mode: str) -> Goal:
     """Every endpoint at its item limit (the short form: the worst few and the worst of each
     tag at a tenth of it), on a server configured as deployed."""
-    settings, limit = memory.deployed_settings()
-    max_items, max_body = memory.MAX_ITEMS, memory.MAX_BODY
-    requests = memory.requests_at_limit(max_items, max_body)
-    say(f"\nMemory at the item limit ({max_items} items, bodies within {max_body} bytes):")
+    settings, limit = memory.manifest_settings()
+    items, tenth = memory.MAX_ITEMS, memory.MAX_ITEMS // 10
+    requests = memory.requests_at_limit(items, memory.MAX_BODY)
+    say(f"\nMemory at the item limit ({items} items, bodies within {memory.MAX_BODY} bytes):")
     if mode == "short":  # the worst at a tenth of the limit, then those at the limit
-        small = memory.requests_at_limit(max_items // 10, max_body)
-        tenth = memory.measure(small, settings, within=4 * memory.SETTLED_MB)  # a ranking
-        requests = memory.worst(requests, tenth)
-        say(f"  the short form: the worst {len(requests)} of {len(tenth)} at {max_items // 10}")
+        small = memory.requests_at_limit(tenth, memory.MAX_BODY)
+        ranking = memory.measure(small, settings, within=4 * memory.SETTLED_MB)
+        requests = memory.worst(requests, ranking)
+        say(f"  the short form: the worst {len(requests)} of {len(ranking)} at {tenth}")
     peaks = memory.measure(requests, settings)
-    peaks.sort(key=lambda p: -p.growth_mb)
     say(memory.peak_table(peaks))
     over, refused = memory.over_bound(peaks)
-    worst = peaks[0]
+    worst = max(peaks, key=lambda p: p.growth_mb)
     return Goal(
         f"every endpoint's peak at its item limit within {memory.BOUND_MB:.0f} MB of idle",
         not over and not refused,
