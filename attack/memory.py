@@ -5,20 +5,13 @@
 measures them (or the endpoints named, in one form) and prints the table ``make attack``
 prints; it exits 1 when one peaks above ``BOUND_MB`` or is not answered 200.
 
-Every POST operation of openapi/openapi.json with a documented JSON example is sent with each
-of its batch fields (one item or a list of them) holding ``max_items`` items, the example's
-own items repeated (a field documented as increasing counts on from its example instead), and
-each count documented as "at most VERSOR_MAX_ITEMS" set to it; where the body would pass the
-body limit, with as many items as fit. Its .npy form, where the spec documents one, is the
-documented form (``x-versor-npy``) that takes the most fields as columns, each row the
-example's items side by side. A field named ``method`` chooses the algorithm, whose memory
-may differ: each of its documented values is measured (``interpolate method=cubic``). So a
-new endpoint is measured without a change here.
-
-Each request runs alone on a server configured like the Kubernetes manifest (its workers,
-every other setting at its default). Its peak is exact: the worker's VmHWM, reset to its VmRSS
-just before the request (Linux's clear_refs), minus the server's idle level; between requests
-the server hands its memory back, or is started afresh when it does not.
+Each POST operation of openapi/openapi.json with a JSON example is sent with its batch fields
+at ``max_items`` items, the example's own repeated (or counting on, a field documented as
+increasing), and in the documented .npy form (``x-versor-npy``) with the most columns; once
+for each documented ``method``, whose memory may differ. So a new endpoint is measured without
+a change here. Each request runs alone on a server configured like the Kubernetes manifest;
+its peak is exact: the worker's VmHWM, reset to its VmRSS just before the request (Linux's
+clear_refs), minus the server's idle level.
 """
 
 import argparse
@@ -27,10 +20,8 @@ import json
 import re
 import sys
 import time
-from collections.abc import Iterator
-from contextlib import contextmanager
+from collections.abc import Callable
 from dataclasses import dataclass
-from pathlib import Path
 from typing import Any
 from urllib.parse import urlencode
 
@@ -158,10 +149,6 @@ def _json_object(spec: dict[str, Any], properties: dict[str, Any], example: Any,
     return b"{" + b",".join(fields) + b"}"
 
 
-def _json_body(spec: dict[str, Any], properties: dict[str, Any], example: Any, n: int) -> bytes:
-    return _json_object(spec, properties, example, n)
-
-
 def _row_field(
     spec: dict[str, Any], properties: dict[str, Any], example: Any, name: str
 ) -> tuple[Any, dict[str, Any]]:
@@ -210,72 +197,66 @@ def _variants(properties: dict[str, Any], example: dict[str, Any]) -> list[tuple
     return [("", example)] + [(f"method={m}", {**example, "method": m}) for m in others]
 
 
-def requests_at_limit(max_items: int, max_body: int, spec_path: Path = SPEC) -> list[Request]:
-    spec = json.loads(spec_path.read_text())
+def requests_at_limit(max_items: int, max_body: int) -> list[Request]:
+    """Every operation's requests at the item limit, for each of its examples: JSON, and .npy
+    where the spec documents a form."""
+    spec = json.loads(SPEC.read_text())
     found = []
     for path, operations in spec["paths"].items():
         operation = operations.get("post") or {}
         content = operation.get("requestBody", {}).get("content", {})
-        documented = content.get(JSON, {}).get("example")
-        if documented is None:
+        if content.get(JSON, {}).get("example") is None:
             continue
         properties = _resolve(spec, content[JSON]["schema"])["properties"]
-        for variant, example in _variants(properties, documented):
-            found += _requests(
-                spec, path, operation, properties, variant, example, max_items, max_body
-            )
+        tag = (operation.get("tags") or [""])[0]
+        npy_form = _npy_form(operation) if NPY in content else None
+        for variant, example in _variants(properties, content[JSON]["example"]):
+            forms = {"JSON": (path, functools.partial(_json_object, spec, properties, example))}
+            if npy_form is not None:
+                rows = npy_form["rows"]
+                build = functools.partial(_npy_body, spec, properties, example, rows)
+                forms[".npy"] = (_npy_target(path, operation, npy_form, example), build)
+            for form, (target, build) in forms.items():
+                n, body = _within(build, max_items, max_body)
+                found.append(Request(target, tag, form, n, body, build(2), variant))
     return found
 
 
-def _requests(
-    spec: dict[str, Any],
-    path: str,
-    operation: dict[str, Any],
-    properties: dict[str, Any],
-    variant: str,
-    example: Any,
-    max_items: int,
-    max_body: int,
-) -> list[Request]:
-    """An operation's requests at the item limit from one example: JSON, and .npy where
-    the spec documents a form."""
-    found = []
-    content = operation["requestBody"]["content"]
-    tag = (operation.get("tags") or [""])[0]
-    builders = {"JSON": functools.partial(_json_body, spec, properties, example)}
-    npy_form = _npy_form(operation) if NPY in content else None
-    query = ""
-    if npy_form is not None:
-        rows = npy_form["rows"]
-        builders[".npy"] = functools.partial(_npy_body, spec, properties, example, rows)
-        # The example's other fields as the form's query parameters.
-        given = {k: _query_value(example[k]) for k in npy_form["query"]}
-        names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
-        given |= {k: _query_value(v) for k, v in example.items() if k in names - set(rows)}
-        query = urlencode(given)
-    for form, build in builders.items():
-        n, full = max_items, build(max_items)
-        for _ in range(8):  # fewer items until the body is within the limit
-            if len(full) <= max_body:
-                break
-            n = int(n * max_body / len(full) * 0.999)
-            full = build(n)
-        target = f"{path}?{query}" if form == ".npy" and query else path
-        found.append(Request(target, tag, form, n, full, build(2), variant))
-    return found
+def _npy_target(
+    path: str, operation: dict[str, Any], form: dict[str, list[str]], example: Any
+) -> str:
+    """The path of a .npy request: the example's other fields as the form's query."""
+    given = {k: _query_value(example[k]) for k in form["query"]}
+    names = {p["name"] for p in operation.get("parameters", []) if p.get("in") == "query"}
+    given |= {k: _query_value(v) for k, v in example.items() if k in names - set(form["rows"])}
+    return f"{path}?{urlencode(given)}" if given else path
 
 
-def manifest_settings(path: Path = MANIFEST) -> tuple[dict[str, str], int]:
-    """The environment the manifest gives the versor container, and its memory limit (bytes)."""
-    for document in yaml.safe_load_all(path.read_text()):
+def _within(build: Callable[[int], bytes], n: int, max_body: int) -> tuple[int, bytes]:
+    """``build(n)``, or with fewer items until the body is within ``max_body``."""
+    body = build(n)
+    for _ in range(8):
+        if len(body) <= max_body:
+            break
+        n = int(n * max_body / len(body) * 0.999)
+        body = build(n)
+    return n, body
+
+
+def manifest_settings() -> tuple[dict[str, str], int]:
+    """The environment of a server configured like the manifest's versor container (its
+    workers, every other setting at its default), and the manifest's memory limit in bytes."""
+    for document in yaml.safe_load_all(MANIFEST.read_text()):
         if document and document.get("kind") == "Deployment":
             container = document["spec"]["template"]["spec"]["containers"][0]
-            env = {e["name"]: str(e["value"]) for e in container.get("env", []) if "value" in e}
+            given = [e for e in container.get("env", []) if "value" in e]
+            env = {e["name"]: str(e["value"]) for e in given if e["name"] != "VERSOR_LOG_LEVEL"}
             limit = container["resources"]["limits"]["memory"]
             units = {"Ki": 2**10, "Mi": 2**20, "Gi": 2**30}
             number, unit = re.fullmatch(r"(\d+)(Ki|Mi|Gi)?", limit).groups()  # type: ignore[union-attr]
-            return env, int(number) * units.get(unit, 1)
-    raise ToolError(f"{path}: no Deployment")
+            workers = int(env.get("VERSOR_WORKERS", "1"))
+            return server_env(workers, env), int(number) * units.get(unit, 1)
+    raise ToolError(f"{MANIFEST}: no Deployment")
 
 
 def worst(requests: list[Request], peaks: list["Peak"], count: int = 3) -> list[Request]:
@@ -299,20 +280,9 @@ class Peak:
     growth_mb: float
     seconds: float
 
-
-@contextmanager
-def deployed_server(env: dict[str, str]) -> Iterator[Server]:
-    with Server("versor (as deployed)", server_env(int(env.get("VERSOR_WORKERS", "1")), env)) as s:
-        yield s
-
-
-def _warm(server: Server, requests: list[Request]) -> float:
-    """Every endpoint once with a small body, then the idle level (MB) once it has settled."""
-    client = Client(server.base_url, timeout=120)
-    for request in requests:
-        client.post(request.endpoint, request.small, request.content_type)
-    time.sleep(1.0)
-    return _rss_mb(server)
+    @property
+    def label(self) -> str:
+        return f"{self.request.name} {self.request.form}"
 
 
 def _rss_mb(server: Server, name: str = "VmRSS") -> float:
@@ -335,11 +305,14 @@ def measure(requests: list[Request], env: dict[str, str], within: float = SETTLE
     peaks: list[Peak] = []
     pending = list(requests)
     while pending:
-        with deployed_server(env) as server:
+        with Server("versor (as deployed)", env) as server:
             if server.worker_pids() != [server.pid]:
                 raise ToolError("the memory case needs a server with one worker")
             client = Client(server.base_url, timeout=300)
-            idle, fresh = _warm(server, pending), True
+            for request in pending:  # every endpoint once with a small body
+                client.post(request.endpoint, request.small, request.content_type)
+            time.sleep(1.0)
+            idle, fresh = _rss_mb(server), True
             while pending and (fresh or _settled(server, idle, within)):
                 if not reset_peak(server.pid) and not fresh:
                     break  # VmHWM holds an earlier peak: a fresh server for the rest
@@ -348,14 +321,6 @@ def measure(requests: list[Request], env: dict[str, str], within: float = SETTLE
                 growth = _rss_mb(server, "VmHWM") - idle
                 peaks.append(Peak(request, reply.status, len(reply.body), growth, reply.seconds))
     return peaks
-
-
-def deployed_settings() -> tuple[dict[str, str], int]:
-    """The environment of a server configured like the manifest (its workers, every other
-    setting at its default), and the manifest's memory limit in bytes."""
-    env, limit = manifest_settings()
-    env.pop("VERSOR_LOG_LEVEL", None)
-    return server_env(int(env.get("VERSOR_WORKERS", "1")), env), limit
 
 
 def peak_table(peaks: list[Peak]) -> str:
@@ -379,12 +344,8 @@ def peak_table(peaks: list[Peak]) -> str:
 
 def over_bound(peaks: list[Peak]) -> tuple[list[str], list[str]]:
     """The requests that peaked above BOUND_MB, and those not answered 200."""
-    over = [
-        f"{p.request.name} {p.request.form} {p.growth_mb:.0f} MB"
-        for p in peaks
-        if p.growth_mb > BOUND_MB
-    ]
-    refused = [f"{p.request.name} {p.request.form} {p.status}" for p in peaks if p.status != 200]
+    over = [f"{p.label} {p.growth_mb:.0f} MB" for p in peaks if p.growth_mb > BOUND_MB]
+    refused = [f"{p.label} {p.status}" for p in peaks if p.status != 200]
     return over, refused
 
 
@@ -404,7 +365,7 @@ def main(argv: list[str] | None = None) -> int:
     ]
     if not requests:
         parser.error("no endpoint of the spec matches")
-    settings, _ = deployed_settings()
+    settings, _ = manifest_settings()
     try:
         peaks = measure(requests, settings)
     except ToolError as exc:
