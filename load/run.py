@@ -19,15 +19,24 @@ that fails the run is not met, 2 when the run itself could not be carried out.
 
 import argparse
 import dataclasses
+import functools
 import os
 import platform
 import sys
 import threading
 import time
-from pathlib import Path
 from typing import Any
 
-from load.traffic import BATCH_POINTS, build_kinds, kinds_table, precompute
+from load.traffic import (
+    BATCH_POINTS,
+    RESULTS_DIR,
+    TOTAL_CONNECTIONS,
+    checked_kinds,
+    kind_reports,
+    kinds_table,
+    mix,
+    total,
+)
 from scripts.harness.report import Goal, finish, say, stamp
 from scripts.harness.servers import (
     IdleWatcher,
@@ -40,8 +49,6 @@ from scripts.harness.servers import (
 )
 from scripts.harness.wrk import Wrk, find_wrk, run_all
 
-RESULTS_DIR = Path(__file__).resolve().parent / "results"
-TOTAL_CONNECTIONS = 64
 MAIN_WORKERS = 2
 OVERLOAD_LIMIT = 4
 OVERLOAD_PROBES = 4  # of the 64 overload connections, one per wrk thread, timed per status
@@ -58,22 +65,10 @@ def mib(kib: float) -> str:
 
 
 def main_load(wrk: str, ss: str, warmup: int, seconds: int) -> dict[str, Any]:
-    kinds, checks = build_kinds()
-    if sum(kind.connections for kind in kinds) != TOTAL_CONNECTIONS:
-        raise ToolError(f"the kinds' connections do not add up to {TOTAL_CONNECTIONS}")
-
-    def load(duration: int, warm_up: bool = False) -> dict[str, dict[str, Any]]:
-        runs = [
-            Wrk(wrk, server.base_url, k, connections=k.connections, threads=1, seconds=duration)
-            for k in kinds
-        ]
-        # A 10 000-point batch may take longer than a short warm-up on a busy machine.
-        return run_all(runs, require_answers=not warm_up)
-
     say(f"Starting the server: python -m service, VERSOR_WORKERS={MAIN_WORKERS} ...")
     with Server("server", server_env(MAIN_WORKERS), workers=MAIN_WORKERS) as server:
         workers = server.worker_pids()
-        precompute(server.base_url, kinds, checks)
+        kinds = checked_kinds(server.base_url)
         say(f"  ready on loopback, workers {workers}; every kind's answer checked against the core")
         sampler = RssSampler(server.pid)
         sampler.start()
@@ -86,20 +81,19 @@ def main_load(wrk: str, ss: str, warmup: int, seconds: int) -> dict[str, Any]:
                 f"{warmup} s ..."
             )
             warm_started = time.monotonic()
-            warm = load(warmup, warm_up=True)
+            # A 10 000-point batch may take longer than a short warm-up on a busy machine.
+            warm = run_all(mix(wrk, server.base_url, kinds, warmup), require_answers=False)
             say(f"Main load: the same again, new connections, {seconds} s ...")
             load_started = time.monotonic()
             spread: dict[int, int] = {}
-
-            def snapshot() -> None:
-                time.sleep(min(2.0, seconds / 4))
-                spread.update(server.connections_per_worker())
-
-            spreader = threading.Thread(target=snapshot, daemon=True)
-            spreader.start()
-            results = load(seconds)
+            snapshot = threading.Timer(
+                min(2.0, seconds / 4), lambda: spread.update(server.connections_per_worker())
+            )
+            snapshot.daemon = True
+            snapshot.start()
+            results = run_all(mix(wrk, server.base_url, kinds, seconds))
             load_ended = time.monotonic()
-            spreader.join()
+            snapshot.join()
         finally:
             watcher.stop()
         if watcher.error is not None or watcher.snapshots == 0:
@@ -112,20 +106,7 @@ def main_load(wrk: str, ss: str, warmup: int, seconds: int) -> dict[str, Any]:
     return {
         "seconds": seconds,
         "warmup_seconds": warmup,
-        "kinds": [
-            {
-                "name": kind.name,
-                "description": kind.description,
-                "connections": kind.connections,
-                "valid": kind.valid,
-                "expected_status": kind.status,
-                "request_bytes": len(kind.body),
-                "response_bytes": len(kind.expected_body),
-                "wrk": results[kind.name],
-                "warmup_wrk": warm[kind.name],
-            }
-            for kind in kinds
-        ],
+        "kinds": kind_reports(kinds, wrk=results, warmup_wrk=warm),
         "workers_before": workers,
         "workers_after": workers_after,
         "server_alive": alive,
@@ -177,33 +158,25 @@ def rss_summary(
 
 
 def overload(wrk: str, seconds: int) -> dict[str, Any]:
-    kinds, checks = build_kinds()
-    batch = next(kind for kind in kinds if kind.name == "batch-json")
     say(
         f"Overload check: a server with 1 worker and VERSOR_MAX_CONCURRENCY={OVERLOAD_LIMIT}, "
         f"{TOTAL_CONNECTIONS} connections of {BATCH_POINTS}-point batches, {seconds} s ..."
     )
     env = server_env(1, {"VERSOR_MAX_CONCURRENCY": str(OVERLOAD_LIMIT)})
     with Server("overload server", env) as server:
-        precompute(server.base_url, [batch], checks)
-        url, probe = server.base_url, dataclasses.replace(batch, name="probe")
-        load = Wrk(
-            wrk,
-            url,
-            batch,
-            connections=TOTAL_CONNECTIONS - OVERLOAD_PROBES,
-            threads=2,
-            seconds=seconds,
-            extra_args=("allow_503=1",),
+        (batch,) = checked_kinds(server.base_url, "batch-json")
+        probe = dataclasses.replace(batch, name="probe")
+        # Each 503 is checked for Retry-After and its problem document; the probes time each answer.
+        run = functools.partial(Wrk, wrk, server.base_url, seconds=seconds)
+        allow_503 = ("allow_503=1",)
+        load = run(
+            batch, connections=TOTAL_CONNECTIONS - OVERLOAD_PROBES, threads=2, extra_args=allow_503
         )
-        timed = Wrk(
-            wrk,
-            url,
+        timed = run(
             probe,
             connections=OVERLOAD_PROBES,
             threads=OVERLOAD_PROBES,
-            seconds=seconds,
-            extra_args=("allow_503=1", "timed=1"),
+            extra_args=(*allow_503, "timed=1"),
         )
         results = run_all([load, timed])
         alive = server.running()
@@ -231,9 +204,8 @@ def report_main(main: dict[str, Any]) -> None:
     warm = [kind["warmup_wrk"] for kind in main["kinds"]]
     say(
         f"  warm-up before it ({main['warmup_seconds']} s, the same load, not in the table): "
-        f"{sum(r['requests'] for r in warm)} requests, "
-        f"{sum(r['counters']['class_5xx'] for r in warm)} 5xx, "
-        f"{sum(r['wrong'] for r in warm)} wrong, {sum(r['dropped'] for r in warm)} dropped"
+        f"{total(warm, 'requests')} requests, {total(warm, 'class_5xx')} 5xx, "
+        f"{total(warm, 'wrong')} wrong, {total(warm, 'dropped')} dropped"
     )
     for kind in main["kinds"]:
         say(f"  {kind['name']}: {kind['description']}")
@@ -246,20 +218,15 @@ def report_main(main: dict[str, Any]) -> None:
     )
     rss = main["rss"]
     say(
-        f"\nServer RSS (the uvicorn process and its children, sampled every {rss['interval_s']} s):"
-    )
-    say(f"  idle before the warm-up {mib(rss['idle_kib'])}")
-    say(
+        "\nServer RSS (the uvicorn process and its children, sampled every "
+        f"{rss['interval_s']} s):\n  idle before the warm-up {mib(rss['idle_kib'])}\n"
         f"  main load: start {mib(rss['start_kib'])}, end {mib(rss['end_kib'])}, "
-        f"peak {mib(rss['peak_kib'])}"
-    )
-    say(
+        f"peak {mib(rss['peak_kib'])}\n"
         f"  mean over the first third {mib(rss['first_third_mean_kib'])}, over the last third "
         f"{mib(rss['last_third_mean_kib'])}: growth {rss['growth'] * 100:+.1f}%"
     )
-    per_start, per_end = rss["start_per_process_kib"], rss["end_per_process_kib"]
-    for pid, kib in per_start.items():
-        end = per_end.get(pid)
+    for pid, kib in rss["start_per_process_kib"].items():
+        end = rss["end_per_process_kib"].get(pid)
         say(f"    pid {pid}: {mib(kib)} -> {mib(end) if end is not None else 'gone'}")
     if main["server_log_lines"]:
         say(f"  server log (warnings and above), last {len(main['server_log_lines'])} lines:")
@@ -274,20 +241,16 @@ def report_overload(over: dict[str, Any]) -> None:
         f"{TOTAL_CONNECTIONS} connections"
     )
     rows = [("batch", TOTAL_CONNECTIONS - OVERLOAD_PROBES, load)]
-    say(kinds_table([*rows, ("batch (timed)", OVERLOAD_PROBES, probe)], total=False))
-    counters = [load["counters"], probe["counters"]]
-    timed = probe["timed"]
+    say(kinds_table([*rows, ("batch (timed)", OVERLOAD_PROBES, probe)], sums=False))
 
     def latency(status: str) -> str:
-        t = timed[status]
+        t = probe["timed"][status]
         return f"p50 {t['p50_us'] / 1000:.1f} ms, p99 {t['p99_us'] / 1000:.1f} ms ({t['count']})"
 
     say(
-        f"  503s: {sum(c['got_503'] for c in counters)}; without Retry-After: "
-        f"{sum(c['no_retry_after'] for c in counters)}; "
-        f"not problem+json: {sum(c['not_problem'] for c in counters)}"
-    )
-    say(
+        f"  503s: {total((load, probe), 'got_503')}; without Retry-After: "
+        f"{total((load, probe), 'no_retry_after')}; "
+        f"not problem+json: {total((load, probe), 'not_problem')}\n"
         f"  latency by status (the {OVERLOAD_PROBES} timed connections): "
         f"503 {latency('503')}; 200 {latency('expected')}"
     )
@@ -295,43 +258,40 @@ def report_overload(over: dict[str, Any]) -> None:
 
 def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]:
     kinds = main["kinds"]
-    # The warm-up counts too: one error anywhere fails the run.
-    phases = {k["name"]: (k["warmup_wrk"], k["wrk"]) for k in kinds}
 
-    def total(name: str, key: str) -> int:
-        return sum(r["counters"][key] if key in r["counters"] else r[key] for r in phases[name])
+    def by_kind(key: str, valid: bool | None = None) -> dict[str, int]:
+        """``key``'s totals of the kinds (the valid or invalid ones) that have any. The warm-up
+        counts too: one error anywhere fails the run."""
+        return {
+            k["name"]: n
+            for k in kinds
+            if valid in (None, k["valid"]) and (n := total((k["warmup_wrk"], k["wrk"]), key))
+        }
 
-    five = sum(total(k["name"], "class_5xx") for k in kinds)
-    dropped = {k["name"]: n for k in kinds if (n := total(k["name"], "dropped"))}
-    idle = main["idle"]["connections"]
-
-    def wrong(valid: bool) -> tuple[int, dict[str, int], str]:
-        group = [k for k in kinds if k["valid"] == valid]
-        found = {k["name"]: n for k in group if (n := total(k["name"], "wrong"))}
+    def wrong(valid: bool) -> str:
+        """How many of the valid (or invalid) requests were answered wrong, and the first
+        problem of each kind that had one."""
+        found = by_kind("wrong", valid)
         problems = "; ".join(
             f"{k['name']}: {problem[:160]}"
-            for k in group
-            if (problem := k["warmup_wrk"]["first_problem"] or k["wrk"]["first_problem"])
+            for k in kinds
+            if k["valid"] == valid
+            and (problem := k["warmup_wrk"]["first_problem"] or k["wrk"]["first_problem"])
         )
-        count = sum(total(k["name"], "requests") for k in group)
-        return count, found, f" ({problems})" if found else ""
+        requests = sum(by_kind("requests", valid).values())
+        detail = f"{requests} {'' if valid else 'in'}valid requests, wrong: {found or 0}"
+        return detail + (f" ({problems})" if found else "")
 
-    valid_count, valid_wrong, valid_problems = wrong(True)
-    invalid_count, invalid_wrong, invalid_problems = wrong(False)
+    five = sum(by_kind("class_5xx").values())
+    dropped = by_kind("dropped")
+    idle = main["idle"]["connections"]
     rss = main["rss"]
-    stable = (
-        main["server_alive"]
-        and main["workers_after"] == main["workers_before"]
-        and len(main["workers_before"]) == MAIN_WORKERS
-    )
-    workers = f"{len(main['workers_before'])} workers {main['workers_before']}"
+    before, after = main["workers_before"], main["workers_after"]
+    stable = main["server_alive"] and after == before and len(before) == MAIN_WORKERS
     both = (over["wrk"]["load"], over["wrk"]["probe"])
-    o_503 = sum(r["counters"]["got_503"] for r in both)
-    o_headers = sum(r["counters"]["no_retry_after"] + r["counters"]["not_problem"] for r in both)
-    o_other = sum(r["wrong"] for r in both)
-    o_dropped = sum(r["dropped"] for r in both)
+    o_503, o_dropped, o_other = (total(both, key) for key in ("got_503", "dropped", "wrong"))
+    o_headers = total(both, "no_retry_after") + total(both, "not_problem")
     o_p99 = max(r["p99_us"] for r in both) / 1000
-    o_200 = sum(r["counters"]["as_expected"] for r in both)
     overload_ok = (
         o_503 > 0
         and o_headers == o_other == o_dropped == 0
@@ -355,19 +315,19 @@ def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]
         ),
         Goal(
             "every valid request answered 200 with the right result",
-            not valid_wrong,
-            f"{valid_count} valid requests, wrong: {valid_wrong or 0}{valid_problems}; each "
-            "answer byte-identical to the one checked against the core to 1e-12",
+            not by_kind("wrong", True),
+            f"{wrong(True)}; each answer byte-identical to the one checked against the core "
+            "to 1e-12",
         ),
         Goal(
             "every invalid request answered its 4xx problem",
-            not invalid_wrong,
-            f"{invalid_count} invalid requests, wrong: {invalid_wrong or 0}{invalid_problems}",
+            not by_kind("wrong", False),
+            wrong(False),
         ),
         Goal(
             "the server stays up",
             stable,
-            f"{workers} at the start, {main['workers_after']} at the end",
+            f"{len(before)} workers {before} at the start, {after} at the end",
         ),
         Goal(
             "RSS growth under 10%",
@@ -379,8 +339,8 @@ def goals(main: dict[str, Any], over: dict[str, Any], short: bool) -> list[Goal]
             "overload answers fast 503 problems with Retry-After",
             overload_ok,
             f"{o_503} 503s, {o_headers} without Retry-After or not problem+json, "
-            f"{o_other} other or wrong answers, {o_200} 200s byte-identical, "
-            f"{o_dropped} dropped, p99 of all answers {o_p99:.0f} ms (limit "
+            f"{o_other} other or wrong answers, {total(both, 'as_expected')} 200s "
+            f"byte-identical, {o_dropped} dropped, p99 of all answers {o_p99:.0f} ms (limit "
             f"{OVERLOAD_P99_LIMIT_MS:.0f} ms)",
         ),
     ]
@@ -417,8 +377,7 @@ def main(argv: list[str] | None = None) -> int:
         f"machine's {os.cpu_count()} CPUs, so the rates are for comparison between runs on one "
         "machine only."
     )
-    started = time.monotonic()
-    started_utc = stamp()
+    started, started_utc = time.monotonic(), stamp()
     try:
         wrk, ss = find_wrk(args.wrk), find_ss()
         main_result = main_load(wrk, ss, warmup, seconds)

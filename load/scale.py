@@ -35,16 +35,25 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from statistics import fmean
 from typing import Any
 
 import httpx
 
-from load.traffic import BATCH_POINTS, build_kinds, kinds_table, precompute
+from load.traffic import (
+    BATCH_POINTS,
+    RESULTS_DIR,
+    TOTAL_CONNECTIONS,
+    checked_kinds,
+    kind_reports,
+    kinds_table,
+    mix,
+    total,
+)
 from scripts.harness.report import Goal, finish, say, stamp
 from scripts.harness.servers import ToolError
-from scripts.harness.wrk import Wrk, find_wrk
+from scripts.harness.wrk import Kind, Wrk, find_wrk
 
-RESULTS_DIR = Path(__file__).resolve().parent / "results"
 SERVICE = "versor"
 SCALE_CONNECTIONS = 8
 SCALE_ORDER = (3, 2, 1, 1, 2, 3)
@@ -71,28 +80,31 @@ def podman(*args: str, timeout: float = 60) -> str:
     return done.stdout.strip()
 
 
-@dataclass
-class Replica:
-    """One replica's container."""
+def containers(project: str, service: str, *options: str) -> list[str]:
+    """The names of the project's containers of ``service``, running ones unless ``--all``."""
+    labels = (f"project={project}", f"service={service}")
+    filters = [f"--filter=label=com.docker.compose.{label}" for label in labels]
+    return sorted(podman("ps", *options, *filters, "--format={{.Names}}").split())
 
+
+@dataclass
+class Container:
     name: str
 
     def inspect(self, template: str) -> str:
         return podman("inspect", "--format", template, self.name)
+
+    def state(self, key: str = "Status") -> str:
+        """A field of its State: Status ("running", ...), Pid, ExitCode."""
+        return self.inspect("{{.State." + key + "}}")
 
     def address(self) -> str:
         """Its address on the project's network, with the port, as HAProxy lists it."""
         ips = self.inspect("{{range .NetworkSettings.Networks}}{{.IPAddress}} {{end}}").split()
         return f"{ips[0]}:8000" if ips else ""
 
-    def pid(self) -> int:
-        return int(self.inspect("{{.State.Pid}}"))
-
-    def state(self) -> str:
-        return self.inspect("{{.State.Status}}")
-
-    def exit_code(self) -> int:
-        return int(self.inspect("{{.State.ExitCode}}"))
+    def running(self) -> bool:
+        return self.state() == "running"
 
     def kill(self) -> None:
         podman("kill", "--signal", "KILL", self.name)
@@ -102,35 +114,6 @@ class Replica:
 
     def start(self) -> None:
         podman("start", self.name)
-
-
-def replicas_of(project: str) -> list[Replica]:
-    names = podman(
-        "ps",
-        "--all",
-        "--filter",
-        f"label=com.docker.compose.project={project}",
-        "--filter",
-        f"label=com.docker.compose.service={SERVICE}",
-        "--format",
-        "{{.Names}}",
-    ).split()
-    return [Replica(name) for name in sorted(names)]
-
-
-def balancer_pid(project: str) -> int:
-    name = podman(
-        "ps",
-        "--filter",
-        f"label=com.docker.compose.project={project}",
-        "--filter",
-        "label=com.docker.compose.service=balancer",
-        "--format",
-        "{{.Names}}",
-    ).split()
-    if len(name) != 1:
-        raise ToolError(f"expected one running balancer container, found {name}")
-    return int(podman("inspect", "--format", "{{.State.Pid}}", name[0]))
 
 
 # -- HAProxy's statistics -------------------------------------------------------------------
@@ -155,19 +138,16 @@ class Stats:
 
 
 def read_stats(client: httpx.Client, url: str) -> Stats:
-    text = client.get(url + ";csv").raise_for_status().text
-    rows = list(csv.DictReader(io.StringIO(text.removeprefix("# "))))
-    servers: dict[str, dict[str, str]] = {}
-    backend: dict[str, str] = {}
-    for row in rows:
-        if row["pxname"] != SERVICE or row["svname"] == "FRONTEND":
-            continue
-        if row["svname"] == "BACKEND":
-            backend = row
-        elif row.get("addr"):
-            servers[row["addr"]] = row
-    if not backend:
+    text = client.get(url + ";csv").raise_for_status().text.removeprefix("# ")
+    rows = [row for row in csv.DictReader(io.StringIO(text)) if row["pxname"] == SERVICE]
+    backend = next((row for row in rows if row["svname"] == "BACKEND"), None)
+    if backend is None:
         raise ToolError(f"no {SERVICE} backend in HAProxy's statistics at {url}")
+    servers = {
+        row["addr"]: row
+        for row in rows
+        if row["svname"] not in ("FRONTEND", "BACKEND") and row.get("addr")
+    }
     return Stats(servers, backend)
 
 
@@ -218,28 +198,29 @@ class Timeline:
 
 
 def faults(
-    wrk: str, url: str, stats_url: str, replicas: list[Replica], seconds: int
+    wrk: str, url: str, stats_url: str, replicas: list[Container], seconds: int
 ) -> dict[str, Any]:
-    kinds, checks = build_kinds()
-    precompute(url, kinds, checks)
+    kinds = checked_kinds(url)
     killed, terminated = replicas[0], replicas[1]
     with httpx.Client(timeout=5.0, trust_env=False) as client:
 
         def stats() -> Stats:
             return read_stats(client, stats_url)
 
+        def taken_out(replica: Container, address: str, since: str) -> None:
+            took = wait_for(
+                f"HAProxy takes {replica.name} out", lambda: address not in stats().up(), 15
+            )
+            timeline.note(f"HAProxy has taken it out ({took:.1f} s after {since})")
+
         everyone = {r.address() for r in replicas}
         wait_for("every replica UP in HAProxy", lambda: stats().up() >= everyone, 30)
         before = stats()
         say(
-            f"Faults under load: {len(kinds)} wrk processes, "
-            f"{sum(k.connections for k in kinds)} connections, {seconds} s, through the "
-            f"balancer to {len(replicas)} replicas"
+            f"Faults under load: {len(kinds)} wrk processes, {TOTAL_CONNECTIONS} connections, "
+            f"{seconds} s, through the balancer to {len(replicas)} replicas"
         )
-        runs = [
-            Wrk(wrk, url, kind, connections=kind.connections, threads=1, seconds=seconds)
-            for kind in kinds
-        ]
+        runs = mix(wrk, url, kinds, seconds)
         timeline = Timeline()
         report: dict[str, Any] = {}
         try:
@@ -251,12 +232,9 @@ def faults(
             killed_addr = killed.address()
             killed.kill()
             timeline.note(f"SIGKILL {killed.name} ({killed_addr})")
-            wait_for(f"{killed.name} exited", lambda: killed.state() != "running", 10)
-            report["killed_exit_code"] = killed.exit_code()
-            took = wait_for(
-                f"HAProxy takes {killed.name} out", lambda: killed_addr not in stats().up(), 15
-            )
-            timeline.note(f"HAProxy has taken it out ({took:.1f} s after it exited)")
+            wait_for(f"{killed.name} exited", lambda: not killed.running(), 10)
+            report["killed_exit_code"] = int(killed.state("ExitCode"))
+            taken_out(killed, killed_addr, "it exited")
 
             timeline.sleep_until(TERM_AT)
             terminated_addr = terminated.address()
@@ -264,26 +242,19 @@ def faults(
             stop_started = time.monotonic()
             stopper = threading.Thread(target=terminated.stop, daemon=True)
             stopper.start()
-            took = wait_for(
-                f"HAProxy takes {terminated.name} out",
-                lambda: terminated_addr not in stats().up(),
-                15,
-            )
-            timeline.note(f"HAProxy has taken it out ({took:.1f} s after SIGTERM)")
+            taken_out(terminated, terminated_addr, "SIGTERM")
             stopper.join(STOP_TIMEOUT + 30)
             report["terminated_stop_seconds"] = round(time.monotonic() - stop_started, 2)
-            report["terminated_exit_code"] = terminated.exit_code()
+            report["terminated_exit_code"] = int(terminated.state("ExitCode"))
             timeline.note(
                 f"{terminated.name} exited {report['terminated_exit_code']} after "
                 f"{report['terminated_stop_seconds']:.1f} s"
             )
 
-            timeline.sleep_until(RESTART_KILLED_AT)
-            killed.start()
-            timeline.note(f"started {killed.name} again")
-            timeline.sleep_until(RESTART_TERMINATED_AT)
-            terminated.start()
-            timeline.note(f"started {terminated.name} again")
+            for at, replica in ((RESTART_KILLED_AT, killed), (RESTART_TERMINATED_AT, terminated)):
+                timeline.sleep_until(at)
+                replica.start()
+                timeline.note(f"started {replica.name} again")
             addresses = {r.name: r.address() for r in replicas}
             deadline = seconds - (time.monotonic() - timeline.started) - 1
             wait_for(
@@ -299,43 +270,25 @@ def faults(
             for run in runs:
                 run.stop()
         after = stats()
-    served_after = {
-        name: after.sessions(addr) - back.sessions(addr) for name, addr in addresses.items()
-    }
     counters = ("wretr", "wredis", "econ", "eresp", "hrsp_5xx")
-    report.update(
-        {
-            "seconds": seconds,
-            "events": timeline.events,
-            "kinds": [
-                {
-                    "name": kind.name,
-                    "description": kind.description,
-                    "connections": kind.connections,
-                    "valid": kind.valid,
-                    "wrk": results[kind.name],
-                }
-                for kind in kinds
-            ],
-            "killed": killed.name,
-            "terminated": terminated.name,
-            "served_after_restart": served_after,
-            "balancer": {name: after.counter(name) - before.counter(name) for name in counters},
-        }
-    )
-    return report
+    return report | {
+        "seconds": seconds,
+        "events": timeline.events,
+        "kinds": kind_reports(kinds, wrk=results),
+        "killed": killed.name,
+        "terminated": terminated.name,
+        "served_after_restart": {
+            name: after.sessions(addr) - back.sessions(addr) for name, addr in addresses.items()
+        },
+        "balancer": {name: after.counter(name) - before.counter(name) for name in counters},
+    }
 
 
 def fault_goals(report: dict[str, Any]) -> list[Goal]:
     results = [kind["wrk"] for kind in report["kinds"]]
-
-    def total(key: str) -> int:
-        return sum(r["counters"][key] if key in r["counters"] else r[key] for r in results)
-
-    requests = total("requests")
-    five = total("class_5xx")
-    wrong = total("wrong")
-    dropped = total("dropped")
+    requests, five, wrong, dropped = (
+        total(results, key) for key in ("requests", "class_5xx", "wrong", "dropped")
+    )
     served = report["served_after_restart"]
     balancer = report["balancer"]
     return [
@@ -385,87 +338,90 @@ def fault_goals(report: dict[str, Any]) -> list[Goal]:
 # -- 2. throughput against replicas ---------------------------------------------------------
 
 
-def scaling(
-    wrk: str,
-    url: str,
-    stats_url: str,
-    project: str,
-    replicas: list[Replica],
-    window: int,
+def serve_with(replicas: list[Container], count: int) -> None:
+    """The first ``count`` replicas running, the others stopped."""
+    for index, replica in enumerate(replicas):
+        running = replica.running()
+        if index >= count and running:
+            replica.stop()
+        elif index < count and not running:
+            replica.start()
+
+
+def window(
+    wrk: str, url: str, batch: Kind, serving: list[Container], haproxy: int, seconds: int
 ) -> dict[str, Any]:
-    kinds, checks = build_kinds()
-    batch = next(kind for kind in kinds if kind.name == "batch-json")
-    precompute(url, [batch], checks)
-    haproxy = balancer_pid(project)
+    """One window of the batch against the replicas ``serving``: its rate and the CPU used."""
+    pids = [int(r.state("Pid")) for r in serving]
+    run = Wrk(wrk, url, batch, connections=SCALE_CONNECTIONS, threads=2, seconds=seconds)
+    busy0 = machine_busy_seconds()
+    replica0 = sum(cpu_seconds(p) for p in pids)
+    haproxy0 = cpu_seconds(haproxy)
+    t0 = time.monotonic()
+    run.start()
+    wrk_cpu = 0.0
+    # wrk's CPU time, read just before it exits (then /proc forgets it).
+    while time.monotonic() - t0 < seconds - 0.3:
+        time.sleep(0.1)
+        wrk_cpu = cpu_seconds(run.pid) if run.pid else 0.0
+    try:
+        result = run.result()
+    finally:
+        run.stop()
+    elapsed = time.monotonic() - t0
+    bad, five = result["wrong"] + result["dropped"], result["counters"]["class_5xx"]
+    if bad or five:
+        raise ToolError(
+            f"scaling window with {len(serving)} replicas: {bad} wrong or dropped, "
+            f"{five} 5xx: {result['first_problem']}"
+        )
+    return {
+        "replicas": len(serving),
+        "requests": result["requests"],
+        "requests_per_s": result["requests_per_s"],
+        "p50_ms": result["p50_us"] / 1000,
+        "p99_ms": result["p99_us"] / 1000,
+        "cpu_percent": {
+            "replicas": 100 * (sum(cpu_seconds(p) for p in pids) - replica0) / elapsed,
+            "balancer": 100 * (cpu_seconds(haproxy) - haproxy0) / elapsed,
+            "wrk": 100 * wrk_cpu / elapsed,
+            "machine": 100 * (machine_busy_seconds() - busy0) / elapsed,
+        },
+    }
+
+
+def scaling(
+    wrk: str, url: str, stats_url: str, project: str, replicas: list[Container], seconds: int
+) -> dict[str, Any]:
+    (batch,) = checked_kinds(url, "batch-json")
+    balancers = containers(project, "balancer")
+    if len(balancers) != 1:
+        raise ToolError(f"expected one running balancer container, found {balancers}")
+    haproxy = int(Container(balancers[0]).state("Pid"))
     windows: list[dict[str, Any]] = []
     say(
         f"\nScaling: {BATCH_POINTS}-point JSON rotations, {SCALE_CONNECTIONS} connections, "
-        f"{window} s per window, replicas in the order {', '.join(map(str, SCALE_ORDER))}"
+        f"{seconds} s per window, replicas in the order {', '.join(map(str, SCALE_ORDER))}"
     )
     with httpx.Client(timeout=5.0, trust_env=False) as client:
         for count in SCALE_ORDER:
-            serving, idle = replicas[:count], replicas[count:]
-            for replica in idle:
-                if replica.state() == "running":
-                    replica.stop()
-            for replica in serving:
-                if replica.state() != "running":
-                    replica.start()
-            wanted = {r.address() for r in serving}
+            serve_with(replicas, count)
+            wanted = {r.address() for r in replicas[:count]}
 
             def exactly(wanted: set[str] = wanted) -> bool:
                 return read_stats(client, stats_url).up() == wanted
 
             wait_for(f"exactly {count} replicas UP in HAProxy", exactly, 30)
-            pids = [r.pid() for r in serving]
-            run = Wrk(wrk, url, batch, connections=SCALE_CONNECTIONS, threads=2, seconds=window)
-            busy0 = machine_busy_seconds()
-            replica0 = sum(cpu_seconds(p) for p in pids)
-            haproxy0 = cpu_seconds(haproxy)
-            t0 = time.monotonic()
-            run.start()
-            wrk_pid = run.pid
-            wrk_cpu = 0.0
-            # wrk's CPU time, read just before it exits (then /proc forgets it).
-            while time.monotonic() - t0 < window - 0.3:
-                time.sleep(0.1)
-                wrk_cpu = cpu_seconds(wrk_pid) if wrk_pid else 0.0
-            try:
-                result = run.result()
-            finally:
-                run.stop()
-            elapsed = time.monotonic() - t0
-            counters = result["counters"]
-            bad = result["wrong"] + result["dropped"]
-            if bad or counters["class_5xx"]:
-                raise ToolError(
-                    f"scaling window with {count} replicas: {bad} wrong or dropped, "
-                    f"{counters['class_5xx']} 5xx: {result['first_problem']}"
-                )
-            entry = {
-                "replicas": count,
-                "requests": result["requests"],
-                "requests_per_s": result["requests_per_s"],
-                "p50_ms": result["p50_us"] / 1000,
-                "p99_ms": result["p99_us"] / 1000,
-                "cpu_percent": {
-                    "replicas": 100 * (sum(cpu_seconds(p) for p in pids) - replica0) / elapsed,
-                    "balancer": 100 * (cpu_seconds(haproxy) - haproxy0) / elapsed,
-                    "wrk": 100 * wrk_cpu / elapsed,
-                    "machine": 100 * (machine_busy_seconds() - busy0) / elapsed,
-                },
-            }
-            windows.append(entry)
-            cpu = entry["cpu_percent"]
+            windows.append(window(wrk, url, batch, replicas[:count], haproxy, seconds))
+            cpu = windows[-1]["cpu_percent"]
             say(
-                f"  {count} replica{'s' if count > 1 else ' '}: {entry['requests_per_s']:6.1f} "
-                f"req/s; CPU % replicas {cpu['replicas']:3.0f}, balancer {cpu['balancer']:3.0f}, "
+                f"  {count} replica{'s' if count > 1 else ' '}: "
+                f"{windows[-1]['requests_per_s']:6.1f} req/s; CPU % replicas "
+                f"{cpu['replicas']:3.0f}, balancer {cpu['balancer']:3.0f}, "
                 f"wrk {cpu['wrk']:3.0f}, machine {cpu['machine']:3.0f} of {100 * CPUS}"
             )
-        for replica in replicas:  # leave every replica running, as the project was
-            if replica.state() != "running":
-                replica.start()
-    return {"window_seconds": window, "connections": SCALE_CONNECTIONS, "windows": windows}
+    serve_with(replicas, len(replicas))  # every replica running, as the project was
+    return {"window_seconds": seconds, "connections": SCALE_CONNECTIONS, "windows": windows}
 
 
 def scaling_table(result: dict[str, Any]) -> list[dict[str, Any]]:
@@ -473,11 +429,8 @@ def scaling_table(result: dict[str, Any]) -> list[dict[str, Any]]:
     rows = []
     for count in sorted(set(SCALE_ORDER)):
         mine = [w for w in result["windows"] if w["replicas"] == count]
-        rate = sum(w["requests_per_s"] for w in mine) / len(mine)
-        cpu = {
-            key: sum(w["cpu_percent"][key] for w in mine) / len(mine)
-            for key in mine[0]["cpu_percent"]
-        }
+        rate = fmean(w["requests_per_s"] for w in mine)
+        cpu = {key: fmean(w["cpu_percent"][key] for w in mine) for key in mine[0]["cpu_percent"]}
         rows.append(
             {
                 "replicas": count,
@@ -487,18 +440,12 @@ def scaling_table(result: dict[str, Any]) -> list[dict[str, Any]]:
                 "cpu_percent": cpu,
             }
         )
-    one = rows[0]["requests_per_s"]
     for row in rows:
-        row["ratio"] = row["requests_per_s"] / one
+        row["ratio"] = row["requests_per_s"] / rows[0]["requests_per_s"]
     return rows
 
 
 # -- report ---------------------------------------------------------------------------------
-
-
-def report_faults(report: dict[str, Any]) -> None:
-    say("")
-    say(kinds_table([(k["name"], k["connections"], k["wrk"]) for k in report["kinds"]]))
 
 
 def report_scaling(rows: list[dict[str, Any]]) -> Goal:
@@ -527,22 +474,21 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--project", required=True, help="the Compose project name")
     parser.add_argument("--seconds", type=int, default=30, help="part 1's load (%(default)s)")
     parser.add_argument("--window", type=int, default=5, help="part 2's windows (%(default)s)")
-    parser.add_argument("--wrk", help="the wrk executable (default: on PATH, else apt-get)")
     args = parser.parse_args(argv)
     if args.seconds < RESTART_TERMINATED_AT + 8 or args.window < 2:
         parser.error(f"--seconds must be at least {RESTART_TERMINATED_AT + 8:g}, --window 2")
     for url in (args.url, args.stats):
-        host = httpx.URL(url).host
-        if host not in ("127.0.0.1", "localhost", "::1"):
+        if httpx.URL(url).host not in ("127.0.0.1", "localhost", "::1"):
             parser.error(f"{url}: loopback addresses only")
     started, started_utc = time.monotonic(), stamp()
     try:
-        wrk = find_wrk(args.wrk)
-        replicas = replicas_of(args.project)
+        wrk = find_wrk()
+        replicas = [Container(name) for name in containers(args.project, SERVICE, "--all")]
         if len(replicas) < 3:
             raise ToolError(f"project {args.project}: {len(replicas)} replicas, 3 needed")
         fault_report = faults(wrk, args.url, args.stats, replicas, args.seconds)
-        report_faults(fault_report)
+        say()
+        say(kinds_table([(k["name"], k["connections"], k["wrk"]) for k in fault_report["kinds"]]))
         scale_result = scaling(wrk, args.url, args.stats, args.project, replicas[:3], args.window)
     except ToolError as exc:
         say(f"\nInfrastructure failure: the scale run could not be carried out:\n{exc}")

@@ -7,50 +7,44 @@ the wrk script compares them byte for byte.
 """
 
 import functools
+from collections.abc import Iterable
+from pathlib import Path
 from typing import Any
 
 import numpy as np
 import orjson
 
+from scripts.harness import wire
 from scripts.harness.report import table
 from scripts.harness.servers import ToolError
-from scripts.harness.wire import (
-    JSON,
-    NPY,
-    PROBLEM,
-    Client,
-    answer_array,
-    check_close,
-    check_problem,
-    npy_bytes,
-    unit_quaternion,
-)
-from scripts.harness.wrk import Kind
+from scripts.harness.wrk import Kind, Wrk
 from service.core import quaternion, rotation
 
+RESULTS_DIR = Path(__file__).resolve().parent / "results"
 BATCH_POINTS = 10_000
+TOTAL_CONNECTIONS = 64
 
 
 def dumps(document: dict[str, Any]) -> bytes:
     return orjson.dumps(document, option=orjson.OPT_SERIALIZE_NUMPY)
 
 
-def build_kinds(seed: int = 20_240_601) -> tuple[list[Kind], dict[str, Any]]:
+def build_kinds() -> tuple[list[Kind], dict[str, Any]]:
     """The kinds of the main load (their connections add up to 64) and, for each, how its one
     precomputed answer is to be checked."""
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(20_240_601)
     a, b = rng.normal(size=4), rng.normal(size=4)
-    q = unit_quaternion(rng)
+    q = wire.unit_quaternion(rng)
     points = rng.uniform(-10.0, 10.0, size=(BATCH_POINTS, 3))
     expected = rotation.rotate(quaternion.normalize(q[np.newaxis]), points)
     ragged_at = BATCH_POINTS // 2
     ragged: list[Any] = points.tolist()
     ragged[ragged_at] = ragged[ragged_at][:2]
-    non_unit = unit_quaternion(rng) * 1.5
+    non_unit = wire.unit_quaternion(rng) * 1.5
     query = ",".join(repr(float(c)) for c in q)
     n = BATCH_POINTS
-    answered = functools.partial(Kind, content_type=JSON, expect_type=JSON)
-    refused = functools.partial(Kind, content_type=JSON, expect_type=PROBLEM, valid=False)
+    answered = functools.partial(Kind, content_type=wire.JSON, expect_type=wire.JSON)
+    refused = functools.partial(Kind, content_type=wire.JSON, expect_type=wire.PROBLEM, valid=False)
     kinds = [
         answered(
             "small-valid",
@@ -85,9 +79,9 @@ def build_kinds(seed: int = 20_240_601) -> tuple[list[Kind], dict[str, Any]]:
         Kind(
             "batch-npy",
             f"/v1/rotations/rotate?quaternion={query}",
-            npy_bytes(points),
-            NPY,
-            expect_type=NPY,
+            wire.npy_bytes(points),
+            wire.NPY,
+            expect_type=wire.NPY,
             connections=8,
             description=f"the same as .npy: ({n}, 3) float64, ?quaternion=w,x,y,z",
         ),
@@ -120,9 +114,14 @@ def build_kinds(seed: int = 20_240_601) -> tuple[list[Kind], dict[str, Any]]:
     return kinds, checks
 
 
-def precompute(base_url: str, kinds: list[Kind], checks: dict[str, Any]) -> None:
-    """Send each kind once, check the answer, and keep its bytes as the expected body."""
-    client = Client(base_url, timeout=60.0)
+def checked_kinds(base_url: str, *names: str) -> list[Kind]:
+    """The kinds (only those named, when names are given), each sent once to ``base_url``, its
+    answer checked, and its bytes kept as the expected body."""
+    kinds, checks = build_kinds()
+    if sum(kind.connections for kind in kinds) != TOTAL_CONNECTIONS:
+        raise ToolError(f"the kinds' connections do not add up to {TOTAL_CONNECTIONS}")
+    kinds = [kind for kind in kinds if not names or kind.name in names]
+    client = wire.Client(base_url, timeout=60.0)
     for kind in kinds:
         what = f"{kind.name} (precompute)"
         reply = client.post(kind.path, kind.body, kind.content_type, kind.accept)
@@ -132,32 +131,57 @@ def precompute(base_url: str, kinds: list[Kind], checks: dict[str, Any]) -> None
             raise ToolError(f"{what}: Content-Type {reply.content_type!r}, not {kind.expect_type}")
         check, *args = checks[kind.name]
         if check == "problem":
-            check_problem(what, reply, kind.status, *args)
+            wire.check_problem(what, reply, kind.status, *args)
         else:
-            check_close(what, answer_array(what, reply, check), args[0])
+            wire.check_close(what, wire.answer_array(what, reply, check), args[0])
         kind.expected_body = reply.body
+    return kinds
+
+
+def mix(wrk: str, base_url: str, kinds: list[Kind], seconds: int) -> list[Wrk]:
+    """One wrk process (one thread) per kind, with the kind's connections."""
+    return [
+        Wrk(wrk, base_url, kind, connections=kind.connections, threads=1, seconds=seconds)
+        for kind in kinds
+    ]
+
+
+def total(results: Iterable[dict[str, Any]], key: str) -> int:
+    """``key`` summed over wrk results: one of the script's counters, or of wrk's totals."""
+    return sum(r["counters"][key] if key in r["counters"] else r[key] for r in results)
+
+
+def kind_reports(kinds: list[Kind], **phases: dict[str, dict[str, Any]]) -> list[dict[str, Any]]:
+    """Each kind, what it sends and expects, and its wrk result in each phase (by kind name)."""
+    return [
+        {
+            **{key: getattr(kind, key) for key in ("name", "description", "connections", "valid")},
+            "expected_status": kind.status,
+            "request_bytes": len(kind.body),
+            "response_bytes": len(kind.expected_body),
+            **{phase: results[kind.name] for phase, results in phases.items()},
+        }
+        for kind in kinds
+    ]
 
 
 HEADER = ["kind", "conn", "requests", "req/s", "p50 ms", "p99 ms", "p99.9 ms"]
 HEADER += ["2xx", "4xx", "5xx", "wrong", "dropped"]
+LATENCIES = ("p50_us", "p99_us", "p999_us")
+COUNTS = ("class_2xx", "class_4xx", "class_5xx", "wrong", "dropped")
 
 
-def kinds_table(rows: list[tuple[str, int, dict[str, Any]]], total: bool = True) -> str:
-    """One line per (kind, connections, wrk result), and their sums when ``total``."""
+def kinds_table(rows: list[tuple[str, int, dict[str, Any]]], sums: bool = True) -> str:
+    """One line per (kind, connections, wrk result), and their sums when ``sums``."""
 
-    def cells(
-        name: str, connections: int, wrk: dict[str, Any] | None, runs: list[Any]
-    ) -> list[str]:
-        def count(key: str) -> str:
-            return str(sum(r["counters"][key] if key in r["counters"] else r[key] for r in runs))
-
-        percentiles = ("p50_us", "p99_us", "p999_us")
-        rates = [f"{wrk[key] / 1000:.1f}" if wrk else "" for key in percentiles]
+    def cells(name: str, connections: int, runs: list[dict[str, Any]]) -> list[str]:
+        # Percentiles do not add up: the sums' row has none.
+        latencies = [f"{runs[0][key] / 1000:.1f}" if len(runs) == 1 else "" for key in LATENCIES]
         rate = f"{sum(r['requests_per_s'] for r in runs):.1f}"
-        counts = [count(key) for key in ("class_2xx", "class_4xx", "class_5xx", "wrong", "dropped")]
-        return [name, str(connections), count("requests"), rate, *rates, *counts]
+        counts = [str(total(runs, key)) for key in COUNTS]
+        return [name, str(connections), str(total(runs, "requests")), rate, *latencies, *counts]
 
-    body = [cells(name, conn, wrk, [wrk]) for name, conn, wrk in rows]
-    if total and len(rows) > 1:
-        body.append(cells("all", sum(c for _, c, _ in rows), None, [w for _, _, w in rows]))
+    body = [cells(name, conn, [wrk]) for name, conn, wrk in rows]
+    if sums and len(rows) > 1:
+        body.append(cells("all", sum(c for _, c, _ in rows), [w for _, _, w in rows]))
     return table(HEADER, body, indent="  ")
