@@ -3,18 +3,14 @@
     python -m load.run [--duration SECONDS | --short] [--warmup S]
                        [--overload-seconds S] [--wrk PATH]
 
-1. Main load: ``python -m service`` with 2 workers; one ``wrk`` process per request kind, all at
-   once, 64 connections in all, for ``--duration`` seconds (60; ``--short``: 10), of which the
-   first fifth (at most 10 s) warms the server up and the rest is measured. Small and
-   10 000-point requests, valid and invalid; every answer is compared byte for byte with the
-   answer checked against the core before the load. The server's resident memory is sampled
-   every 0.5 s throughout, and its connections watched for any on which nothing moves.
-2. Overload: a second server with 1 worker and ``VERSOR_MAX_CONCURRENCY=4`` under 64 connections
-   of 10 000-point batches for a few seconds: past the limit it must answer fast 503 problems
-   with ``Retry-After``, not time out.
+1. Main load: ``python -m service`` with 2 workers under one ``wrk`` process per request kind
+   (load/traffic.py), 64 connections in all: a warm-up (a fifth of ``--duration``, at most
+   10 s), then the measured load, with the server's memory sampled and its connections watched.
+2. Overload: 1 worker, ``VERSOR_MAX_CONCURRENCY=4``, 64 connections of 10 000-point batches:
+   past the limit it must answer fast 503 problems with ``Retry-After``.
 
-Prints a table and the goals, writes the figures to ``load/results/``, and exits 1 when a goal
-that fails the run is not met, 2 when the run itself could not be carried out.
+load/README.md tells the goals and the output. Exits 1 when a goal that fails the run is not
+met, 2 when the run itself could not be carried out.
 """
 
 import argparse

@@ -4,24 +4,13 @@ number of replicas.
 
     python -m load.scale --url URL --stats URL --project NAME [--seconds S] [--window S]
 
-scripts/container/scale-test.sh brings the Compose project up (its balancer published on
-loopback), runs this, and tears the project down. This needs the podman CLI to reach the
-project's containers (found by their Compose labels) and ``wrk``.
-
-1. Faults under load: one ``wrk`` process per request kind of ``make load`` (small and
-   10 000-point requests, valid and invalid, 64 connections in all) for ``--seconds`` (30)
-   against the balancer. Meanwhile one replica is killed with SIGKILL, another stopped with
-   SIGTERM (``podman stop``), and both are started again; every replica must be serving again
-   before the load ends. Every answer is compared byte for byte with the answer checked against
-   the core first: zero 5xx, zero wrong answers, zero dropped connections, or the run fails.
-2. Scaling: 10 000-point JSON rotations, 8 connections, in windows of ``--window`` seconds
-   (5) with 3, 2, 1, 1, 2 and 3 replicas serving (the others stopped), so that a drift of the
-   machine's speed over the run weighs on every count alike; requests per second and the CPU
-   that the replicas, the balancer and wrk used, per count, and the ratios to 1 replica.
-
-Prints both, writes them to load/results/scale-<time>.json; exits 1 when a goal of part 1 is
-not met, 2 when the run could not be carried out. The ratios are reported, not asserted: they
-depend on what else the machine runs.
+scripts/container/scale-test.sh brings the Compose project up, runs this, and tears it down;
+this reaches the containers with the podman CLI (by their Compose labels). README.md's Deploy
+section tells both parts: faults under load (one replica SIGKILLed, another SIGTERMed, both
+started again, while every answer is checked), then the throughput with 3, 2, 1, 1, 2 and 3
+replicas serving (in that order, so that a drift of the machine's speed weighs on every count
+alike), reported, not asserted: it depends on what else the machine runs. Exits 1 when a goal
+of the faults is not met, 2 when the run could not be carried out.
 """
 
 import argparse
