@@ -25,18 +25,11 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import RigidTransform, Rotation
 
-from bench.core_bench import (
-    MATRIX_TOLERANCE,
-    FloatArray,
-    Operation,
-    as_array,
-    check_close,
-    timed,
-    unit_quaternions,
-    xyzw,
-)
+from bench.core_bench import MATRIX_TOLERANCE, Operation, same, timed, up_to_sign, xyzw
 from scripts.harness.servers import ToolError
-from service.core import quaternion, rotation, screw, transforms
+from scripts.harness.wire import FloatArray, unit_quaternion
+from service.core import rotation, screw, transforms
+from service.core.quaternion import normalize
 from service.core.transforms import Transform
 
 # The service's unit-norm tolerance for quaternions (VERSOR_UNIT_TOLERANCE's default).
@@ -52,20 +45,20 @@ def scipy_transform(q: FloatArray, t: FloatArray) -> Any:
 def scipy_parts(tf: Any) -> tuple[FloatArray, FloatArray]:
     """A SciPy transform read back as the answer's [x, y, z, w] quaternions and translations."""
     translation, rot = tf.as_components()
-    return as_array(rot.as_quat()), as_array(translation)
+    return rot.as_quat(), translation
 
 
-def up_to_sign(ours: FloatArray, theirs: FloatArray) -> FloatArray:
-    """theirs with the sign of ours, row by row (q and −q are the same rotation)."""
-    dot = np.sum(ours * theirs, axis=1, keepdims=True)
-    signed: FloatArray = np.where(dot < 0, -1.0, 1.0) * theirs
-    return signed
-
-
-def check_transform(what: str, ours: Transform, theirs: tuple[FloatArray, FloatArray]) -> None:
+def same_transform(what: str, ours: Transform, theirs: tuple[FloatArray, FloatArray]) -> None:
     q, t = theirs
-    check_close(f"{what} (rotation)", xyzw(ours.rotation), up_to_sign(xyzw(ours.rotation), q))
-    check_close(f"{what} (translation)", ours.translation, t)
+    same(f"{what} (rotation)", xyzw(ours.rotation), up_to_sign(xyzw(ours.rotation), q))
+    same(f"{what} (translation)", ours.translation, t)
+
+
+def same_dual(what: str, ours: FloatArray, theirs: FloatArray) -> None:
+    """Dual quaternions, each half in its library's order, the same up to sign."""
+    ours = np.concatenate([xyzw(ours[:, :4]), xyzw(ours[:, 4:])], axis=1)
+    sign = np.where(np.sum(ours[:, :4] * theirs[:, :4], axis=1, keepdims=True) < 0, -1.0, 1.0)
+    same(what, ours, theirs * sign)
 
 
 def validated_from_matrix(m: FloatArray) -> Transform:
@@ -93,7 +86,7 @@ def validated_from_dual(d: FloatArray) -> Transform:
 
 
 def operations(rng: np.random.Generator, n: int) -> list[Operation]:
-    q, q2 = unit_quaternions(rng, n), unit_quaternions(rng, n)
+    q, q2 = unit_quaternion(rng, n), unit_quaternion(rng, n)
     t, t2 = rng.uniform(-10.0, 10.0, size=(n, 3)), rng.uniform(-10.0, 10.0, size=(n, 3))
     points = rng.uniform(-10.0, 10.0, size=(n, 3))
     qx, q2x = xyzw(q), xyzw(q2)
@@ -104,174 +97,96 @@ def operations(rng: np.random.Generator, n: int) -> list[Operation]:
     coordinates = screw.to_exp_coords(q, t)
     dual = transforms.to_dual_quaternion(q, t)
     dual_x = np.concatenate([xyzw(dual[:, :4]), xyzw(dual[:, 4:])], axis=1)
-    normalize = quaternion.normalize
-
-    def apply_1() -> FloatArray:
-        return transforms.apply(normalize(q1), t1, points)
-
-    def apply_1_scipy() -> FloatArray:
-        return as_array(scipy_transform(q1x, t1).apply(points))
-
-    def apply_n() -> FloatArray:
-        return transforms.apply(normalize(q), t, points)
-
-    def apply_n_scipy() -> FloatArray:
-        return as_array(scipy_transform(qx, t).apply(points))
-
-    def apply_inverse() -> FloatArray:
-        return transforms.apply(normalize(q), t, points, inverse=True)
-
-    def apply_inverse_scipy() -> FloatArray:
-        return as_array(scipy_transform(qx, t).apply(points, inverse=True))
-
-    def compose() -> Transform:
-        return transforms.compose([Transform(normalize(q), t), Transform(normalize(q2), t2)])
-
-    def compose_scipy() -> tuple[FloatArray, FloatArray]:
-        return scipy_parts(scipy_transform(q2x, t2) * scipy_transform(qx, t))
-
-    def inverse() -> Transform:
-        return transforms.inverse(normalize(q), t)
-
-    def inverse_scipy() -> tuple[FloatArray, FloatArray]:
-        return scipy_parts(scipy_transform(qx, t).inv())
-
-    def to_matrix() -> FloatArray:
-        return transforms.to_matrix(normalize(q), t)
-
-    def to_matrix_scipy() -> FloatArray:
-        return as_array(scipy_transform(qx, t).as_matrix())
-
-    def from_matrix() -> Transform:
-        return validated_from_matrix(matrices)
-
-    def from_matrix_scipy() -> tuple[FloatArray, FloatArray]:
-        return scipy_parts(RigidTransform.from_matrix(matrices))
-
-    def to_exp() -> FloatArray:
-        return screw.to_exp_coords(normalize(q), t)
-
-    def to_exp_scipy() -> FloatArray:
-        return as_array(scipy_transform(qx, t).as_exp_coords())
-
-    def from_exp() -> Transform:
-        return screw.from_exp_coords(coordinates)
-
-    def from_exp_scipy() -> tuple[FloatArray, FloatArray]:
-        return scipy_parts(RigidTransform.from_exp_coords(coordinates))
-
-    def to_dual() -> FloatArray:
-        return transforms.to_dual_quaternion(normalize(q), t)
-
-    def to_dual_scipy() -> FloatArray:
-        return as_array(scipy_transform(qx, t).as_dual_quat())
-
-    def from_dual() -> Transform:
-        return validated_from_dual(dual)
-
-    def from_dual_scipy() -> tuple[FloatArray, FloatArray]:
-        return scipy_parts(RigidTransform.from_dual_quat(dual_x))
-
-    def check_dual(ours: FloatArray, theirs: FloatArray) -> None:
-        real, dual_part = xyzw(ours[:, :4]), xyzw(ours[:, 4:])
-        sign = np.where(np.sum(real * theirs[:, :4], axis=1, keepdims=True) < 0, -1.0, 1.0)
-        check_close("to dual quaternion", np.concatenate([real, dual_part], axis=1), theirs * sign)
 
     return [
         Operation(
             "apply 1-to-N",
-            apply_1,
-            apply_1_scipy,
+            lambda: transforms.apply(normalize(q1), t1, points),
+            lambda: scipy_transform(q1x, t1).apply(points),
             lambda: transforms.apply(q1, t1, points),
             lambda: tf1.apply(points),
-            lambda: check_close("apply 1-to-N", apply_1(), apply_1_scipy()),
         ),
         Operation(
             "apply N-to-N",
-            apply_n,
-            apply_n_scipy,
+            lambda: transforms.apply(normalize(q), t, points),
+            lambda: scipy_transform(qx, t).apply(points),
             lambda: transforms.apply(q, t, points),
             lambda: tf.apply(points),
-            lambda: check_close("apply N-to-N", apply_n(), apply_n_scipy()),
         ),
         Operation(
             "apply inverse N-to-N",
-            apply_inverse,
-            apply_inverse_scipy,
+            lambda: transforms.apply(normalize(q), t, points, inverse=True),
+            lambda: scipy_transform(qx, t).apply(points, inverse=True),
             lambda: transforms.apply(q, t, points, inverse=True),
             lambda: tf.apply(points, inverse=True),
-            lambda: check_close("apply inverse", apply_inverse(), apply_inverse_scipy()),
         ),
         Operation(
             "compose (two)",
-            compose,
-            compose_scipy,
+            lambda: transforms.compose([Transform(normalize(q), t), Transform(normalize(q2), t2)]),
+            lambda: scipy_parts(scipy_transform(q2x, t2) * scipy_transform(qx, t)),
             lambda: transforms.compose([Transform(q, t), Transform(q2, t2)]),
             lambda: tf2 * tf,
-            lambda: check_transform("compose", compose(), compose_scipy()),
+            same_transform,
         ),
         Operation(
             "inverse",
-            inverse,
-            inverse_scipy,
+            lambda: transforms.inverse(normalize(q), t),
+            lambda: scipy_parts(scipy_transform(qx, t).inv()),
             lambda: transforms.inverse(q, t),
             tf.inv,
-            lambda: check_transform("inverse", inverse(), inverse_scipy()),
+            same_transform,
         ),
         Operation(
             "to matrix",
-            to_matrix,
-            to_matrix_scipy,
+            lambda: transforms.to_matrix(normalize(q), t),
+            lambda: scipy_transform(qx, t).as_matrix(),
             lambda: transforms.to_matrix(q, t),
             tf.as_matrix,
-            lambda: check_close("to matrix", to_matrix(), to_matrix_scipy()),
         ),
         Operation(
             "from matrix (validated)",
-            from_matrix,
-            from_matrix_scipy,
+            lambda: validated_from_matrix(matrices),
+            lambda: scipy_parts(RigidTransform.from_matrix(matrices)),
             lambda: transforms.from_matrix(matrices),
             lambda: RigidTransform.from_matrix(matrices),
-            lambda: check_transform("from matrix", from_matrix(), from_matrix_scipy()),
+            same_transform,
         ),
         Operation(
             "to exp coords",
-            to_exp,
-            to_exp_scipy,
+            lambda: screw.to_exp_coords(normalize(q), t),
+            lambda: scipy_transform(qx, t).as_exp_coords(),
             lambda: screw.to_exp_coords(q, t),
             tf.as_exp_coords,
-            lambda: check_close("to exp coords", to_exp(), to_exp_scipy()),
         ),
         Operation(
             "from exp coords",
-            from_exp,
-            from_exp_scipy,
-            from_exp,
-            lambda: RigidTransform.from_exp_coords(coordinates),
-            lambda: check_transform("from exp coords", from_exp(), from_exp_scipy()),
+            lambda: screw.from_exp_coords(coordinates),
+            lambda: scipy_parts(RigidTransform.from_exp_coords(coordinates)),
+            scipy_kernel=lambda: RigidTransform.from_exp_coords(coordinates),
+            agree=same_transform,
         ),
         Operation(
             "to dual quaternion",
-            to_dual,
-            to_dual_scipy,
+            lambda: transforms.to_dual_quaternion(normalize(q), t),
+            lambda: scipy_transform(qx, t).as_dual_quat(),
             lambda: transforms.to_dual_quaternion(q, t),
             tf.as_dual_quat,
-            lambda: check_dual(to_dual(), to_dual_scipy()),
+            same_dual,
         ),
         Operation(
             "from dual quaternion (validated)",
-            from_dual,
-            from_dual_scipy,
+            lambda: validated_from_dual(dual),
+            lambda: scipy_parts(RigidTransform.from_dual_quat(dual_x)),
             lambda: transforms.from_dual_quaternion(dual),
             lambda: RigidTransform.from_dual_quat(dual_x),
-            lambda: check_transform("from dual quaternion", from_dual(), from_dual_scipy()),
+            same_transform,
         ),
     ]
 
 
-def run(ns: list[int], *, repeats: int, min_sample: float, seed: int = 0) -> list[dict[str, Any]]:
+def run(ns: list[int], *, repeats: int, min_sample: float) -> list[dict[str, Any]]:
     """One row per (operation, N): items per second of both contenders and their ratios."""
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(0)
     return [
         timed(op, n, repeats=repeats, min_sample=min_sample)[0]
         for n in ns
