@@ -11,7 +11,7 @@ Every path's result is checked against the core's before anything is timed.
 
 import functools
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from typing import Any
 
 import httpx
@@ -86,7 +86,7 @@ def _rotate_row(
 
 
 def rotate(
-    server: Server, ns: list[int], repeats: dict[int, int], seed: int = 5
+    server: Server, ns: Sequence[int], repeats: dict[int, int], seed: int = 5
 ) -> list[dict[str, Any]]:
     """Best seconds of the three paths per N, taken in turns within each repeat."""
     rng = np.random.default_rng(seed)

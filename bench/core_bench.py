@@ -20,7 +20,7 @@ import functools
 import inspect
 import math
 import time
-from collections.abc import Callable
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from typing import Any
 
@@ -291,7 +291,7 @@ def timed(
     return row, seconds
 
 
-def run(ns: list[int], *, repeats: int, min_sample: float) -> list[dict[str, Any]]:
+def run(ns: Sequence[int], *, repeats: int, min_sample: float) -> list[dict[str, Any]]:
     """One row per (operation, N): items per second of both contenders and their ratios;
     rotate's beside a copy of its points, the memory-bandwidth reference."""
     rng = np.random.default_rng(0)

@@ -17,6 +17,7 @@ the run instead of being measured; under wrk, every answer must be the checked o
 import math
 import sys
 import time
+from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -133,7 +134,7 @@ def wrk_at(wrk: str, server: Server, kind: Kind, concurrency: int, seconds: int)
 
 
 def small_requests(
-    server: Server, wrk: str, *, seconds: int, runs: int, concurrencies: list[int]
+    server: Server, wrk: str, *, seconds: int, runs: int, concurrencies: Sequence[int]
 ) -> list[dict[str, Any]]:
     """wrk runs for multiply and /health, alternating, ``runs`` times each per concurrency;
     each endpoint's figures are from its run with the highest throughput."""
@@ -180,7 +181,7 @@ def json_floor(batch: Batch, repeats: int) -> float:
 
 
 def batch_rotate(
-    versor: Server, naive: Server, ns: list[int], repeats: dict[int, int], seed: int = 1
+    versor: Server, naive: Server, ns: Sequence[int], repeats: dict[int, int], seed: int = 1
 ) -> list[dict[str, Any]]:
     """For each N: the best round trip of each path (turns taken within each repeat)."""
     rng = np.random.default_rng(seed)
@@ -307,7 +308,7 @@ def peer_kinds(servers: dict[str, Server]) -> dict[str, dict[str, Kind]]:
 
 
 def peer_requests(
-    servers: dict[str, Server], wrk: str, *, seconds: int, runs: int, concurrencies: list[int]
+    servers: dict[str, Server], wrk: str, *, seconds: int, runs: int, concurrencies: Sequence[int]
 ) -> list[dict[str, Any]]:
     """wrk against each endpoint of each server ("versor", "peer", and optionally another
     versor, "baseline"), ``runs`` interleaved rounds per concurrency: every endpoint on every

@@ -19,6 +19,7 @@ bench/README.md.
 """
 
 import argparse
+import functools
 import json
 import os
 import platform
@@ -29,7 +30,7 @@ import time
 import traceback
 from collections.abc import Callable, Iterator
 from contextlib import ExitStack, contextmanager
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
@@ -37,10 +38,18 @@ from typing import Any
 
 from bench.http_bench import BENCH_DIR, app_server, versor_server
 from scripts.harness.report import Goal, goal_table, scrub, table
-from scripts.harness.servers import Server, ToolError, server_env
+from scripts.harness.servers import BLAS_VARIABLES, Server, ToolError, server_env
 from scripts.harness.wrk import find_wrk
 
-SECTIONS = ("core", "small", "batch", "memory", "client", "peer", "transforms")
+SECTIONS = {
+    "core": "1. Core vs SciPy, in-process",
+    "small": "2. Small requests over HTTP (wrk, one uvicorn server on loopback)",
+    "batch": "3. Batch rotate over HTTP (one quaternion, N points)",
+    "memory": "4. Peak server RSS during one large request",
+    "client": "5. The Python client (versor_client) over HTTP",
+    "peer": "6. One-item requests: versor vs a plain FastAPI peer (wrk)",
+    "transforms": "7. Rigid transforms vs SciPy's RigidTransform, in-process",
+}
 # Sections that run in this process, without servers.
 IN_PROCESS = ("core", "transforms")
 # Limits of the servers under test: the 1 M-point JSON body is about 60 MB with full-precision
@@ -54,59 +63,43 @@ SERVER_SETTINGS = {
 
 @dataclass(frozen=True)
 class Config:
-    mode: str
-    core_ns: list[int]
-    core_repeats: int
-    core_min_sample: float
-    core_1_to_n_goal_ns: list[int]
-    wrk_seconds: int
-    wrk_runs: int
-    concurrencies: list[int]
-    batch_ns: list[int]
-    batch_repeats: dict[int, int]
-    naive_goal_ns: list[int]
-    npy_goal_n: int
-    memory_n: int
-    client_ns: list[int]
-    client_repeats: dict[int, int]
-    crossover_repeats: int
+    """The sizes and repeats of a run; the defaults are the full run's."""
+
+    mode: str = "full"
+    core_ns: tuple[int, ...] = (10**3, 10**5, 10**6)
+    core_repeats: int = 7
+    core_min_sample: float = 0.05
+    core_1_to_n_goal_ns: tuple[int, ...] = (10**5, 10**6)
+    wrk_seconds: int = 2
+    wrk_runs: int = 5
+    concurrencies: tuple[int, ...] = (1, 32)
+    batch_ns: tuple[int, ...] = (10**4, 10**5, 10**6)
+    batch_repeats: dict[int, int] = field(default_factory=lambda: {10**4: 7, 10**5: 5, 10**6: 3})
+    naive_goal_ns: tuple[int, ...] = (10**5, 10**6)
+    npy_goal_n: int = 10**6
+    memory_n: int = 10**6
+    client_ns: tuple[int, ...] = (10**5, 10**6)
+    client_repeats: dict[int, int] = field(default_factory=lambda: {10**5: 7, 10**6: 5})
+    crossover_repeats: int = 30
     peer_seconds: int = 2
     peer_runs: int = 3
 
 
-FULL = Config(
-    mode="full",
-    core_ns=[10**3, 10**5, 10**6],
-    core_repeats=7,
-    core_min_sample=0.05,
-    core_1_to_n_goal_ns=[10**5, 10**6],
-    wrk_seconds=2,
-    wrk_runs=5,
-    concurrencies=[1, 32],
-    batch_ns=[10**4, 10**5, 10**6],
-    batch_repeats={10**4: 7, 10**5: 5, 10**6: 3},
-    naive_goal_ns=[10**5, 10**6],
-    npy_goal_n=10**6,
-    memory_n=10**6,
-    client_ns=[10**5, 10**6],
-    client_repeats={10**5: 7, 10**6: 5},
-    crossover_repeats=30,
-)
+FULL = Config()
 QUICK = Config(
     mode="quick",
-    core_ns=[10**3, 10**4],
+    core_ns=(10**3, 10**4),
     core_repeats=3,
     core_min_sample=0.005,
-    core_1_to_n_goal_ns=[10**4],
+    core_1_to_n_goal_ns=(10**4,),
     wrk_seconds=1,
     wrk_runs=1,
-    concurrencies=[1, 32],
-    batch_ns=[10**3, 10**4],
+    batch_ns=(10**3, 10**4),
     batch_repeats={10**3: 2, 10**4: 2},
-    naive_goal_ns=[10**4],
+    naive_goal_ns=(10**4,),
     npy_goal_n=10**4,
     memory_n=10**4,
-    client_ns=[10**3, 10**4],
+    client_ns=(10**3, 10**4),
     client_repeats={10**3: 2, 10**4: 2},
     crossover_repeats=2,
     peer_seconds=1,
@@ -147,26 +140,30 @@ def wrap(text: str) -> str:
 # -- goals --------------------------------------------------------------------------------------
 
 
-def at_least(
-    section: str, goal: str, threshold: float, measured: float | None, note: str = ""
+def ratio_goal(
+    sign: str, goal: str, threshold: float, measured: float | None, note: str = ""
 ) -> Goal:
-    met = None if measured is None else measured >= threshold
+    """``measured`` "≥" or "≤" ``threshold``, or None when it could not be measured (``note``
+    says why). The section that reports a goal gives it its section."""
+    met = (
+        None
+        if measured is None
+        else measured >= threshold
+        if sign == "≥"
+        else measured <= threshold
+    )
     detail = note if measured is None else fmt_ratio(measured)
-    return Goal(goal, met, detail, f"≥ {threshold:.1f}×", section=section)
+    return Goal(goal, met, detail, f"{sign} {threshold:.1f}×")
 
 
-def at_most(
-    section: str, goal: str, threshold: float, measured: float | None, note: str = ""
-) -> Goal:
-    met = None if measured is None else measured <= threshold
-    detail = note if measured is None else fmt_ratio(measured)
-    return Goal(goal, met, detail, f"≤ {threshold:.1f}×", section=section)
+at_least = functools.partial(ratio_goal, "≥")
+at_most = functools.partial(ratio_goal, "≤")
 
 
-def below_ms(section: str, goal: str, threshold: float, measured: float | None) -> Goal:
+def below_ms(goal: str, threshold: float, measured: float | None) -> Goal:
     met = None if measured is None else measured < threshold
     detail = "" if measured is None else f"{measured:.3f} ms"
-    return Goal(goal, met, detail, f"< {threshold:g} ms", section=section)
+    return Goal(goal, met, detail, f"< {threshold:g} ms")
 
 
 Row = dict[str, Any]
@@ -178,102 +175,105 @@ def lookup(rows: list[Row], *keys: str) -> Callable[..., Any]:
     return lambda *args: by.get(tuple(args[:-1]), {}).get(args[-1])
 
 
-CONVERSIONS = (
-    "quaternion → Euler ZYX",
-    "Euler ZYX → quaternion",
-    "quaternion → rotation vector",
-    "rotation vector → quaternion",
-    "quaternion → MRP",
-    "MRP → quaternion",
-)
-# Operation, the goal's words, the least ratio to SciPy, and at which sizes (all: every N).
+def unavailable(status: int | None) -> str:
+    return f"status {status}" if status else ""
+
+
+# Operation, the least ratio to SciPy, and whether at every N (else at the large N only).
 CORE_GOALS = [
-    ("rotate 1-to-N", "rotate 1-to-N vs SciPy", 1.0, "large"),
-    ("rotate N-to-N", "rotate N-to-N vs SciPy", 1.3, "all"),
-    ("multiply", "multiply vs SciPy", 10.0, "all"),
-    ("quaternion → matrix", "quaternion → matrix vs SciPy", 1.0, "all"),
-    (
-        "matrix → quaternion (validated)",
-        "matrix → quaternion, validated, vs SciPy validated",
-        1.5,
-        "all",
-    ),
+    ("rotate 1-to-N", 1.0, False),
+    ("rotate N-to-N", 1.3, True),
+    ("multiply", 10.0, True),
+    ("quaternion → matrix", 1.0, True),
+    ("matrix → quaternion (validated)", 1.5, True),
     # The conversions to and from other representations, and working with rotations: at
     # least SciPy's speed on large batches.
-    *((op, f"{op} vs SciPy", 1.0, "large") for op in CONVERSIONS),
-    *(
-        (op, f"{op} vs SciPy", 1.0, "large")
-        for op in ("slerp", "mean", "angle between", "align vectors")
-    ),
+    ("quaternion → Euler ZYX", 1.0, False),
+    ("Euler ZYX → quaternion", 1.0, False),
+    ("quaternion → rotation vector", 1.0, False),
+    ("rotation vector → quaternion", 1.0, False),
+    ("quaternion → MRP", 1.0, False),
+    ("MRP → quaternion", 1.0, False),
+    ("slerp", 1.0, False),
+    ("mean", 1.0, False),
+    ("angle between", 1.0, False),
+    ("align vectors", 1.0, False),
 ]
+CORE_GOAL_NAMES = {
+    "matrix → quaternion (validated)": "matrix → quaternion, validated, vs SciPy validated"
+}
 
 
 def core_goals(rows: list[Row], config: Config) -> list[Goal]:
     get = lookup(rows, "operation", "n")
     return [
-        at_least("core", f"{text}, N={fmt_n(n)}", least, get(operation, n, "ratio"))
-        for operation, text, least, sizes in CORE_GOALS
-        for n in (config.core_ns if sizes == "all" else config.core_1_to_n_goal_ns)
+        at_least(
+            f"{CORE_GOAL_NAMES.get(op, f'{op} vs SciPy')}, N={fmt_n(n)}", least, get(op, n, "ratio")
+        )
+        for op, least, every_n in CORE_GOALS
+        for n in (config.core_ns if every_n else config.core_1_to_n_goal_ns)
     ]
 
 
-def transforms_goals(rows: list[Row], config: Config) -> list[Goal]:
-    """Every rigid-transform operation at least SciPy's speed on large batches."""
+def transforms_goals(rows: list[Row], http: list[Row], config: Config) -> list[Goal]:
+    """Every rigid-transform operation at least SciPy's speed on large batches; over HTTP,
+    apply as fast as rotate, and within its memory."""
     get = lookup(rows, "operation", "n")
-    return [
-        at_least("transforms", f"{op} vs SciPy, N={fmt_n(n)}", 1.0, get(op, n, "ratio"))
+    goals = [
+        at_least(f"{op} vs SciPy, N={fmt_n(n)}", 1.0, get(op, n, "ratio"))
         for op in dict.fromkeys(r["operation"] for r in rows)
         for n in config.core_1_to_n_goal_ns
     ]
+    for r in http:
+        n = fmt_n(r["n"])
+        goals.append(at_least(f"HTTP apply ÷ rotate, N={n}", 0.9, r["throughput_ratio"]))
+        goals.append(at_most(f"HTTP apply ÷ rotate peak RSS, N={n}", 1 / 0.9, r["growth_ratio"]))
+    return goals
 
 
 def small_goals(rows: list[Row], config: Config) -> list[Goal]:
     get = lookup(rows, "endpoint", "concurrency")
     text = "multiply req/s vs /health req/s, c="
     goals = [
-        at_least("small", f"{text}{c}", 0.9, get("multiply", c, "ratio_to_health"))
+        at_least(f"{text}{c}", 0.9, get("multiply", c, "ratio_to_health"))
         for c in config.concurrencies
     ]
-    return [*goals, below_ms("small", "multiply p99 latency, c=1", 2, get("multiply", 1, "p99_ms"))]
+    return [*goals, below_ms("multiply p99 latency, c=1", 2, get("multiply", 1, "p99_ms"))]
 
 
 def batch_goals(rows: list[Row], config: Config) -> list[Goal]:
     get = lookup(rows, "n")
     goals = [
-        at_least("batch", f"JSON vs naive baseline, N={fmt_n(n)}", 5.0, get(n, "json_over_naive"))
+        at_least(f"JSON vs naive baseline, N={fmt_n(n)}", 5.0, get(n, "json_over_naive"))
         for n in config.naive_goal_ns
     ]
     goals += [
-        at_least("batch", f"JSON vs JSON floor, N={fmt_n(n)}", 1.0, get(n, "json_over_floor"))
+        at_least(f"JSON vs JSON floor, N={fmt_n(n)}", 1.0, get(n, "json_over_floor"))
         for n in config.batch_ns
     ]
     n = config.npy_goal_n
-    status = (get(n, "unavailable") or {}).get("npy")
-    note = f"status {status}" if status else ""
-    return [
-        *goals,
-        at_least("batch", f".npy vs JSON, N={fmt_n(n)}", 20.0, get(n, "npy_over_json"), note),
-    ]
+    note = unavailable((get(n, "unavailable") or {}).get("npy"))
+    return [*goals, at_least(f".npy vs JSON, N={fmt_n(n)}", 20.0, get(n, "npy_over_json"), note)]
 
 
 def memory_goals(rows: list[Row], config: Config) -> list[Goal]:
     get = lookup(rows, "kind")
-    goals = []
-    for kind, label, threshold in (("json", "JSON", 4.0), ("npy", ".npy", 3.0)):
-        status = get(kind, "unavailable")
-        text = f"peak RSS growth ÷ body, {label} N={fmt_n(config.memory_n)}"
-        note = f"status {status}" if status else ""
-        goals.append(at_most("memory", text, threshold, get(kind, "growth_over_body"), note))
-    return goals
+    text = f"peak RSS growth ÷ body, {{}} N={fmt_n(config.memory_n)}"
+    return [
+        at_most(
+            text.format(label),
+            most,
+            get(kind, "growth_over_body"),
+            unavailable(get(kind, "unavailable")),
+        )
+        for kind, label, most in (("json", "JSON", 4.0), ("npy", ".npy", 3.0))
+    ]
 
 
 def client_goals(rows: list[Row], config: Config) -> list[Goal]:
     get = lookup(rows, "n")
     text = "client.rotate time ÷ its raw .npy request, N="
-    return [
-        at_most("client", f"{text}{fmt_n(n)}", 1.2, get(n, "client_over_raw"))
-        for n in config.client_ns
-    ]
+    return [at_most(f"{text}{fmt_n(n)}", 1.2, get(n, "client_over_raw")) for n in config.client_ns]
 
 
 PEER_GOAL_ENDPOINTS = ("multiply", "to-matrix", "rotate", "from-axis-angle")
@@ -282,12 +282,12 @@ PEER_GOAL_ENDPOINTS = ("multiply", "to-matrix", "rotate", "from-axis-angle")
 def peer_goals(rows: list[Row], config: Config) -> list[Goal]:
     get = lookup(rows, "endpoint", "concurrency")
     goals = [
-        at_least("peer", f"{name} req/s vs FastAPI peer, c={c}", 1.0, get(name, c, "ratio"))
+        at_least(f"{name} req/s vs FastAPI peer, c={c}", 1.0, get(name, c, "ratio"))
         for c in config.concurrencies
         for name in PEER_GOAL_ENDPOINTS
     ]
     return goals + [
-        below_ms("peer", f"{name} p99 latency, c=1", 1, get(name, 1, "versor_p99_ms"))
+        below_ms(f"{name} p99 latency, c=1", 1, get(name, 1, "versor_p99_ms"))
         for name in PEER_GOAL_ENDPOINTS
     ]
 
@@ -316,20 +316,27 @@ def render(columns: list[Column], rows: list[Row], note: str = "") -> str:
     return text + ("\n" + wrap(note) if note else "")
 
 
-def core_table(rows: list[Row], scipy_from_matrix: str) -> str:
+def rates_table(rows: list[Row], kernels: list[Column], note: str) -> str:
+    """The in-process sections' table: both contenders' rates and ratios, then ``kernels``."""
     columns: list[Column] = [
         ("operation", field_of("operation")),
         ("N", field_of("n", fmt_n)),
         ("versor/s", field_of("versor_per_s", fmt_rate)),
         ("SciPy/s", field_of("scipy_per_s", fmt_rate)),
         ("ratio", field_of("ratio", fmt_ratio)),
+    ]
+    return render(columns + kernels, rows, note)
+
+
+def core_table(rows: list[Row], scipy_from_matrix: str) -> str:
+    kernels: list[Column] = [
         ("kernel ratio", field_of("kernel_ratio", fmt_ratio)),
         ("÷ copy", field_of("rotate_over_copy", lambda v: f"{v:.1f}")),
         ("copy GB/s", field_of("copy_gb_per_s", lambda v: f"{v:.1f}")),
     ]
-    return render(
-        columns,
+    return rates_table(
         rows,
+        kernels,
         "Items (points, pairs, matrices) per second. ratio = SciPy time ÷ versor time for the "
         "same work: versor normalizes like SciPy's from_quat, and matrix → quaternion is "
         f"validated on both sides (SciPy: {scipy_from_matrix}). kernel ratio = the bare "
@@ -340,19 +347,14 @@ def core_table(rows: list[Row], scipy_from_matrix: str) -> str:
 
 
 def transforms_table(rows: list[Row]) -> str:
-    columns: list[Column] = [
-        ("operation", field_of("operation")),
-        ("N", field_of("n", fmt_n)),
-        ("versor/s", field_of("versor_per_s", fmt_rate)),
-        ("SciPy/s", field_of("scipy_per_s", fmt_rate)),
-        ("ratio", field_of("ratio", fmt_ratio)),
+    kernels: list[Column] = [
         ("versor kernel/s", field_of("versor_kernel_per_s", fmt_rate)),
         ("SciPy kernel/s", field_of("scipy_kernel_per_s", fmt_rate)),
         ("kernel ratio", field_of("kernel_ratio", fmt_ratio)),
     ]
-    return render(
-        columns,
+    return rates_table(
         rows,
+        kernels,
         "Transforms (points for apply) per second. ratio = SciPy time ÷ versor time for the "
         "same work, from a quaternion and a translation (or a matrix, exponential coordinates, "
         "a dual quaternion) to the answer's arrays: versor normalizes like SciPy's from_quat, "
@@ -410,7 +412,7 @@ def memory_table(rows: list[Row]) -> str:
     columns: list[Column] = [
         ("request", field_of("kind", {"json": "JSON", "npy": ".npy"}.__getitem__)),
         ("N", field_of("n", fmt_n)),
-        ("body MB", lambda r: fmt_mb(r["body_bytes"]) if "body_bytes" in r else "unavailable"),
+        ("body MB", field_of("body_bytes", fmt_mb, "unavailable")),
         ("RSS before MB", field_of("rss_before_bytes", fmt_mb)),
         ("peak growth MB", field_of("growth_bytes", fmt_mb)),
         ("growth÷body", field_of("growth_over_body", fmt_ratio)),
@@ -420,7 +422,9 @@ def memory_table(rows: list[Row]) -> str:
 
 
 def client_table(rows: list[Row], crossover: list[Row]) -> str:
-    from bench.client_bench import CLIENT_DEFAULT, crossover_n
+    from versor_client import NPY_MIN_ITEMS
+
+    from bench.client_bench import crossover_n
 
     def milliseconds(name: str) -> Callable[[Row], str]:
         return field_of(name, lambda v: f"{v * 1e3:.1f}")
@@ -443,7 +447,7 @@ def client_table(rows: list[Row], crossover: list[Row]) -> str:
         "keep-alive connection each. Below: JSON time ÷ .npy time of the client at small N "
         "(above 1× .npy is faster); .npy is at least as fast for every endpoint from N = "
         f"{found if found is not None else '(not within the sizes measured)'}; the client "
-        f"switches to .npy from N = {CLIENT_DEFAULT} (versor_client.NPY_MIN_ITEMS)."
+        f"switches to .npy from N = {NPY_MIN_ITEMS} (versor_client.NPY_MIN_ITEMS)."
     )
     return render(columns, rows) + "\n\n" + render([columns[0], *ratios], crossover, note)
 
@@ -475,6 +479,9 @@ def peer_table(rows: list[Row]) -> str:
 
 # -- the run ------------------------------------------------------------------------------------
 
+# What a section gives: its results, its goals and its tables.
+Section = tuple[dict[str, Any], list[Goal], str]
+
 
 @dataclass
 class Run:
@@ -488,15 +495,20 @@ class Run:
         print(text, flush=True)
         self.output.append(text)
 
-    def section(self, key: str, title: str, body: Callable[[], str]) -> None:
-        self.say(f"\n{title}")
+    def failed(self, key: str, exc: Exception) -> None:
+        detail = describe(exc)
+        self.failures.append({"section": key, "error": detail})
+        self.say(f"FAILED: {detail}")
+
+    def section(self, key: str, body: Callable[[], Section]) -> None:
+        self.say(f"\n{SECTIONS[key]}")
         started = time.monotonic()
         try:
-            self.say(body())
+            self.results[key], goals, text = body()
+            self.goals.extend(replace(goal, section=key) for goal in goals)
+            self.say(text)
         except Exception as exc:
-            detail = describe(exc)
-            self.failures.append({"section": key, "error": detail})
-            self.say(f"FAILED: {detail}")
+            self.failed(key, exc)
         self.say(f"({time.monotonic() - started:.1f} s)")
 
 
@@ -531,11 +543,8 @@ def versions() -> dict[str, str]:
 
 def wrk_version(wrk: str) -> str:
     done = subprocess.run([wrk, "--version"], capture_output=True, text=True, check=False)
-    return (
-        (done.stdout or done.stderr).splitlines()[0].strip()
-        if (done.stdout or done.stderr)
-        else "?"
-    )
+    lines = (done.stdout or done.stderr).splitlines()
+    return lines[0].strip() if lines else "?"
 
 
 @contextmanager
@@ -555,7 +564,7 @@ def benchmark(
     sections: list[str],
     wrk_path: str | None,
     blas_threads: int | None,
-    baseline: Path | None = None,
+    baseline: Path | None,
 ) -> None:
     from bench import core_bench, http_bench, transforms_bench
 
@@ -577,131 +586,106 @@ def benchmark(
         servers["memory-json"] = versor_server("versor (memory, JSON)", env)
         servers["memory-npy"] = versor_server("versor (memory, .npy)", env)
 
-    def core() -> str:
+    def wrk() -> str:
+        found = find_wrk(wrk_path)
+        run.results["meta"]["wrk"] = wrk_version(found)
+        return found
+
+    def core() -> Section:
         rows = core_bench.run(
             config.core_ns, repeats=config.core_repeats, min_sample=config.core_min_sample
         )
-        run.results["core"] = {"rows": rows, "scipy_from_matrix": core_bench.SCIPY_FROM_MATRIX}
-        run.goals.extend(core_goals(rows, config))
-        return core_table(rows, core_bench.SCIPY_FROM_MATRIX)
+        results = {"rows": rows, "scipy_from_matrix": core_bench.SCIPY_FROM_MATRIX}
+        return results, core_goals(rows, config), core_table(rows, core_bench.SCIPY_FROM_MATRIX)
 
-    def transforms() -> str:
+    def transforms() -> Section:
         from bench import transforms_http
 
         rows = transforms_bench.run(
             config.core_ns, repeats=config.core_repeats, min_sample=config.core_min_sample
         )
         http = transforms_http.run(config.client_ns, config.client_repeats, env)
-        run.results["transforms"] = {"rows": rows, "http": http}
-        run.goals.extend(transforms_goals(rows, config))
-        for r in http:  # apply as fast as rotate, and within its memory
-            n = fmt_n(r["n"])
-            run.goals.append(
-                at_least("transforms", f"HTTP apply ÷ rotate, N={n}", 0.9, r["throughput_ratio"])
-            )
-            run.goals.append(
-                at_most(
-                    "transforms", f"HTTP apply ÷ rotate peak RSS, N={n}", 1 / 0.9, r["growth_ratio"]
-                )
-            )
-        return transforms_table(rows) + "\n\n" + transforms_http.table(http)
+        text = transforms_table(rows) + "\n\n" + transforms_http.table(http)
+        return {"rows": rows, "http": http}, transforms_goals(rows, http, config), text
 
-    def small() -> str:
-        wrk = find_wrk(wrk_path)
-        run.results["meta"]["wrk"] = wrk_version(wrk)
+    def small() -> Section:
         rows = http_bench.small_requests(
             servers["versor"],
-            wrk,
+            wrk(),
             seconds=config.wrk_seconds,
             runs=config.wrk_runs,
             concurrencies=config.concurrencies,
         )
-        run.results["small"] = {"rows": rows}
-        run.goals.extend(small_goals(rows, config))
         note = (
             f"wrk -t1 -c1 and -t2 -c32, {config.wrk_runs} × {config.wrk_seconds} s per endpoint, "
             "alternating; best run shown."
         )
-        return small_table(rows) + "\n" + note
+        return {"rows": rows}, small_goals(rows, config), small_table(rows) + "\n" + note
 
-    def batch() -> str:
+    def batch() -> Section:
         rows = http_bench.batch_rotate(
             servers["versor"], servers["naive"], config.batch_ns, config.batch_repeats
         )
-        run.results["batch"] = {"rows": rows}
-        run.goals.extend(batch_goals(rows, config))
-        return batch_table(rows)
+        return {"rows": rows}, batch_goals(rows, config), batch_table(rows)
 
-    def memory() -> str:
+    def memory() -> Section:
         rows = [
-            http_bench.peak_memory(servers["memory-json"], "json", config.memory_n),
-            http_bench.peak_memory(servers["memory-npy"], "npy", config.memory_n),
+            http_bench.peak_memory(servers[f"memory-{kind}"], kind, config.memory_n)
+            for kind in ("json", "npy")
         ]
-        run.results["memory"] = {"rows": rows}
-        run.goals.extend(memory_goals(rows, config))
-        return memory_table(rows)
+        return {"rows": rows}, memory_goals(rows, config), memory_table(rows)
 
-    def client() -> str:
+    def client() -> Section:
         from bench import client_bench
 
         rows = client_bench.rotate(servers["versor"], config.client_ns, config.client_repeats)
         crossover = client_bench.crossover(servers["versor"], config.crossover_repeats)
-        run.results["client"] = {"rows": rows, "crossover": crossover}
-        run.goals.extend(client_goals(rows, config))
-        return client_table(rows, crossover)
+        results = {"rows": rows, "crossover": crossover}
+        return results, client_goals(rows, config), client_table(rows, crossover)
 
-    def peer() -> str:
-        wrk = find_wrk(wrk_path)
-        run.results["meta"]["wrk"] = wrk_version(wrk)
+    def peer() -> Section:
         contenders = {"versor": servers["versor-defaults"], "peer": servers["peer"]}
         if "baseline" in servers:
             contenders["baseline"] = servers["baseline"]
         rows = http_bench.peer_requests(
             contenders,
-            wrk,
+            wrk(),
             seconds=config.peer_seconds,
             runs=config.peer_runs,
             concurrencies=config.concurrencies,
         )
-        run.results["peer"] = {"rows": rows}
-        run.goals.extend(peer_goals(rows, config))
         note = (
             f"wrk -t1 -c1 and -t2 -c32, {config.peer_runs} interleaved rounds of "
             f"{config.peer_seconds} s per endpoint and server; best run shown (p50, p99 in ms "
             "from it), range = worst–best req/s. ratio = versor ÷ peer req/s. versor runs with "
             "its defaults (request ids, metrics, JSON access log at info, limits, strict "
             "validation); the peer is bench/peer_app.py."
-            + (
-                " baseline = the checkout given by --baseline, with the same settings."
-                if "baseline" in servers
-                else ""
-            )
         )
-        return peer_table(rows) + "\n" + wrap(note)
+        if baseline is not None:
+            note += " baseline = the checkout given by --baseline, with the same settings."
+        return {"rows": rows}, peer_goals(rows, config), peer_table(rows) + "\n" + wrap(note)
 
-    bodies: dict[str, tuple[str, Callable[[], str]]] = {
-        "core": ("1. Core vs SciPy, in-process", core),
-        "small": ("2. Small requests over HTTP (wrk, one uvicorn server on loopback)", small),
-        "batch": ("3. Batch rotate over HTTP (one quaternion, N points)", batch),
-        "memory": ("4. Peak server RSS during one large request", memory),
-        "client": ("5. The Python client (versor_client) over HTTP", client),
-        "peer": ("6. One-item requests: versor vs a plain FastAPI peer (wrk)", peer),
-        "transforms": ("7. Rigid transforms vs SciPy's RigidTransform, in-process", transforms),
+    bodies = {
+        "core": core,
+        "small": small,
+        "batch": batch,
+        "memory": memory,
+        "client": client,
+        "peer": peer,
+        "transforms": transforms,
     }
-    http_sections = [s for s in sections if s not in IN_PROCESS]
     for key in IN_PROCESS:
         if key in sections:
-            run.section(key, *bodies[key])
+            run.section(key, bodies[key])
+    http_sections = [s for s in sections if s not in IN_PROCESS]
     if not http_sections:
         return
     try:
         with started(list(servers.values())):
             for key in http_sections:
-                run.section(key, *bodies[key])
+                run.section(key, bodies[key])
     except Exception as exc:
-        detail = describe(exc)
-        run.failures.append({"section": "servers", "error": detail})
-        run.say(f"FAILED: {detail}")
+        run.failed("servers", exc)
 
 
 def write_results(run: Run, results_dir: Path) -> Path:
@@ -742,7 +726,7 @@ def main(argv: list[str] | None = None) -> int:
         "--baseline",
         type=Path,
         help="another checkout of versor (a previous commit, say) to run beside this one in "
-        "section 5, with the same tools, for a before-and-after comparison",
+        "section 6, with the same tools, for a before-and-after comparison",
     )
     parser.add_argument(
         "--blas-threads",
@@ -755,15 +739,14 @@ def main(argv: list[str] | None = None) -> int:
     blas_threads: int | None = args.blas_threads or None
     if blas_threads is not None:
         # Before NumPy is first imported (core_bench and http_bench import it).
-        for variable in ("OPENBLAS_NUM_THREADS", "OMP_NUM_THREADS", "MKL_NUM_THREADS"):
+        for variable in BLAS_VARIABLES:
             os.environ[variable] = str(blas_threads)
     config = QUICK if args.quick else FULL
     sections = [s for s in SECTIONS if args.only is None or s in args.only]
 
     run = Run(config)
-    started_at = datetime.now(UTC).replace(microsecond=0)
     run.results["meta"] = {
-        "started": started_at.strftime("%Y-%m-%dT%H:%M:%SZ"),
+        "started": datetime.now(UTC).strftime("%Y-%m-%dT%H:%M:%SZ"),
         "mode": config.mode,
         "sections": sections,
         "cpu": cpu_model(),

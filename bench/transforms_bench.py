@@ -20,6 +20,7 @@ Two comparisons are made per operation:
   matrix per transform, so its ``as_matrix`` is a copy, and composing is a 4×4 product.
 """
 
+from collections.abc import Sequence
 from typing import Any
 
 import numpy as np
@@ -184,7 +185,7 @@ def operations(rng: np.random.Generator, n: int) -> list[Operation]:
     ]
 
 
-def run(ns: list[int], *, repeats: int, min_sample: float) -> list[dict[str, Any]]:
+def run(ns: Sequence[int], *, repeats: int, min_sample: float) -> list[dict[str, Any]]:
     """One row per (operation, N): items per second of both contenders and their ratios."""
     rng = np.random.default_rng(0)
     return [

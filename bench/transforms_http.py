@@ -8,6 +8,7 @@ mark). Throughput is the best round trip of ``repeats`` requests per path, the t
 taking turns. Every answer is checked against the core to 1e-12 before anything is timed.
 """
 
+from collections.abc import Sequence
 from contextlib import ExitStack
 from typing import Any
 
@@ -33,7 +34,7 @@ def _text(values: FloatArray) -> str:
     return ",".join(repr(float(x)) for x in values)
 
 
-def run(ns: list[int], repeats: dict[int, int], env: dict[str, str]) -> list[dict[str, Any]]:
+def run(ns: Sequence[int], repeats: dict[int, int], env: dict[str, str]) -> list[dict[str, Any]]:
     """One row per N: each path's best seconds and points per second, its peak RSS growth,
     and the ratios apply ÷ rotate."""
     rng = np.random.default_rng(7)
