@@ -16,12 +16,12 @@ from typing import Any
 
 import httpx
 import numpy as np
-from versor_client import NPY_MIN_ITEMS, Client
+from versor_client import Client
 from versor_client._wire import load_npy, npy_bytes
 
-from bench.http_bench import ROTATE
+from bench.http_bench import ROTATE, query
 from scripts.harness.servers import Server, ToolError
-from scripts.harness.wire import AGREEMENT, NPY, check_close
+from scripts.harness.wire import AGREEMENT, NPY, check_close, unit_quaternion
 from service.core import quaternion, rotation
 
 CROSSOVER_NS = [1, 8, 16, 32, 64, 128, 256, 1024]
@@ -33,6 +33,17 @@ def _timed(function: Callable[[], object]) -> float:
     return time.perf_counter() - start
 
 
+def rotate(server: Server, ns: Sequence[int], repeats: dict[int, int]) -> list[dict[str, Any]]:
+    """Best seconds of the three paths per N, taken in turns within each repeat."""
+    rng = np.random.default_rng(5)
+    with (
+        httpx.Client(base_url=server.base_url, timeout=600) as raw,
+        Client(server.base_url, timeout=600) as client,
+        Client(server.base_url, timeout=600, wire="json") as json_client,
+    ):
+        return [_rotate_row(raw, client, json_client, rng, n, repeats[n]) for n in ns]
+
+
 def _rotate_row(
     raw: httpx.Client,
     client: Client,
@@ -41,17 +52,12 @@ def _rotate_row(
     n: int,
     repeats: int,
 ) -> dict[str, Any]:
-    q = rng.normal(size=4)
-    q /= np.linalg.norm(q)
+    q = unit_quaternion(rng)
     points = rng.uniform(-1.0, 1.0, size=(n, 3))
     expected = rotation.rotate(quaternion.normalize(q[np.newaxis]), points)
     # The request the client makes for it (the same body bytes and query).
     body = npy_bytes(points)
-    params = {
-        "quaternion": ",".join(map(repr, q.tolist())),
-        "order": "wxyz",
-        "normalize": "false",
-    }
+    params = {"quaternion": query(q), "order": "wxyz", "normalize": "false"}
     headers = {"content-type": NPY, "accept": NPY}
 
     def send_raw() -> bytes:
@@ -85,24 +91,10 @@ def _rotate_row(
     }
 
 
-def rotate(
-    server: Server, ns: Sequence[int], repeats: dict[int, int], seed: int = 5
-) -> list[dict[str, Any]]:
-    """Best seconds of the three paths per N, taken in turns within each repeat."""
-    rng = np.random.default_rng(seed)
-    with (
-        httpx.Client(base_url=server.base_url, timeout=600) as raw,
-        Client(server.base_url, timeout=600) as client,
-        Client(server.base_url, timeout=600, wire="json") as json_client,
-    ):
-        return [_rotate_row(raw, client, json_client, rng, n, repeats[n]) for n in ns]
-
-
 def _crossover_row(
     json_client: Client, npy_client: Client, rng: np.random.Generator, n: int, repeats: int
 ) -> dict[str, Any]:
-    q = rng.normal(size=(n, 4))
-    q /= np.linalg.norm(q, axis=1, keepdims=True)
+    q = unit_quaternion(rng, n)
     points = rng.uniform(-1.0, 1.0, size=(n, 3))
     matrices = rotation.to_matrix(q)
     calls: dict[str, Callable[[Client], object]] = {
@@ -125,9 +117,9 @@ def _crossover_row(
     return row
 
 
-def crossover(server: Server, repeats: int, seed: int = 6) -> list[dict[str, Any]]:
+def crossover(server: Server, repeats: int) -> list[dict[str, Any]]:
     """JSON ÷ .npy round-trip time of the client at small N, per endpoint taking both."""
-    rng = np.random.default_rng(seed)
+    rng = np.random.default_rng(6)
     with (
         Client(server.base_url, wire="json") as json_client,
         Client(server.base_url, wire="npy") as npy_client,
@@ -139,11 +131,7 @@ def crossover_n(rows: list[dict[str, Any]]) -> int | None:
     """The smallest measured N from which .npy is at least as fast for every endpoint."""
     found = None
     for row in reversed(rows):
-        if all(value >= 1.0 for key, value in row.items() if key != "n"):
-            found = row["n"]
-        else:
+        if not all(value >= 1.0 for key, value in row.items() if key != "n"):
             break
+        found = row["n"]
     return found
-
-
-CLIENT_DEFAULT = NPY_MIN_ITEMS

@@ -1,14 +1,5 @@
-"""Sections 2 to 4 and 6: the service over real HTTP on loopback.
-
-* ``small``: ``wrk`` (a separate process) against ``POST /v1/quaternions/multiply`` with one
-  pair and ``GET /health`` on the same server, at concurrency 1 and 32.
-* ``batch``: one rotation of N points per request, round-trip points per second of the JSON
-  path, the ``.npy`` path and the naive FastAPI + pydantic baseline, with the in-process JSON
-  floor beside them.
-* ``memory``: peak resident memory of a freshly started server during one large JSON request
-  and one large ``.npy`` request, relative to the request body.
-* ``peer``: ``wrk`` against one-item requests to versor, with its defaults, and to a plain
-  FastAPI peer doing the same work (``peer_app.py``), in interleaved rounds.
+"""Sections 2 to 4 and 6 (small requests, batch rotate, peak memory, the FastAPI peer): the
+service over real HTTP on loopback, and the servers they start.
 
 Every path is checked against the core's own result before it is timed: a wrong answer fails
 the run instead of being measured; under wrk, every answer must be the checked one.
@@ -17,7 +8,8 @@ the run instead of being measured; under wrk, every answer must be the checked o
 import math
 import sys
 import time
-from collections.abc import Sequence
+from collections.abc import Iterator, Sequence
+from contextlib import ExitStack, contextmanager
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
@@ -68,6 +60,23 @@ def app_server(name: str, env: dict[str, str], script: str) -> Server:
     return Server(name, env, command=[sys.executable, str(BENCH_DIR / script)], ready_path=HEALTH)
 
 
+@contextmanager
+def started(servers: list[Server]) -> Iterator[list[Server]]:
+    """Start every server at once, wait for each, and stop them all however the block ends."""
+    with ExitStack() as stack:
+        for server in servers:
+            stack.callback(server.stop)
+            server.launch()
+        for server in servers:
+            server.wait_ready()
+        yield servers
+
+
+def query(values: FloatArray) -> str:
+    """Numbers for a query parameter, to full precision."""
+    return ",".join(repr(float(x)) for x in values)
+
+
 # -- payloads -----------------------------------------------------------------------------------
 
 
@@ -75,8 +84,6 @@ def app_server(name: str, env: dict[str, str], script: str) -> Server:
 class Batch:
     """One rotate request in every encoding, and the result the core computes for it."""
 
-    n: int
-    points: FloatArray
     expected: FloatArray
     json_body: bytes
     npy_body: bytes
@@ -89,8 +96,7 @@ def make_batch(rng: np.random.Generator, n: int) -> Batch:
     # C order, as a JSON encoder needs it (the core may return another layout)
     expected = np.ascontiguousarray(rotation.rotate(quaternion.normalize(q[np.newaxis]), points))
     body = orjson.dumps({"quaternion": q, "points": points}, option=orjson.OPT_SERIALIZE_NUMPY)
-    query = ",".join(repr(float(c)) for c in q)
-    return Batch(n, points, expected, body, npy_bytes(points), f"{ROTATE}?quaternion={query}")
+    return Batch(expected, body, npy_bytes(points), f"{ROTATE}?quaternion={query(q)}")
 
 
 def send(kind: str, client: Client, batch: Batch) -> Reply:

@@ -32,7 +32,7 @@ class Product(BaseModel):
     product: list[float]
 
 
-class QuaternionIn(BaseModel):
+class Quaternion(BaseModel):
     quaternion: list[float]
 
 
@@ -52,10 +52,6 @@ class Points(BaseModel):
 class AxisAngle(BaseModel):
     axis: list[float]
     angle: float
-
-
-class QuaternionOut(BaseModel):
-    quaternion: list[float]
 
 
 class Health(BaseModel):
@@ -100,7 +96,7 @@ async def multiply(pair: Pair) -> Product:
 
 
 @app.post("/to-matrix")
-async def to_matrix(body: QuaternionIn) -> Matrix:
+async def to_matrix(body: Quaternion) -> Matrix:
     w, x, y, z = unit(body.quaternion)
     return Matrix(
         matrix=[
@@ -128,13 +124,13 @@ async def rotate(body: RotateIn) -> Points:
 
 
 @app.post("/from-axis-angle")
-async def from_axis_angle(body: AxisAngle) -> QuaternionOut:
+async def from_axis_angle(body: AxisAngle) -> Quaternion:
     length(body.axis, 3, "axis")
     norm = math.sqrt(sum(c * c for c in body.axis))
     if norm == 0:
         raise HTTPException(status_code=422, detail="axis must be non-zero")
     s = math.sin(body.angle / 2) / norm
-    return QuaternionOut(quaternion=[math.cos(body.angle / 2), *(c * s for c in body.axis)])
+    return Quaternion(quaternion=[math.cos(body.angle / 2), *(c * s for c in body.axis)])
 
 
 def main() -> None:

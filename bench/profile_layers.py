@@ -196,11 +196,7 @@ def main(argv: list[str] | None = None) -> int:
         description=__doc__,
         formatter_class=argparse.RawDescriptionHelpFormatter,
     )
-    parser.add_argument(
-        "--endpoint",
-        default="multiply",
-        choices=["multiply", "to-matrix", "rotate", "from-axis-angle", "health"],
-    )
+    parser.add_argument("--endpoint", default="multiply", choices=PEER_ENDPOINTS)
     parser.add_argument("--seconds", type=int, default=8)
     parser.add_argument("--rate", type=int, default=500, help="samples per second")
     parser.add_argument("--connections", type=int, default=1)

@@ -28,15 +28,14 @@ import sys
 import textwrap
 import time
 import traceback
-from collections.abc import Callable, Iterator
-from contextlib import ExitStack, contextmanager
+from collections.abc import Callable
 from dataclasses import asdict, dataclass, field, replace
 from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
 from typing import Any
 
-from bench.http_bench import BENCH_DIR, app_server, versor_server
+from bench.http_bench import BENCH_DIR, app_server, started, versor_server
 from scripts.harness.report import Goal, goal_table, scrub, table
 from scripts.harness.servers import BLAS_VARIABLES, Server, ToolError, server_env
 from scripts.harness.wrk import find_wrk
@@ -545,18 +544,6 @@ def wrk_version(wrk: str) -> str:
     done = subprocess.run([wrk, "--version"], capture_output=True, text=True, check=False)
     lines = (done.stdout or done.stderr).splitlines()
     return lines[0].strip() if lines else "?"
-
-
-@contextmanager
-def started(servers: list[Server]) -> Iterator[None]:
-    """Start every server at once, wait for each, and stop them all however the block ends."""
-    with ExitStack() as stack:
-        for server in servers:
-            stack.callback(server.stop)
-            server.launch()
-        for server in servers:
-            server.wait_ready()
-        yield
 
 
 def benchmark(

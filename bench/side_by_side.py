@@ -11,10 +11,10 @@ consecutive runs do not. Prints the median rate of each and the median of the ra
 
 import argparse
 import statistics
-import threading
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from bench.http_bench import HEALTH, check_multiply, checked_kind, wrk_at
+from bench.http_bench import HEALTH, check_multiply, checked_kind, started, wrk_at
 from scripts.harness.servers import Server, server_env
 from scripts.harness.wrk import Kind, find_wrk
 
@@ -31,27 +31,21 @@ def main() -> None:
     wrk = find_wrk(None)
     env = server_env(1, blas_threads=None)
     servers = [Server(name, env, cwd=tree, ready_path=HEALTH) for name, tree in trees.items()]
-    try:
-        for server in servers:
-            server.__enter__()
+    with started(servers):
         kinds: dict[str, list[Kind]] = {
             s.name: [check_multiply(s.base_url), checked_kind("health", s.base_url, HEALTH, None)]
             for s in servers
         }
         rates: dict[tuple[str, str], list[float]] = {}
-        for _ in range(args.rounds):
-            for index in range(2):
 
-                def measure(server: Server, index: int = index) -> None:
-                    kind = kinds[server.name][index]
-                    result = wrk_at(wrk, server, kind, args.connections, SECONDS)
-                    rates.setdefault((kind.name, server.name), []).append(result["requests_per_s"])
+        def measure(server: Server, kind: Kind) -> None:
+            result = wrk_at(wrk, server, kind, args.connections, SECONDS)
+            rates.setdefault((kind.name, server.name), []).append(result["requests_per_s"])
 
-                threads = [threading.Thread(target=measure, args=(s,)) for s in servers]
-                for thread in threads:
-                    thread.start()
-                for thread in threads:
-                    thread.join()
+        with ThreadPoolExecutor(len(servers)) as pool:
+            for _ in range(args.rounds):
+                for index in range(2):
+                    list(pool.map(measure, servers, [kinds[s.name][index] for s in servers]))
         first = servers[0].name
         for endpoint in ("multiply", "health"):
             base = rates[(endpoint, first)]
@@ -64,9 +58,6 @@ def main() -> None:
                 f"{endpoint}, {args.connections} connections, median of {args.rounds} rounds "
                 f"(ratio to {first}): " + ", ".join(cells)
             )
-    finally:
-        for server in servers:
-            server.stop()
 
 
 if __name__ == "__main__":

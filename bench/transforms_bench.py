@@ -26,10 +26,11 @@ from typing import Any
 import numpy as np
 from scipy.spatial.transform import RigidTransform, Rotation
 
-from bench.core_bench import MATRIX_TOLERANCE, Operation, same, timed, up_to_sign, xyzw
+from bench import core_bench
+from bench.core_bench import Operation, same, timed, up_to_sign, xyzw
 from scripts.harness.servers import ToolError
 from scripts.harness.wire import FloatArray, unit_quaternion
-from service.core import rotation, screw, transforms
+from service.core import screw, transforms
 from service.core.quaternion import normalize
 from service.core.transforms import Transform
 
@@ -65,13 +66,9 @@ def same_dual(what: str, ours: FloatArray, theirs: FloatArray) -> None:
 def validated_from_matrix(m: FloatArray) -> Transform:
     """The from-matrix endpoint's path: last row, rotation block, then the conversion."""
     parts = transforms.matrix_parts(m)
-    if not (
-        parts.last_row_exact.all()
-        and (rotation.orthonormality_error(parts.rotation_matrix) <= MATRIX_TOLERANCE).all()
-        and (rotation.determinant(parts.rotation_matrix) > 0).all()
-    ):
+    if not parts.last_row_exact.all():
         raise ToolError("transforms from_matrix: a generated matrix failed validation")
-    return Transform(rotation.from_matrix(parts.rotation_matrix), parts.translation)
+    return Transform(core_bench.validated_from_matrix(parts.rotation_matrix), parts.translation)
 
 
 def validated_from_dual(d: FloatArray) -> Transform:

@@ -9,49 +9,42 @@ taking turns. Every answer is checked against the core to 1e-12 before anything 
 """
 
 from collections.abc import Sequence
-from contextlib import ExitStack
 from typing import Any
 
 import numpy as np
 
-from bench.http_bench import versor_server
+from bench.http_bench import query, started, versor_server
 from scripts.harness.servers import Server, ToolError, status_kib
 from scripts.harness.wire import (
     NPY,
     Client,
-    FloatArray,
     Reply,
     answer_array,
     check_close,
     npy_bytes,
+    unit_quaternion,
 )
 from service.core import quaternion, rotation, transforms
 
 HEADERS = {"Content-Type": NPY, "Accept": NPY}
 
 
-def _text(values: FloatArray) -> str:
-    return ",".join(repr(float(x)) for x in values)
-
-
 def run(ns: Sequence[int], repeats: dict[int, int], env: dict[str, str]) -> list[dict[str, Any]]:
     """One row per N: each path's best seconds and points per second, its peak RSS growth,
     and the ratios apply ÷ rotate."""
     rng = np.random.default_rng(7)
-    q = rng.normal(size=4)
-    q /= np.linalg.norm(q)
+    q = unit_quaternion(rng)
     t = rng.uniform(-10, 10, size=3)
     unit = quaternion.normalize(q[np.newaxis])
     paths = {
-        "apply": f"/v1/transforms/apply?rotation={_text(q)}&translation={_text(t)}",
-        "rotate": f"/v1/rotations/rotate?quaternion={_text(q)}",
+        "apply": f"/v1/transforms/apply?rotation={query(q)}&translation={query(t)}",
+        "rotate": f"/v1/rotations/rotate?quaternion={query(q)}",
     }
     rows: list[dict[str, Any]] = []
-    with ExitStack() as stack:
-        servers: dict[str, Server] = {
-            name: stack.enter_context(versor_server(f"versor ({name}, transforms bench)", env))
-            for name in paths
-        }
+    servers: dict[str, Server] = {
+        name: versor_server(f"versor ({name}, transforms bench)", env) for name in paths
+    }
+    with started(list(servers.values())):
         clients = {name: Client(server.base_url) for name, server in servers.items()}
         for name in paths:  # warm each server (imports, first allocations)
             _send(clients[name], paths[name], npy_bytes(rng.uniform(-1, 1, size=(10, 3))), name)
