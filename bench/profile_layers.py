@@ -20,8 +20,8 @@ import shutil
 import subprocess
 import sys
 import tempfile
-import threading
 from collections import Counter
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 from bench.http_bench import PEER_ENDPOINTS, checked_kind, versor_server, wrk_at
@@ -163,31 +163,23 @@ def profile(
         path, _, document = PEER_ENDPOINTS[endpoint]
         kind = checked_kind(endpoint, server.base_url, path, document)
         wrk_at(wrk, server, kind, connections, 1)  # warm up
-        result: dict[str, float] = {}
-
-        def load() -> None:
-            result.update(wrk_at(wrk, server, kind, connections, seconds + 2))
-
-        loader = threading.Thread(target=load)
-        loader.start()
-        out = Path(scratch) / "raw.txt"
-        recorded = subprocess.run(
-            [
-                *(py_spy, "record", "--format", "raw", "-r", str(rate), "-d", str(seconds)),
-                *("-o", str(out), "-p", str(server.pid)),
-            ],
-            capture_output=True,
-            text=True,
-            check=False,
-        )
-        loader.join()
+        out = keep or Path(scratch) / "raw.txt"
+        with ThreadPoolExecutor(1) as pool:
+            load = pool.submit(wrk_at, wrk, server, kind, connections, seconds + 2)
+            recorded = subprocess.run(
+                [
+                    *(py_spy, "record", "--format", "raw", "-r", str(rate), "-d", str(seconds)),
+                    *("-o", str(out), "-p", str(server.pid)),
+                ],
+                capture_output=True,
+                text=True,
+                check=False,
+            )
+            requests_per_s: float = load.result()["requests_per_s"]
         if recorded.returncode != 0 or not out.exists():
             raise ToolError(f"py-spy failed: {recorded.stderr[-800:]}")
-        raw = out.read_text()
-        if keep is not None:
-            keep.write_text(raw)
-        counts, total = shares(raw)
-    return counts, total, result.get("requests_per_s", 0.0)
+        counts, total = shares(out.read_text())
+    return counts, total, requests_per_s
 
 
 def main(argv: list[str] | None = None) -> int:

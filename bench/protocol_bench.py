@@ -27,6 +27,7 @@ REQUEST = (
     b"Content-Type: application/json\r\nContent-Length: %d\r\n\r\n%s" % (len(BODY), BODY)
 )
 PER_ROUND = 2000
+ADDRESSES = {"sockname": ("127.0.0.1", 8000), "peername": ("127.0.0.1", 50000)}
 
 
 async def bare_app(scope: Any, receive: Any, send: Any) -> None:
@@ -51,9 +52,7 @@ class NullTransport(asyncio.Transport):
         return False
 
     def get_extra_info(self, name: str, default: Any = None) -> Any:
-        return {"sockname": ("127.0.0.1", 8000), "peername": ("127.0.0.1", 50000)}.get(
-            name, default
-        )
+        return ADDRESSES.get(name, default)
 
     def pause_reading(self) -> None:
         pass

@@ -1,10 +1,5 @@
-"""Section 7: the rigid-transform kernels against SciPy's ``RigidTransform``, in this process.
-
-Both contenders get the same float64 C-ordered arrays (unit quaternions, translations, points,
-4×4 matrices, exponential coordinates, dual quaternions), each in its library's own component
-order (SciPy's quaternions are scalar-last, prepared outside the timing). Timing is
-``core_bench.compare``'s: the best of several repeats of a calibrated loop, the contenders
-taking turns within every repeat, so drift on a shared machine hits both alike.
+"""Section 7: the rigid-transform kernels against SciPy's ``RigidTransform``, in this process,
+on the same arrays in each library's order and timed as section 1 is (``core_bench``).
 
 Two comparisons are made per operation:
 
