@@ -16,7 +16,7 @@ import sys
 import time
 from pathlib import Path
 
-from scripts.processes import PROJECT_DIR
+from scripts.processes import PROJECT_DIR, parent_of
 
 GRACE_SECONDS = 5.0
 # The environment this runs in: .venv, or .venv-latest under make test-latest.
@@ -47,13 +47,11 @@ def _started(pid: int) -> str | None:
 
 
 def _ancestors() -> set[int]:
-    found, pid = set(), os.getpid()
-    while pid > 1:
+    found: set[int] = set()
+    pid: int | None = os.getpid()
+    while pid is not None and pid > 1:
         found.add(pid)
-        try:
-            pid = int(Path(f"/proc/{pid}/stat").read_text().rsplit(")", 1)[1].split()[1])
-        except (OSError, ValueError):
-            break
+        pid = parent_of(pid)
     return found
 
 

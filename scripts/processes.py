@@ -12,7 +12,6 @@ import subprocess
 import tempfile
 import time
 from pathlib import Path
-from types import TracebackType
 from typing import IO, Self
 
 HOST = "127.0.0.1"
@@ -24,9 +23,9 @@ _handed_out: set[int] = set()
 
 
 def free_port() -> int:
-    """An ephemeral TCP port that is free on the loopback interface right now and that this
-    process has not handed out before. The kernel may give one free port to two binds in a
-    row, and two servers started on one port would be measured as one."""
+    """An ephemeral loopback port, free now and not handed out by this process before: the
+    kernel may give one free port to two binds in a row, and two servers started on one port
+    would be measured as one."""
     for _ in range(1000):
         with socket.socket(socket.AF_INET, socket.SOCK_STREAM) as sock:
             sock.bind((HOST, 0))
@@ -48,8 +47,7 @@ def debian_command(command: str, package: str) -> str | None:
     quiet = subprocess.DEVNULL
     for args in (["install", "-y", package], ["update"], ["install", "-y", package]):
         subprocess.run([apt, *args], env=env, stdout=quiet, stderr=quiet, check=False)
-        found = shutil.which(command)
-        if found:
+        if found := shutil.which(command):
             return found
     return None
 
@@ -72,28 +70,20 @@ def descendants(root: int) -> list[int]:
     for entry in Path("/proc").iterdir():
         if entry.name.isdigit() and (ppid := parent_of(int(entry.name))) is not None:
             children.setdefault(ppid, []).append(int(entry.name))
-    tree, queue = [], [root]
-    while queue:
-        pid = queue.pop(0)
-        tree.append(pid)
-        queue.extend(sorted(children.get(pid, [])))
+    tree = [root]
+    for pid in tree:  # grows while walked: breadth first
+        tree.extend(sorted(children.get(pid, [])))
     return tree
 
 
 def socket_inodes(pid: int) -> set[int]:
     """The inodes of the sockets ``pid`` has open."""
     inodes: set[int] = set()
-    try:
-        fds = list(Path(f"/proc/{pid}/fd").iterdir())
-    except OSError:
-        return inodes
-    for fd in fds:
-        try:
-            target = os.readlink(fd)
-        except OSError:
-            continue
-        if target.startswith("socket:["):
-            inodes.add(int(target[8:-1]))
+    with contextlib.suppress(OSError):
+        for fd in Path(f"/proc/{pid}/fd").iterdir():
+            with contextlib.suppress(OSError):
+                if (target := os.readlink(fd)).startswith("socket:["):
+                    inodes.add(int(target[8:-1]))
     return inodes
 
 
@@ -101,10 +91,9 @@ def tcp_sockets(port: int, state: str) -> list[tuple[int, int]]:
     """(remote port, inode) of the IPv4 sockets bound locally to ``port`` in ``state``."""
     found = []
     for line in Path("/proc/net/tcp").read_text().splitlines()[1:]:
-        fields = line.split()
-        local, remote, sock_state, inode = fields[1], fields[2], fields[3], int(fields[9])
-        if int(local.split(":")[1], 16) == port and sock_state == state and inode:
-            found.append((int(remote.split(":")[1], 16), inode))
+        _, local, remote, sock_state, *_, inode = line.split()[:10]
+        if int(local.split(":")[1], 16) == port and sock_state == state and int(inode):
+            found.append((int(remote.split(":")[1], 16), int(inode)))
     return found
 
 
@@ -129,12 +118,9 @@ class ServerProcess:
         ready_path: str,
         cwd: Path | None = None,
     ) -> None:
-        self.name = name
-        self.cwd = cwd or PROJECT_DIR
-        self.argv = argv
-        self.port = port
-        self.env = env
+        self.name, self.argv, self.port, self.env = name, argv, port, env
         self.ready_path = ready_path
+        self.cwd = cwd or PROJECT_DIR
         self._process: subprocess.Popen[bytes] | None = None
         self._log: IO[bytes] | None = None
 
@@ -177,16 +163,15 @@ class ServerProcess:
         while time.monotonic() < deadline:
             if not self.running():
                 raise self.error(f"{self.name} exited during start-up:\n{self.log_tail()}")
+            conn = http.client.HTTPConnection(HOST, self.port, timeout=5)
             try:
-                conn = http.client.HTTPConnection(HOST, self.port, timeout=5)
-                try:
-                    conn.request("GET", self.ready_path)
-                    if conn.getresponse().status == 200 and self.holds_port():
-                        return
-                finally:
-                    conn.close()
+                conn.request("GET", self.ready_path)
+                if conn.getresponse().status == 200 and self.holds_port():
+                    return
             except OSError:
                 pass
+            finally:
+                conn.close()
             time.sleep(0.05)
         raise self.error(f"{self.name} was not ready within {timeout:.0f} s:\n{self.log_tail()}")
 
@@ -225,10 +210,5 @@ class ServerProcess:
             raise
         return self
 
-    def __exit__(
-        self,
-        exc_type: type[BaseException] | None,
-        exc: BaseException | None,
-        traceback: TracebackType | None,
-    ) -> None:
+    def __exit__(self, *exc: object) -> None:
         self.stop()

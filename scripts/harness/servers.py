@@ -122,10 +122,6 @@ class Server(ServerProcess):
         established = {inode for _, inode in tcp_sockets(self.port, TCP_ESTABLISHED)}
         return {pid: len(socket_inodes(pid) & established) for pid in self.worker_pids()}
 
-    def rss_kib(self) -> int:
-        """VmRSS of the whole process tree."""
-        return sum(status_kib(pid) or 0 for pid in descendants(self.pid))
-
     def wait_workers(self, timeout: float = 90.0) -> list[int]:
         """Wait until all ``workers`` processes have started and each has accepted and answered
         a connection, so that load spreads over every one of them from its first second.
@@ -195,20 +191,14 @@ def idle_ms(ss: str, port: int) -> dict[int, int]:
     last sent or received data on it, whichever is more recent (client port -> ms)."""
     argv = [ss, "-tnHi", "state", "established", f"( sport = :{port} )"]
     out = subprocess.run(argv, capture_output=True, text=True, timeout=10, check=True).stdout
-    idle: dict[int, int] = {}
-    client: int | None = None
-    last: dict[str, int] = {}
-    for line in [*out.splitlines(), ""]:
-        if line and not line[0].isspace():
-            if client is not None:
-                idle[client] = min(last.get("snd", 0), last.get("rcv", 0))
-            client, last = int(line.split()[-1].rsplit(":", 1)[1]), {}
+    last: dict[int, dict[str, int]] = {}  # client port -> {"snd": ms, "rcv": ms}
+    seen: dict[str, int] = {}
+    for line in out.splitlines():
+        if line and not line[0].isspace():  # a connection; its details on indented lines
+            seen = last[int(line.split()[-1].rsplit(":", 1)[1])] = {}
         elif line:
-            last.update((name, int(ms)) for name, ms in _LAST.findall(line))
-        elif client is not None:
-            idle[client] = min(last.get("snd", 0), last.get("rcv", 0))
-            client = None
-    return idle
+            seen.update((name, int(ms)) for name, ms in _LAST.findall(line))
+    return {client: min(ms.get("snd", 0), ms.get("rcv", 0)) for client, ms in last.items()}
 
 
 @dataclass
