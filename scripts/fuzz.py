@@ -8,28 +8,10 @@ import argparse
 import os
 import subprocess
 import sys
-import time
-import urllib.request
-from pathlib import Path
 
-from scripts.processes import free_port
+from scripts.processes import PROJECT_DIR, ServerProcess, free_port
 
-ROOT = Path(__file__).resolve().parent.parent
-SPEC = ROOT / "openapi" / "openapi.json"
-
-
-def wait_ready(url: str, timeout: float = 20) -> None:
-    deadline = time.monotonic() + timeout
-    while True:
-        try:
-            with urllib.request.urlopen(f"{url}/ready", timeout=1) as response:
-                if response.status == 200:
-                    return
-        except OSError:
-            pass
-        if time.monotonic() > deadline:
-            raise SystemExit(f"no server ready at {url}")
-        time.sleep(0.1)
+SPEC = PROJECT_DIR / "openapi" / "openapi.json"
 
 
 def fuzz(url: str, max_examples: int, seed: int) -> int:
@@ -42,8 +24,12 @@ def fuzz(url: str, max_examples: int, seed: int) -> int:
         "--checks", "all",
         "--no-color",
     ]  # fmt: skip
-    env = {**os.environ, "SCHEMATHESIS_HOOKS": "tests.support.fuzz_hooks", "PYTHONPATH": str(ROOT)}
-    return subprocess.run(command, cwd=ROOT, env=env, check=False).returncode
+    env = {
+        **os.environ,
+        "SCHEMATHESIS_HOOKS": "tests.support.fuzz_hooks",
+        "PYTHONPATH": str(PROJECT_DIR),
+    }
+    return subprocess.run(command, cwd=PROJECT_DIR, env=env, check=False).returncode
 
 
 def main() -> int:
@@ -56,14 +42,9 @@ def main() -> int:
         return fuzz(args.url, args.max_examples, args.seed)
     port = free_port()
     env = {**os.environ, "VERSOR_PORT": str(port), "VERSOR_LOG_LEVEL": "warning"}
-    server = subprocess.Popen([sys.executable, "-m", "service"], env=env)
-    try:
-        url = f"http://127.0.0.1:{port}"
-        wait_ready(url)
-        return fuzz(url, args.max_examples, args.seed)
-    finally:
-        server.terminate()
-        server.wait(timeout=20)
+    argv = [sys.executable, "-m", "service"]
+    with ServerProcess("versor", argv, port, env, "/ready") as server:
+        return fuzz(server.base_url, args.max_examples, args.seed)
 
 
 if __name__ == "__main__":
