@@ -2,24 +2,16 @@
 
     python -m scripts.deploy_check [--readme README.md] [--list]
 
-Takes the ``console`` blocks of the README's "## Deploy" section that follow a line
-``<!-- deploy-check -->``, and types their ``$`` commands in order into one bash shell at the
-repository root, as a reader would (an ``export`` holds for the commands after it). Each must
-exit 0 and print the lines shown under it, in that order (``...`` stands for any text, runs of
-spaces for any run of spaces). Then the machine must be as the section says, which this checks
-with podman itself rather than with what the commands print:
-
-- after ``make compose-up`` (``VERSOR_REPLICAS=N`` in the command, else the compose file's
-  default): N replicas running that pass their health check, one balancer running, and
-  ``GET /health`` through the balancer answers 200;
-- after ``make compose-down``: no container, pod or network of the project;
-- at the end: no container, pod or network that the section made.
-
-The section must start a container and show it healthy, scale the Compose project from the
-default to 5 replicas and take it down: one that stops doing so fails the check (so the README
-and this check cannot drift apart). ``--list`` prints the commands without running them.
-
-Exits 0 when every command and check passed, 1 otherwise; prints each command's time.
+Types the ``$`` commands of the section's ``console`` blocks that follow a line
+``<!-- deploy-check -->`` in order into one bash shell at the repository root, as a reader
+would. Each must exit 0 and print the lines shown under it, in that order (``...`` stands for
+any text, runs of spaces for any run of spaces). Then podman itself, not what the commands
+print, must show the machine as the section says: after ``make compose-up`` N replicas
+(``VERSOR_REPLICAS=N``, else the compose file's default) passing their health check, one
+balancer and ``GET /health`` 200 through it; after ``make compose-down`` and at the end,
+nothing of the project or the section. A section that stops starting a container, showing it
+healthy, scaling from the default to 5 replicas and taking them down fails the check, so the
+README and this check cannot drift apart. ``--list`` prints the commands without running them.
 """
 
 from __future__ import annotations
@@ -90,37 +82,32 @@ def section(readme: str, title: str = SECTION) -> tuple[str, int]:
 
 def blocks(text: str, first_line: int = 1) -> list[list[Command]]:
     """The console blocks after a MARKER line, each as its commands."""
-    lines = text.splitlines()
+    all_lines = text.splitlines()
+    lines = enumerate(all_lines, first_line)
+    end = (first_line + len(all_lines), "")
     found: list[list[Command]] = []
-    i = 0
-    while i < len(lines):
-        if lines[i].strip() != MARKER:
-            i += 1
+    for number, line in lines:
+        if line.strip() != MARKER:
             continue
-        i += 1
-        while i < len(lines) and not lines[i].strip():
-            i += 1
-        if i >= len(lines) or lines[i].strip() != "```console":
-            raise CheckError(f"line {first_line + i}: {MARKER} is not followed by a console block")
-        i += 1
+        number, fence = next((n_line for n_line in lines if n_line[1].strip()), end)
+        if fence.strip() != "```console":
+            raise CheckError(f"line {number}: {MARKER} is not followed by a console block")
         commands: list[Command] = []
-        while i < len(lines) and lines[i].strip() != "```":
-            line = lines[i]
+        for number, line in lines:
+            if line.strip() == "```":
+                break
             if line.startswith("$ "):
-                text, number = line[2:], first_line + i
-                while text.endswith("\\") and i + 1 < len(lines):
-                    i += 1
-                    text += "\n" + lines[i]
-                commands.append(Command(text, line=number))
+                command = Command(line[2:], line=number)
+                while command.text.endswith("\\") and (more := next(lines, None)):
+                    command.text += "\n" + more[1]
+                commands.append(command)
             elif commands:
                 commands[-1].expected.append(line)
             elif line.strip():
-                raise CheckError(f"line {first_line + i}: output before any command: {line!r}")
-            i += 1
-        if i >= len(lines):
+                raise CheckError(f"line {number}: output before any command: {line!r}")
+        else:
             raise CheckError("a console block is not closed")
         found.append(commands)
-        i += 1
     return found
 
 
@@ -245,17 +232,14 @@ class Shell:
                 raise CheckError(f"still running after {timeout:.0f} s") from None
             if line is None:
                 raise CheckError("the shell exited")
-            if SENTINEL in line:
-                # After output that did not end its last line, the sentinel ends it.
-                line, _, tail = line.partition(SENTINEL)
-                if line:
-                    print(f"    {line}", flush=True)
-                    output.append(line)
-                status, _, conf = tail.strip().partition(" ")
-                self.conf = conf
+            # After output that did not end its last line, the sentinel ends it.
+            line, sentinel, tail = line.partition(SENTINEL)
+            if line or not sentinel:
+                print(f"    {line}", flush=True)
+                output.append(line)
+            if sentinel:
+                status, _, self.conf = tail.strip().partition(" ")
                 return int(status), output
-            print(f"    {line}", flush=True)
-            output.append(line)
 
     def close(self) -> None:
         if self.process.poll() is None:
