@@ -88,14 +88,10 @@ def check(directory: Path) -> list[str]:
     expect(ports.get("http") == port, f"containerPort http is not the image's port {port}")
     env = {e["name"]: e.get("value") for e in container.get("env", [])}
     expect(env.get("VERSOR_PORT", str(port)) == str(port), "VERSOR_PORT is not the image's port")
-    paths = {
-        "livenessProbe": ("/health",),
-        "readinessProbe": ("/ready",),
-        "startupProbe": ("/ready",),
-    }
-    for probe, allowed in paths.items():
+    paths = {"livenessProbe": "/health", "readinessProbe": "/ready", "startupProbe": "/ready"}
+    for probe, path in paths.items():
         get = container.get(probe, {}).get("httpGet", {})
-        expect(get.get("path") in allowed, f"{probe} does not GET {' or '.join(allowed)}")
+        expect(get.get("path") == path, f"{probe} does not GET {path}")
         expect(get.get("port") in ("http", port), f"{probe} is not on the http port")
     resources_ = container.get("resources", {})
     for bound in ("requests", "limits"):

@@ -29,7 +29,8 @@ print("versor-client", m.version("versor-client"), "with httpx", m.version("http
 """
 
 
-def run(argv: list[str]) -> None:
+def run(*args: str | Path) -> None:
+    argv = [str(arg) for arg in args]
     done = subprocess.run(argv, capture_output=True, text=True, check=False, cwd=PROJECT_DIR)
     if done.returncode != 0:
         sys.exit(f"client-check: {' '.join(argv)} failed:\n{done.stdout}{done.stderr}")
@@ -43,26 +44,15 @@ def main() -> int:
     with tempfile.TemporaryDirectory(prefix="versor-client-check-") as tmp:
         venv = Path(tmp) / "venv"
         python = str(venv / "bin" / "python")
-        run([sys.executable, "-m", "venv", str(venv)])
-        run(
-            [
-                python,
-                "-m",
-                "pip",
-                "install",
-                "--quiet",
-                "--disable-pip-version-check",
-                str(CLIENT_DIR),
-            ]
-        )
+        run(sys.executable, "-m", "venv", venv)
+        run(python, "-m", "pip", "install", "--quiet", "--disable-pip-version-check", CLIENT_DIR)
         took = time.monotonic() - started
         print(f"client-check: pip install ./clients/python in a fresh venv: {took:.1f} s")
         subprocess.run([python, "-c", CHECK], check=True, cwd=tmp)
         port = free_port()
         argv = [sys.executable, "-m", "service", "--port", str(port)]
-        with ServerProcess(
-            "versor", argv, port, dict(os.environ, VERSOR_LOG_LEVEL="warning"), "/health"
-        ) as server:
+        env = dict(os.environ, VERSOR_LOG_LEVEL="warning")
+        with ServerProcess("versor", argv, port, env, "/health") as server:
             example = code["code"].replace("http://127.0.0.1:8000", server.base_url)
             subprocess.run([python, "-c", example], check=True, cwd=tmp)  # not from the checkout
     took = time.monotonic() - started

@@ -20,6 +20,7 @@ from pathlib import Path
 PROJECT = Path(__file__).resolve().parent.parent
 VENV = PROJECT / ".venv-latest"
 PYTHON = VENV / "bin" / "python"
+LOCK = PROJECT / "requirements" / "dev.lock"
 PACKAGES = (
     "fastapi",
     "starlette",
@@ -41,7 +42,7 @@ def run(*argv: str | Path) -> None:
 
 def locked(name: str) -> str:
     pattern = re.compile(rf"^{re.escape(name)}==(\S+)", re.MULTILINE | re.IGNORECASE)
-    found = pattern.search((PROJECT / "requirements" / "dev.lock").read_text())
+    found = pattern.search(LOCK.read_text())
     return found.group(1) if found else "-"
 
 
@@ -52,15 +53,9 @@ def installed(name: str) -> str:
 
 
 def lock_excerpt(package: str, target: Path) -> Path:
-    """The lines of one package (with its hashes) from the dev lock, as a requirements file."""
-    lines, taking = [], False
-    for line in (PROJECT / "requirements" / "dev.lock").read_text().splitlines():
-        taking = taking or line.startswith(f"{package}==")
-        if taking:
-            lines.append(line)
-            if not line.endswith("\\"):
-                break
-    target.write_text("\n".join(lines) + "\n")
+    """One package's lines (its pin and hashes) from the dev lock, as a requirements file."""
+    found = re.search(rf"^{re.escape(package)}==(.*\\\n)*.*", LOCK.read_text(), re.MULTILINE)
+    target.write_text((found[0] if found else "") + "\n")
     return target
 
 
@@ -70,7 +65,7 @@ def main(argv: list[str]) -> int:
     run(sys.executable, "-m", "venv", "--clear", VENV)
     run(PYTHON, *PIP, "--require-hashes", "-r", lock_excerpt("pip", VENV / "pip.lock"))
     run(PYTHON, *PIP, "--require-hashes", "-r", lock_excerpt("uv", VENV / "uv.lock"))
-    run(*UV_PIP, "--require-hashes", "-r", PROJECT / "requirements" / "dev.lock")
+    run(*UV_PIP, "--require-hashes", "-r", LOCK)
     run(*UV_PIP, "--no-deps", "--no-build-isolation", "-e", ".", "-e", "./clients/python")
     print(f"test-latest: uv pip install --upgrade {' '.join(PACKAGES)} ...", flush=True)
     run(*UV_PIP, "--upgrade", *PACKAGES)

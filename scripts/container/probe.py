@@ -2,6 +2,9 @@
 
 probe.py post URL --size BYTES
     POST a /v1/rotations/rotate body of about BYTES bytes; print "STATUS CONTENT-TYPE".
+probe.py health URL [--count N]
+    GET /health N times, a new connection each; print the version. Exit 1 unless each
+    answered 200 {"status": "ok"}.
 probe.py inflight URL --points N --hold SECONDS
     POST a rotation of N points, sending the first half of the body, printing
     "started", waiting SECONDS, then sending the rest; print one JSON line with the
@@ -80,25 +83,25 @@ def health(url: str, count: int) -> int:
 
 
 def rotated_right(sent: list[list[float]], got: object) -> bool:
-    if not isinstance(got, dict) or not isinstance(got.get("points"), list):
-        return False
-    back = got["points"]
-    if len(back) != len(sent):
-        return False
-    return all(
-        math.isclose(q[0], -p[1], abs_tol=1e-9)
-        and math.isclose(q[1], p[0], abs_tol=1e-9)
-        and math.isclose(q[2], p[2], abs_tol=1e-9)
-        for p, q in zip(sent, back, strict=True)
+    back = got.get("points") if isinstance(got, dict) else None
+    return (
+        isinstance(back, list)
+        and len(back) == len(sent)
+        and all(
+            math.isclose(q[0], -p[1], abs_tol=1e-9)
+            and math.isclose(q[1], p[0], abs_tol=1e-9)
+            and math.isclose(q[2], p[2], abs_tol=1e-9)
+            for p, q in zip(sent, back, strict=True)
+        )
     )
 
 
 def inflight(url: str, n: int, hold: float) -> int:
     sent = points(n)
-    body = json.dumps({"quaternion": QUATERNION, "points": sent}).encode()
+    body = body_of(n)
     half = len(body) // 2
     conn = connect(url, timeout=60)
-    result: dict[str, object] = {"points": n}
+    result: dict[str, object] = {"points": n, "status": None, "ok": False}
     started = time.monotonic()
     try:
         conn.putrequest("POST", PATH)
@@ -115,8 +118,6 @@ def inflight(url: str, n: int, hold: float) -> int:
         result["status"] = response.status
         result["ok"] = response.status == 200 and rotated_right(sent, json.loads(data))
     except (OSError, http.client.HTTPException, ValueError) as exc:
-        result["status"] = None
-        result["ok"] = False
         result["error"] = f"{type(exc).__name__}: {exc}"
     finally:
         conn.close()
@@ -160,11 +161,11 @@ def pages(url: str) -> int:
             parser = _Assets()
             parser.feed(data.decode())
             for tag, link in parser.links:
-                target = urllib.parse.urljoin(url + page, link)
-                if urllib.parse.urlsplit(target).netloc != urllib.parse.urlsplit(url).netloc:
+                target = urllib.parse.urlsplit(urllib.parse.urljoin(url + page, link))
+                if target.netloc != urllib.parse.urlsplit(url).netloc:
                     raise OSError(f"{page} links another host: {link}")
                 if tag != "a":
-                    assets.add(urllib.parse.urlsplit(target).path)
+                    assets.add(target.path)
         for path in sorted(assets):
             total += len(get(url, path))
     except (OSError, http.client.HTTPException, UnicodeDecodeError) as exc:
@@ -177,18 +178,13 @@ def pages(url: str) -> int:
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     sub = parser.add_subparsers(dest="command", required=True)
-    p_post = sub.add_parser("post")
-    p_post.add_argument("url")
-    p_post.add_argument("--size", type=int, required=True)
-    p_health = sub.add_parser("health")
-    p_health.add_argument("url")
-    p_health.add_argument("--count", type=int, default=1)
-    p_inflight = sub.add_parser("inflight")
-    p_inflight.add_argument("url")
-    p_inflight.add_argument("--points", type=int, default=200_000)
-    p_inflight.add_argument("--hold", type=float, default=2.0)
-    p_pages = sub.add_parser("pages")
-    p_pages.add_argument("url")
+    commands = {name: sub.add_parser(name) for name in ("post", "health", "inflight", "pages")}
+    for command in commands.values():
+        command.add_argument("url")
+    commands["post"].add_argument("--size", type=int, required=True)
+    commands["health"].add_argument("--count", type=int, default=1)
+    commands["inflight"].add_argument("--points", type=int, default=200_000)
+    commands["inflight"].add_argument("--hold", type=float, default=2.0)
     args = parser.parse_args(argv)
     if args.command == "post":
         return post(args.url, args.size)
