@@ -118,6 +118,7 @@ def inflight(url: str, n: int, hold: float) -> int:
         result["status"] = response.status
         result["ok"] = response.status == 200 and rotated_right(sent, json.loads(data))
     except (OSError, http.client.HTTPException, ValueError) as exc:
+        result["status"] = None  # also after a status whose body was no JSON
         result["error"] = f"{type(exc).__name__}: {exc}"
     finally:
         conn.close()
