@@ -69,14 +69,8 @@ def section(readme: str, title: str = SECTION) -> tuple[str, int]:
     start = next((i for i, line in enumerate(lines) if line.strip() == title), None)
     if start is None:
         raise CheckError(f"the README has no {title!r} section")
-    end = next(
-        (
-            i
-            for i in range(start + 1, len(lines))
-            if lines[i].startswith("#") and lines[i].split(" ", 1)[0] == level
-        ),
-        len(lines),
-    )
+    later = range(start + 1, len(lines))
+    end = next((i for i in later if lines[i].split(" ", 1)[0] == level), len(lines))
     return "\n".join(lines[start:end]), start + 1
 
 
