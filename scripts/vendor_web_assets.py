@@ -66,10 +66,6 @@ PATCHES: dict[tuple[str, str], list[tuple[str, str, str]]] = {
 }
 
 
-def sha256(path: Path) -> str:
-    return hashlib.sha256(path.read_bytes()).hexdigest()
-
-
 def _pack(package: str, version: str, into: Path) -> tuple[Path, str]:
     """Download ``package@version`` with npm; return the tarball and its sha512 integrity."""
     result = subprocess.run(
@@ -87,8 +83,8 @@ def _pack(package: str, version: str, into: Path) -> tuple[Path, str]:
     return tarball, str(info["integrity"])
 
 
-def vendor(versions: dict[str, str]) -> dict[str, object]:
-    manifest: dict[str, object] = {}
+def vendor(versions: dict[str, str]) -> dict[str, dict[str, object]]:
+    manifest: dict[str, dict[str, object]] = {}
     with tempfile.TemporaryDirectory() as scratch:
         work = Path(scratch)
         for name, (package, _, files) in PACKAGES.items():
@@ -97,6 +93,7 @@ def vendor(versions: dict[str, str]) -> dict[str, object]:
             target = VENDOR_DIR / name
             shutil.rmtree(target, ignore_errors=True)
             target.mkdir(parents=True)
+            hashes = {}
             with tarfile.open(tarball) as archive:
                 for member in files:
                     source = archive.extractfile(f"package/{member}")
@@ -108,13 +105,12 @@ def vendor(versions: dict[str, str]) -> dict[str, object]:
                             raise SystemExit(f"{package}@{version}: {member} has no one {old}")
                         data = data.replace(old.encode(), new.encode())
                     (target / Path(member).name).write_bytes(data)
+                    hashes[Path(member).name] = hashlib.sha256(data).hexdigest()
             manifest[name] = {
                 "package": package,
                 "version": version,
                 "integrity": integrity,
-                "files": {
-                    Path(member).name: sha256(target / Path(member).name) for member in files
-                },
+                "files": hashes,
                 "patches": [
                     f"{file}: {what}"
                     for (directory, file), patches in PATCHES.items()
@@ -134,7 +130,6 @@ def main() -> int:
     manifest = vendor(versions)
     MANIFEST.write_text(json.dumps(manifest, indent=2, sort_keys=True) + "\n")
     for name, entry in manifest.items():
-        assert isinstance(entry, dict)
         print(f"vendored {entry['package']}@{entry['version']} into {name}/")
     print("update the pinned versions in scripts/vendor_web_assets.py if you moved one")
     return 0
