@@ -126,7 +126,7 @@ web-client: $(STAMP)  ## Rebuild service/web/static/client/, the TypeScript clie
 attack: $(STAMP)  ## Adversarial run on loopback, 2 workers, then every endpoint at its item limit (~2.5 min)
 	$(BIN)/python -m attack.run
 
-attack-smoke: $(STAMP)  ## The attack run in its short form (~70 s), as CI runs it
+attack-smoke: $(STAMP)  ## The attack run in its short form (~80 s), as CI runs it
 	$(BIN)/python -m attack.run --short
 
 openapi: $(STAMP)  ## Regenerate openapi/openapi.json from the app

@@ -263,7 +263,7 @@ def memory_at_limit(mode: str) -> Goal:
 
 def main(argv: list[str] | None = None) -> int:
     parser = argparse.ArgumentParser(prog="python -m attack.run", description=__doc__)
-    parser.add_argument("--short", action="store_true", help="the CI form, about 70 s")
+    parser.add_argument("--short", action="store_true", help="the CI form, about 80 s")
     names = [name for name, _ in CASES]
     parser.add_argument(
         "--only", action="append", choices=names, metavar="CASE", help=f"one of {names}"
