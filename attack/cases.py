@@ -110,8 +110,14 @@ def _exchange(base_url: str, *pieces: bytes, timeout: float = 30) -> Answer | No
 
 
 def _post(path: str, body: bytes, media: str = JSON_TYPE, accept: str | None = None) -> bytes:
-    headers = [("Host", "versor.test"), ("Connection", "close"), ("Content-Type", media)]
-    headers += [("Content-Length", str(len(body)))] + ([("Accept", accept)] if accept else [])
+    headers = [
+        ("Host", "versor.test"),
+        ("Connection", "close"),
+        ("Content-Type", media),
+        ("Content-Length", str(len(body))),
+    ]
+    if accept is not None:
+        headers.append(("Accept", accept))
     return request(path, "POST", headers, body)
 
 
@@ -212,9 +218,8 @@ def announced_bodies(target: Target, out: Outcome) -> None:
             for _ in range(n)
         ]
         for i, sock in enumerate(socks):
-            sock.sendall(
-                request(MULTIPLY, "POST", headers + [("Expect", "100-continue")] * (i % 2))
-            )
+            expect = [("Expect", "100-continue")] if i % 2 else []
+            sock.sendall(request(MULTIPLY, "POST", headers + expect))
         time.sleep(target.scale.announced_hold)
         for sock in socks:
             sock.sendall(b'{"a": [1, ')  # a little, then close: a disconnected client

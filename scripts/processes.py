@@ -118,7 +118,10 @@ class ServerProcess:
         ready_path: str,
         cwd: Path | None = None,
     ) -> None:
-        self.name, self.argv, self.port, self.env = name, argv, port, env
+        self.name = name
+        self.argv = argv
+        self.port = port
+        self.env = env
         self.ready_path = ready_path
         self.cwd = cwd or PROJECT_DIR
         self._process: subprocess.Popen[bytes] | None = None

@@ -56,6 +56,7 @@ def test_another_process_answering_on_the_port_is_not_the_server_being_ready(
     other_holder: int,
 ) -> None:
     # Before, the other server's 200 counted, and the tool went on to measure it.
-    with pytest.raises(RuntimeError, match="exited during start-up") as failure:
-        _http_server(other_holder).__enter__()
+    failing = _http_server(other_holder)
+    with pytest.raises(RuntimeError, match="exited during start-up") as failure, failing:
+        pass
     assert "Address already in use" in str(failure.value)
